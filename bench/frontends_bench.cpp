@@ -177,9 +177,10 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
   // The Debian build leaves OMPL_VERSION empty; the numeric parts are reliable.
   o << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << "\n";
   o << "Experiment morphplan_frontends_" << options.preset << "\n";
+  // OMPL writes "<name> <TYPE> = <value>"; its statistics script splits on " = ".
   o << "2 experiment properties\n";
-  o << "field_length REAL=" << num(options.length) << "\n";
-  o << "first_seed INTEGER=" << options.seed << "\n";
+  o << "field_length REAL = " << num(options.length) << "\n";
+  o << "first_seed INTEGER = " << options.seed << "\n";
   o << "Running on " << host << "\n";
   o << "Starting at " << result.startedAt << "\n";
   o << "<<<|\n"

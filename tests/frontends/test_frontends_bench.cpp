@@ -1,6 +1,7 @@
 // The front-end benchmark writes a well-formed OMPL benchmark log.
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 
 #include "bench/frontends_bench.h"
@@ -41,7 +42,9 @@ TEST(FrontendsBench, WritesAParsableOmplBenchmarkLog) {
   ASSERT_EQ(L[i++], "Experiment morphplan_frontends_pillars");
   const int nExp = leadingInt(L[i]);
   ASSERT_TRUE(endsWith(L[i++], " experiment properties"));
-  for (int k = 0; k < nExp; ++k, ++i) EXPECT_NE(L[i].find('='), std::string::npos) << L[i];
+  // Regression: we wrote "name TYPE=value"; OMPL's reader splits on " = " and failed on it.
+  const std::regex property(R"(^[A-Za-z_][A-Za-z0-9_]* (REAL|INTEGER|BOOLEAN|VARCHAR\(\d+\)) = \S.*$)");
+  for (int k = 0; k < nExp; ++k, ++i) EXPECT_TRUE(std::regex_match(L[i], property)) << L[i];
   ASSERT_EQ(L[i++].rfind("Running on ", 0), 0u);
   ASSERT_EQ(L[i++].rfind("Starting at ", 0), 0u);
   for (int block = 0; block < 2; ++block) {  // setup and cpuinfo multi-line strings
