@@ -28,6 +28,8 @@ struct AStarNode {
   bool closed = false;
   /** Whether the primitive from the parent has been collision-checked (lazy checking). */
   bool checked = true;
+  /** Index of the macro edge (passage shot + segment) that reached this node, -1 for a primitive. */
+  int macro = -1;
 };
 
 /** Node storage with a cell index and a lazy-deletion open queue. */

@@ -1,9 +1,21 @@
 #pragma once
-// Small pieces shared by the front-ends: OMPL seeding, the goal radius, failure statuses.
+// Small pieces shared by the front-ends: OMPL seeding, the goal radius, the run's clock and
+// result, OMPL termination conditions and planner parameters, kinodynamic waypoints.
+#include <ompl/base/GenericParam.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
+#include <set>
+#include <string>
 
+#include "core/frontend_result.h"
+#include "core/params.h"
 #include "plugins/planning_problem.h"
 
 namespace morphplan {
@@ -19,5 +31,44 @@ void seedOmpl(std::uint64_t seed);
  *  5 mm steps; nullopt when none is free. */
 std::optional<double> resolveGoalRadius(const PlanningProblem& problem,
                                         const std::function<bool(double radius)>& freeAt);
+
+/** One front-end run: checks that the problem has its models (InputError naming the front-end
+ *  otherwise), starts the clock, and fills the result's status, message and wall time. */
+class FrontEndRun {
+ public:
+  FrontEndRun(const PlanningProblem& problem, const std::string& frontEndName);
+  /** Seconds since construction. */
+  double elapsed() const;
+  /** What is left of the problem's time budget, s (at least 1 ms). */
+  double remainingBudget() const;
+  /** True once at least 95 % of the budget has passed (a search that stopped then ran out of time). */
+  bool outOfTime() const;
+  FrontEndResult& result() { return result_; }
+  /** Sets status, message and wall time; returns the result. */
+  FrontEndResult finish(PlanStatus status, const std::string& message);
+  /** A search that ended without a path: Timeout when outOfTime(), NoPath otherwise. */
+  FrontEndResult fail(const std::string& message) {
+    return finish(outOfTime() ? PlanStatus::Timeout : PlanStatus::NoPath, message);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_;
+  double budgetS_;
+  FrontEndResult result_;
+};
+
+/** Ends an OMPL solve after `seconds`, or (limit > 0) once `count() >= limit`: a work budget that
+ *  makes anytime planners stop at the same point in every run. */
+ompl::base::PlannerTerminationCondition budgetTermination(double seconds, std::function<std::size_t()> count,
+                                                          std::size_t limit);
+
+/** The planner parameters among `params`: every key not in `ownKeys` must be a parameter of the
+ *  OMPL planner whose ParamSet is `probe` (set on it to validate the value); InputError naming
+ *  the key otherwise, with the valid names. Returns key -> value text. */
+std::map<std::string, std::string> readOmplPlannerParams(const Params& params, const std::set<std::string>& ownKeys,
+                                                         ompl::base::ParamSet& probe, const std::string& plannerName);
+
+/** A waypoint of a kinodynamic path: position p.head<3>(), radius p[3], and their rates v. */
+Waypoint kinodynamicWaypoint(double t, const Eigen::Vector4d& p, const Eigen::Vector4d& v);
 
 }  // namespace morphplan

@@ -6,8 +6,10 @@
 
 #include "core/errors.h"
 #include "plugins/frontends/astar_node_pool.h"
+#include "plugins/frontends/frontend_common.h"
 #include "plugins/frontends/guide_distance_field.h"
 #include "plugins/frontends/kinodynamic_heuristic.h"
+#include "plugins/frontends/narrow_passage.h"
 #include "state_spaces/clearance_sweep.h"
 #include "state_spaces/full_shape_validity_checker.h"
 
@@ -16,60 +18,34 @@ namespace morphplan {
 using Vec4 = Eigen::Vector4d;
 using Clock = std::chrono::steady_clock;
 
-KinodynamicAStarConfig KinodynamicAStarConfig::fromParams(const Params& params) {
-  KinodynamicAStarConfig c;
-  c.minTau = params.getPositive("min_tau", c.minTau);
-  c.maxTau = params.getPositive("max_tau", c.maxTau);
-  c.tauLevels = params.getInt("tau_levels", c.tauLevels, 1, 20);
-  c.initMaxTau = params.getPositive("init_max_tau", c.initMaxTau);
-  c.accLevels = params.getInt("acc_levels", c.accLevels, 2, 11);
-  c.radiusAccLevels = params.getInt("radius_acc_levels", c.radiusAccLevels, 1, 11);
-  c.radiusLevels = params.getInt("radius_levels", c.radiusLevels, 0, 21);
-  c.wTime = params.getPositive("w_time", c.wTime);
-  c.radiusWeight = params.getPositive("radius_weight", c.radiusWeight, true);
-  c.lambdaHeu = params.getPositive("lambda_heu", c.lambdaHeu, true);
-  c.resolution = params.getPositive("resolution_m", c.resolution);
-  c.radiusResolution = params.getPositive("radius_resolution_m", c.radiusResolution);
-  c.checkNum = params.getInt("check_num", c.checkNum, 2, 100);
-  c.maxNodes = params.getInt("max_nodes", c.maxNodes, 1, 50000000);
-  c.lazyCollision = params.getBool("lazy_collision", c.lazyCollision);
-  c.shotDistance = params.getPositive("shot_distance_m", c.shotDistance, true);
-  c.outputDt = params.getPositive("output_dt", c.outputDt);
-  c.guideHeuristic = params.getBool("guide_heuristic", c.guideHeuristic);
-  c.guideResolution = params.getPositive("guide_resolution_m", c.guideResolution);
-  c.guideTolerance = params.getPositive("guide_tolerance_m", c.guideTolerance, true);
-  c.guideAfterExpansions = params.getInt("guide_after_expansions", c.guideAfterExpansions, 0, 50000000);
-  if (c.minTau > c.maxTau) throw InputError(params.context() + ".min_tau", "must not exceed max_tau");
-  return c;
-}
-
-bool shotWithinLimits(const Vec4& p0, const Vec4& v0, const Vec4& goal, double T, const DynamicLimits& limits,
-                      double rLo, double rHi) {
-  Vec4 c2, c3;
-  obvpCoefficients(p0, v0, goal, Vec4::Zero(), T, c2, c3);
-  // ||a|| of x, y, z is convex in t (a is linear), so its ends bound it; ||v|| and r are sampled
-  // finely (their extrema are interior in general).
-  const int n = 64;
-  const double tolV = limits.maxVel * (1.0 + 1e-9), tolA = limits.maxAcc * (1.0 + 1e-9);
-  for (int i = 0; i <= n; ++i) {
-    const double t = T * i / n;
-    const Vec4 v = v0 + 2.0 * c2 * t + 3.0 * c3 * t * t;
-    const Vec4 a = 2.0 * c2 + 6.0 * c3 * t;
-    const double r = p0[3] + v0[3] * t + c2[3] * t * t + c3[3] * t * t * t;
-    if (v.head<3>().norm() > tolV || a.head<3>().norm() > tolA) return false;
-    if (std::abs(v[3]) > limits.maxRadiusRate * (1.0 + 1e-9) || std::abs(a[3]) > limits.maxRadiusAcc * (1.0 + 1e-9))
-      return false;
-    if (r < rLo - 1e-9 || r > rHi + 1e-9) return false;
-  }
-  return true;
-}
-
 namespace {
 
 struct Shot {
   double T = 0.0, cost = 0.0;
   Vec4 c2 = Vec4::Zero(), c3 = Vec4::Zero();
 };
+
+// A passage edge: the cubic shot from the parent to the passage entry, then the straight
+// constant-velocity, constant-radius segment to the exit (the child's state).
+struct MacroEdge {
+  Shot shot;
+  Vec4 entry = Vec4::Zero(), entryVel = Vec4::Zero();
+  double segmentT = 0.0;
+};
+
+// Integral of ((r(t) - rMax)/rMax)^2 along a cubic r(t) over [0, T] (composite Simpson; the
+// integrand is a degree-6 polynomial).
+double cubicRadiusIntegral(double r0, double v0, double c2, double c3, double T, double rMax) {
+  const int m = 32;
+  double reg = 0.0;
+  for (int i = 0; i <= m; ++i) {
+    const double t = T * i / m;
+    const double r = r0 + v0 * t + c2 * t * t + c3 * t * t * t;
+    const double e = (r - rMax) / rMax;
+    reg += (i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0)) * e * e;
+  }
+  return reg * T / (3.0 * m);
+}
 
 class Search {
  public:
@@ -137,11 +113,21 @@ class Search {
     }
 
     if (buildGuide_ && pb_.collision.field) {
+      GuideCostModel costs;
+      if (cfg_.guideRadiusPenalty && !fixedRadius_) {
+        costs.penaltyWeight = cfg_.radiusWeight / cfg_.wTime;
+        costs.rLo = rLo_;
+        costs.rHi = rHi_;
+        costs.rMax = rMax_;
+        costs.margin = pb_.safetyMargin;
+      }
       guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
-                   cfg_.guideTolerance);
+                   cfg_.guideTolerance, costs);
       // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
       useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
+      if (useGuide_ && cfg_.passages && cfg_.passageAttempts > 0) findPassages(start);
     }
+    bestDistance_ = (start - goal_).head<3>().norm();
 
     AStarNode sn;
     sn.p = start;
@@ -155,10 +141,6 @@ class Search {
     while (true) {
       if ((expanded_ & 15) == 0 && std::chrono::duration<double>(Clock::now() - t0).count() > budget)
         return finish(PlanStatus::Timeout, "time budget exhausted");
-      if (maxExpansions_ > 0 && expanded_ >= maxExpansions_) {
-        capped_ = true;
-        return finish(PlanStatus::Timeout, "expansion cap reached");
-      }
       const int cur = pool_.popOpen();
       if (cur < 0) return finish(PlanStatus::NoPath, "search space exhausted");
       pool_[cur].closed = true;
@@ -175,12 +157,27 @@ class Search {
       }
       ++expanded_;
       const AStarNode node = pool_[cur];
-      if ((node.p.head<3>() - goal_.head<3>()).norm() <= cfg_.shotDistance) {
+      const double toGoal = (node.p.head<3>() - goal_.head<3>()).norm();
+      if (toGoal <= cfg_.shotDistance) {
         Shot shot;
         if (tryShot(node, clearance_[static_cast<std::size_t>(cur)], shot)) {
           buildResult(cur, shot, res);
           return finish(PlanStatus::Success, "");
         }
+      }
+      if (maxExpansions_ > 0) {
+        // Stall detection (deterministic: counts expansions, not time).
+        if (toGoal < bestDistance_ - 0.5) {
+          bestDistance_ = toGoal;
+          sinceProgress_ = 0;
+        } else if (++sinceProgress_ >= maxExpansions_) {
+          capped_ = true;
+          return finish(PlanStatus::Timeout, "stalled: no progress towards the goal");
+        }
+      }
+      if (!passages_.empty()) {
+        if (tryPassages(cur) == PlanStatus::OutOfNodes)
+          return finish(PlanStatus::OutOfNodes, "node pool of " + std::to_string(cfg_.maxNodes) + " exhausted");
       }
       const std::vector<double>& taus = node.parent < 0 ? initTaus_ : taus_;
       for (const double tau : taus) {
@@ -216,6 +213,7 @@ class Search {
             e.f = f;
             e.parent = cur;
             e.checked = !cfg_.lazyCollision;
+            e.macro = -1;
             clearance_[static_cast<std::size_t>(existing)] = endClr;
             pool_.pushOpen(existing);
           } else {
@@ -241,6 +239,9 @@ class Search {
 
   /** True when run() stopped at the expansion cap. */
   bool capped() const { return capped_; }
+  /** Number of usable narrow passages found. */
+  std::size_t passageCount() const { return passages_.size(); }
+
 
  private:
   bool buildGuide_ = false;
@@ -330,6 +331,23 @@ class Search {
     return sw.valid;
   }
 
+  /** Sweeps the cubic x(t) = p + v t + c2 t^2 + c3 t^3, t in [0, T], from node n (shots to the
+   *  goal and to passage entries). Its caller has checked the limits, so body points move at most
+   *  (v_max + omega_max) per second. */
+  bool cubicIsFree(const AStarNode& n, const Vec4& c2, const Vec4& c3, double T, double startClr) const {
+    const double speed = pb_.limits.maxVel + pb_.limits.maxRadiusRate;
+    const SweepResult sw = sweepClearance(
+        clr_, pb_.safetyMargin, speed * T, cfg_.checkNum, startClr,
+        [&](double s, Eigen::Vector3d& p, double& r) {
+          const double t = s * T;
+          const Vec4 x = n.p + n.v * t + c2 * t * t + c3 * t * t * t;
+          p = x.head<3>();
+          r = x[3];
+        },
+        [&](const Eigen::Vector3d& p, double r) { return extent_.slack(bounds_, p, r); });
+    return sw.valid;
+  }
+
   bool tryShot(const AStarNode& n, double startClr, Shot& out) {
     const ObvpSolution sol = obvp(n.p, n.v);
     if (sol.duration <= 0.0) return false;
@@ -339,34 +357,127 @@ class Search {
       if (!shotWithinLimits(n.p, n.v, goal_, T, pb_.limits, rLo_, rHi_)) continue;
       Vec4 c2, c3;
       obvpCoefficients(n.p, n.v, goal_, Vec4::Zero(), T, c2, c3);
-      // Within the limits, body points move at most (v_max + omega_max) per second.
-      const double speed = pb_.limits.maxVel + pb_.limits.maxRadiusRate;
-      const SweepResult sw = sweepClearance(
-          clr_, pb_.safetyMargin, speed * T, cfg_.checkNum, startClr,
-          [&](double s, Eigen::Vector3d& p, double& r) {
-            const double t = s * T;
-            const Vec4 x = n.p + n.v * t + c2 * t * t + c3 * t * t * t;
-            p = x.head<3>();
-            r = x[3];
-          },
-          [&](const Eigen::Vector3d& p, double r) { return extent_.slack(bounds_, p, r); });
-      if (!sw.valid) continue;
+      if (!cubicIsFree(n, c2, c3, T, startClr)) continue;
       out.T = T;
       out.c2 = c2;
       out.c3 = c3;
       double effort = 0.0;
       for (int k = 0; k < 4; ++k) effort += obvpAxisEffort(n.p[k], n.v[k], goal_[k], 0.0, T);
-      // Radius term along the cubic by composite Simpson (the integrand is a degree-6 polynomial).
-      const int m = 32;
-      double reg = 0.0;
-      for (int i = 0; i <= m; ++i) {
-        const double t = T * i / m;
-        const double r = n.p[3] + n.v[3] * t + c2[3] * t * t + c3[3] * t * t * t;
-        const double e = (r - rMax_) / rMax_;
-        reg += (i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0)) * e * e;
-      }
-      reg *= T / (3.0 * m);
+      const double reg = cubicRadiusIntegral(n.p[3], n.v[3], c2[3], c3[3], T, rMax_);
       out.cost = effort + cfg_.radiusWeight * reg + cfg_.wTime * T;
+      return true;
+    }
+    return false;
+  }
+
+  void findPassages(const Vec4& start) {
+    NarrowPassageOptions o;
+    o.rLo = rLo_;
+    o.rHi = rHi_;
+    o.margin = pb_.safetyMargin;
+    const StateClearanceFn sc = [this](const Eigen::Vector3d& p, double r) {
+      if (!extent_.inside(bounds_, p, r)) return -1e9;
+      return clr_.clearance(p, r);
+    };
+    passages_ = findNarrowPassages(guide_, clr_, sc, start.head<3>(), goal_.head<3>(), o);
+    const double speed = cfg_.passageSpeedFraction * pb_.limits.maxVel;
+    std::vector<NarrowPassage> kept;
+    for (const NarrowPassage& p : passages_) {
+      // The straight segment does not depend on the node: check it once with the same sweep.
+      const double len = (p.exit - p.entry).norm();
+      const SweepResult sw = sweepClearance(
+          clr_, pb_.safetyMargin, len, cfg_.checkNum, -1.0,
+          [&](double s, Eigen::Vector3d& q, double& r) {
+            q = p.entry + s * (p.exit - p.entry);
+            r = p.radius;
+          },
+          [&](const Eigen::Vector3d& q, double r) { return extent_.slack(bounds_, q, r); });
+      if (sw.valid && speed > 0.0 && len > 1e-6) kept.push_back(p);
+    }
+    passages_ = kept;
+    attempts_.assign(passages_.size(), 0);
+  }
+
+  // Shots from a popped node to the entries of the passages just ahead of it; each success adds
+  // the passage exit as a child.
+  PlanStatus tryPassages(int cur) {
+    const AStarNode node = pool_[cur];
+    const double speed = cfg_.passageSpeedFraction * pb_.limits.maxVel;
+    for (std::size_t i = 0; i < passages_.size(); ++i) {
+      const NarrowPassage& P = passages_[i];
+      if (attempts_[i] >= cfg_.passageAttempts) continue;
+      const Eigen::Vector3d toEntry = P.entry - node.p.head<3>();
+      if (toEntry.norm() > cfg_.passageShotDistance || P.axis.dot(toEntry) <= 0.05) continue;
+      Vec4 exitState;
+      exitState << P.exit, P.radius;
+      const std::uint64_t key = keyOf(exitState);
+      const int existing = pool_.find(key);
+      if (existing >= 0 && pool_[existing].closed) continue;
+      ++attempts_[i];
+      MacroEdge mc;
+      mc.entry << P.entry, P.radius;
+      mc.entryVel << speed * P.axis, 0.0;
+      if (!passageShot(node, clearance_[static_cast<std::size_t>(cur)], mc)) continue;
+      const double segLen = (P.exit - P.entry).norm();
+      mc.segmentT = segLen / speed;
+      const double e = (P.radius - rMax_) / rMax_;
+      const double g = node.g + mc.shot.cost + (cfg_.radiusWeight * e * e + cfg_.wTime) * mc.segmentT;
+      if (existing >= 0 && g >= pool_[existing].g) continue;
+      const Vec4 v1 = mc.entryVel;
+      const double f = g + cfg_.lambdaHeu * heuristic(exitState, v1);
+      macros_.push_back(mc);
+      AStarNode n;
+      n.p = exitState;
+      n.v = v1;
+      n.input.setZero();
+      n.duration = mc.shot.T + mc.segmentT;
+      n.g = g;
+      n.f = f;
+      n.parent = cur;
+      n.key = key;
+      n.checked = true;
+      n.macro = static_cast<int>(macros_.size() - 1);
+      const double endClr = stateClearance(exitState);
+      if (existing >= 0) {
+        n.closed = false;
+        pool_[existing] = n;
+        clearance_[static_cast<std::size_t>(existing)] = endClr;
+        pool_.pushOpen(existing);
+      } else {
+        const int idx = pool_.add(n);
+        if (idx < 0) return PlanStatus::OutOfNodes;
+        clearance_.push_back(endClr);
+        pool_.pushOpen(idx);
+      }
+    }
+    return PlanStatus::Success;
+  }
+
+  // The cheapest feasible cubic from node n to the passage entry (mc.entry, mc.entryVel) over a
+  // few durations, checked against every limit and for collision.
+  bool passageShot(const AStarNode& n, double startClr, MacroEdge& mc) {
+    const Vec4& pe = mc.entry;
+    const Vec4& ve = mc.entryVel;
+    const double tMin = std::max({minimumDuration(n.p, pe, pb_.limits.maxVel, pb_.limits.maxRadiusRate), 1e-3});
+    static const double kScales[] = {1.0, 1.25, 1.5, 1.8, 2.2, 2.7, 3.3};
+    std::pair<double, double> cand[7];
+    for (int i = 0; i < 7; ++i) {
+      const double T = tMin * kScales[i];
+      double effort = 0.0;
+      for (int k = 0; k < 4; ++k) effort += obvpAxisEffort(n.p[k], n.v[k], pe[k], ve[k], T);
+      cand[i] = {effort + cfg_.wTime * T, T};
+    }
+    std::sort(cand, cand + 7);
+    for (const auto& c : cand) {
+      const double T = c.second;
+      if (!shotWithinLimits(n.p, n.v, pe, ve, T, pb_.limits, rLo_, rHi_)) continue;
+      Vec4 c2, c3;
+      obvpCoefficients(n.p, n.v, pe, ve, T, c2, c3);
+      if (!cubicIsFree(n, c2, c3, T, startClr)) continue;
+      mc.shot.T = T;
+      mc.shot.c2 = c2;
+      mc.shot.c3 = c3;
+      mc.shot.cost = c.first + cfg_.radiusWeight * cubicRadiusIntegral(n.p[3], n.v[3], c2[3], c3[3], T, rMax_);
       return true;
     }
     return false;
@@ -376,19 +487,36 @@ class Search {
     std::vector<int> chain;
     for (int i = last; i >= 0; i = pool_[i].parent) chain.push_back(i);
     std::reverse(chain.begin(), chain.end());
-    auto waypoint = [](double t, const Vec4& p, const Vec4& v) {
-      Waypoint w;
-      w.t = t;
-      w.p = p.head<3>();
-      w.r = p[3];
-      w.v = v.head<3>();
-      w.vr = v[3];
-      w.hasVelocity = true;
-      return w;
-    };
+    const auto waypoint = kinodynamicWaypoint;
     double t = 0.0, length = 0.0;
     for (std::size_t k = 0; k < chain.size(); ++k) {
       const AStarNode& n = pool_[chain[k]];
+      if (k > 0 && n.macro >= 0) {
+        // Passage edge: the shot sampled every output_dt up to the entry, then the segment.
+        const AStarNode& parent = pool_[n.parent];
+        const MacroEdge& mc = macros_[static_cast<std::size_t>(n.macro)];
+        const int pieces = std::max(1, static_cast<int>(std::ceil(mc.shot.T / cfg_.outputDt - 1e-9)));
+        Eigen::Vector3d prev = parent.p.head<3>();
+        for (int i = 1; i <= pieces * 8; ++i) {
+          const double s = mc.shot.T * i / (pieces * 8);
+          const Vec4 x = parent.p + parent.v * s + mc.shot.c2 * s * s + mc.shot.c3 * s * s * s;
+          length += (x.head<3>() - prev).norm();
+          prev = x.head<3>();
+          if (i % 8 != 0) continue;
+          const Vec4 v = parent.v + 2.0 * mc.shot.c2 * s + 3.0 * mc.shot.c3 * s * s;
+          res.waypoints.push_back(i == pieces * 8 ? waypoint(t + mc.shot.T, mc.entry, mc.entryVel) : waypoint(t + s, x, v));
+        }
+        t += mc.shot.T;
+        const int segPieces = std::max(1, static_cast<int>(std::ceil(mc.segmentT / cfg_.outputDt - 1e-9)));
+        for (int i = 1; i < segPieces; ++i) {
+          const double s = mc.segmentT * i / segPieces;
+          res.waypoints.push_back(waypoint(t + s, mc.entry + mc.entryVel * s, mc.entryVel));
+        }
+        length += (n.p - mc.entry).head<3>().norm();
+        t += mc.segmentT;
+        res.waypoints.push_back(waypoint(t, n.p, n.v));
+        continue;
+      }
       if (k > 0) {
         const AStarNode& parent = pool_[n.parent];
         t += n.duration;
@@ -434,6 +562,11 @@ class Search {
   std::size_t expanded_ = 0;
   GuideDistanceField guide_;
   bool useGuide_ = false;
+  std::vector<NarrowPassage> passages_;
+  std::vector<int> attempts_;
+  std::vector<MacroEdge> macros_;
+  double bestDistance_ = 0.0;
+  std::size_t sinceProgress_ = 0;
 };
 
 }  // namespace
@@ -446,11 +579,13 @@ FrontEndResult KinodynamicAStar::plan(const PlanningProblem& problem) {
     throw InputError(name_, "the planning problem has no collision models, scene or robot");
   const auto t0 = Clock::now();
   FrontEndResult res;
-  const bool staged = config_.guideHeuristic && config_.guideAfterExpansions > 0;
+  const bool fixedSize = problem.upperRadius() - problem.lowerRadius() < 1e-9;
+  const int stall = fixedSize ? config_.guideAfterExpansionsFixedSize : config_.guideAfterExpansions;
+  const bool staged = config_.guideHeuristic && stall > 0;
   if (staged) {
-    // Stage 1: the plain OBVP heuristic, capped; easy queries (open fields) never pay for the
-    // guide field. Stage 2 (only if the cap was hit): a fresh search with the guide heuristic.
-    Search plain(config_, problem, false, static_cast<std::size_t>(config_.guideAfterExpansions), problem.timeBudgetS);
+    // Stage 1: the plain OBVP heuristic until it stalls; easy queries (open fields) never pay
+    // for the guide field. Stage 2 (only if it stalled): a fresh search with the guide.
+    Search plain(config_, problem, false, static_cast<std::size_t>(stall), problem.timeBudgetS);
     res = plain.run();
     if (!plain.capped()) {
       res.frontend = name_;

@@ -156,4 +156,30 @@ ObvpSolution solveObvp(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, con
   return best;
 }
 
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal, double T, const DynamicLimits& limits,
+                      double rLo, double rHi) {
+  return shotWithinLimits(p0, v0, goal, Eigen::Vector4d::Zero(), T, limits, rLo, rHi);
+}
+
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1, const Eigen::Vector4d& v1, double T,
+                      const DynamicLimits& limits, double rLo, double rHi) {
+  Eigen::Vector4d c2, c3;
+  obvpCoefficients(p0, v0, p1, v1, T, c2, c3);
+  // ||a|| of x, y, z is convex in t (a is linear), so its ends bound it; ||v|| and r are sampled
+  // finely (their extrema are interior in general).
+  const int n = 64;
+  const double tolV = limits.maxVel * (1.0 + 1e-9), tolA = limits.maxAcc * (1.0 + 1e-9);
+  for (int i = 0; i <= n; ++i) {
+    const double t = T * i / n;
+    const Eigen::Vector4d v = v0 + 2.0 * c2 * t + 3.0 * c3 * t * t;
+    const Eigen::Vector4d a = 2.0 * c2 + 6.0 * c3 * t;
+    const double r = p0[3] + v0[3] * t + c2[3] * t * t + c3[3] * t * t * t;
+    if (v.head<3>().norm() > tolV || a.head<3>().norm() > tolA) return false;
+    if (std::abs(v[3]) > limits.maxRadiusRate * (1.0 + 1e-9) || std::abs(a[3]) > limits.maxRadiusAcc * (1.0 + 1e-9))
+      return false;
+    if (r < rLo - 1e-9 || r > rHi + 1e-9) return false;
+  }
+  return true;
+}
+
 }  // namespace morphplan

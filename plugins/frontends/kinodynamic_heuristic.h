@@ -4,6 +4,8 @@
 // value problem (OBVP) used both as the heuristic and as the analytic "shot" to the goal.
 #include <Eigen/Core>
 
+#include "plugins/planning_problem.h"
+
 namespace morphplan {
 
 /** Integral over [0, dt] of ((r(t) - rMax) / rMax)^2 for r(t) = r0 + vr0 t + ar t^2 / 2 (exact:
@@ -44,5 +46,14 @@ double minimumDuration(const Eigen::Vector4d& p0, const Eigen::Vector4d& p1, dou
 
 /** Real roots of x^4 + p x^2 + q x + r = 0; returns how many were written to roots. */
 int solveDepressedQuartic(double p, double q, double r, double roots[4]);
+
+/** True when the cubic OBVP curve from (p0, v0) to goal (at rest) of duration T keeps
+ *  ||v|| <= v_max, ||a|| <= a_max (x, y, z), |v_r| <= omega_max, |a_r| <= alpha_max and r in [rLo, rHi].
+ *  (The commonly used open implementation skips this check.) */
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal, double T,
+                      const DynamicLimits& limits, double rLo, double rHi);
+/** The same check for the cubic ending at (p1, v1) (a passage entry with its velocity). */
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1,
+                      const Eigen::Vector4d& v1, double T, const DynamicLimits& limits, double rLo, double rHi);
 
 }  // namespace morphplan

@@ -1,6 +1,7 @@
 #include "plugins/frontends/ompl_geometric_frontend.h"
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -11,9 +12,7 @@
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -21,7 +20,6 @@
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -43,6 +41,69 @@ namespace {
 
 using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
+/** PRM / PRM* with a single-threaded solve. OMPL's PRM::solve grows the roadmap while a second
+ *  thread looks for a solution and stops growing when that thread succeeds, so where it stops
+ *  depends on thread timing. solveWithin() instead adds `milestones` roadmap milestones (growRoadmap,
+ *  stopped on the milestone count) in the calling thread, looking for the best start-goal path
+ *  after every chunk, and stops early only when the objective is satisfied or `ptc` fires. */
+class WorkLimitedPrm : public og::PRM {
+ public:
+  WorkLimitedPrm(const ob::SpaceInformationPtr& si, bool star) : og::PRM(si, star) {
+    if (star) setName("PRMstar");
+  }
+
+  ob::PlannerStatus solveWithin(const ob::PlannerTerminationCondition& ptc, std::size_t milestones) {
+    checkValidity();
+    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    if (!goal) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    while (const ob::State* st = pis_.nextStart()) startM_.push_back(addMilestone(si_->cloneState(st)));
+    if (startM_.empty()) return ob::PlannerStatus::INVALID_START;
+    if (!goal->couldSample()) return ob::PlannerStatus::INVALID_GOAL;
+    if (goalM_.empty()) {
+      if (const ob::State* st = pis_.nextGoal(ptc)) goalM_.push_back(addMilestone(si_->cloneState(st)));
+    }
+    if (goalM_.empty()) return ob::PlannerStatus::INVALID_GOAL;
+    bestCost_ = opt_->infiniteCost();
+    ob::PathPtr best;
+    bool satisfied = false;
+    const std::size_t target = milestoneCount() + milestones;
+    constexpr std::size_t kChunk = 100;
+    while (!ptc && milestoneCount() < target) {
+      const std::size_t next = std::min(target, milestoneCount() + kChunk);
+      growRoadmap(ob::plannerOrTerminationCondition(
+          ptc, ob::PlannerTerminationCondition([this, next] { return milestoneCount() >= next; })));
+      // The roadmap only grows, so the newest shortest path is the best so far.
+      ob::PathPtr path;
+      satisfied = maybeConstructSolution(startM_, goalM_, path);
+      if (path) best = path;
+      if (satisfied) break;
+    }
+    if (!best) return ob::PlannerStatus::TIMEOUT;
+    ob::PlannerSolution solution(best);
+    solution.setPlannerName(getName());
+    solution.setOptimized(opt_, bestCost_, satisfied);
+    pdef_->addSolutionPath(solution);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+};
+
+/** LazyPRM / LazyPRM*: OMPL's solve is single-threaded; solveWithin() stops it after `samples`
+ *  more roadmap samples (or on `ptc`). OMPL 1.5.2's ~LazyPRM frees none of the roadmap's states
+ *  (LeakSanitizer: every milestone), so the destructor clears the roadmap first. */
+class WorkLimitedLazyPrm : public og::LazyPRM {
+ public:
+  WorkLimitedLazyPrm(const ob::SpaceInformationPtr& si, bool star) : og::LazyPRM(si, star) {
+    if (star) setName("LazyPRMstar");
+  }
+  ~WorkLimitedLazyPrm() override { clear(); }
+
+  ob::PlannerStatus solveWithin(const ob::PlannerTerminationCondition& ptc, std::size_t samples) {
+    const unsigned long target = iterations_ + samples;
+    return solve(ob::plannerOrTerminationCondition(
+        ptc, ob::PlannerTerminationCondition([this, target] { return iterations_ >= target; })));
+  }
+};
+
 const std::map<std::string, Allocator>& plannerTable() {
   static const std::map<std::string, Allocator> table = {
       {"RRTConnect", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); }},
@@ -53,10 +114,10 @@ const std::map<std::string, Allocator>& plannerTable() {
       {"BITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si); }},
       {"ABITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::ABITstar>(si); }},
       {"AITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::AITstar>(si); }},
-      {"PRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRM>(si); }},
-      {"PRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRMstar>(si); }},
-      {"LazyPRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRM>(si); }},
-      {"LazyPRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRMstar>(si); }},
+      {"PRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedPrm>(si, false); }},
+      {"PRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedPrm>(si, true); }},
+      {"LazyPRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, false); }},
+      {"LazyPRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, true); }},
       {"FMT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::FMT>(si); }},
       {"BFMT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BFMT>(si); }},
       {"KPIECE1", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::KPIECE1>(si); }},
@@ -64,17 +125,15 @@ const std::map<std::string, Allocator>& plannerTable() {
   return table;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 }  // namespace
 
 ob::PlannerPtr makeOmplGeometricPlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   const auto it = plannerTable().find(name);
   return it == plannerTable().end() ? nullptr : it->second(si);
+}
+
+bool isOmplRoadmapPlanner(const std::string& name) {
+  return name == "PRM" || name == "PRMstar" || name == "LazyPRM" || name == "LazyPRMstar";
 }
 
 std::vector<std::string> omplGeometricPlannerNames() {
@@ -92,8 +151,12 @@ OmplGeometricConfig readOmplGeometricConfig(const std::string& planner, const Pa
   c.maxStateChecks = params.getInt("max_state_checks", c.maxStateChecks, 0);
   c.costThreshold = params.getPositive("cost_threshold", c.costThreshold, true);
   c.waypointSpacing = params.getPositive("waypoint_spacing_m", c.waypointSpacing);
-  static const std::set<std::string> own = {"metric_radius_weight", "radius_weight", "simplify",
-                                            "max_state_checks", "cost_threshold", "waypoint_spacing_m"};
+  std::set<std::string> own = {"metric_radius_weight", "radius_weight", "simplify",
+                               "max_state_checks", "cost_threshold", "waypoint_spacing_m"};
+  if (isOmplRoadmapPlanner(planner)) {
+    c.roadmapSamples = params.getInt("roadmap_samples", c.roadmapSamples, 0);
+    own.insert("roadmap_samples");
+  }
   // Validate the remaining keys against a throw-away instance of the planner.
   seedOmpl(1);
   auto space = std::make_shared<PositionRadiusStateSpace>(0.1, 0.2);
@@ -102,26 +165,7 @@ OmplGeometricConfig readOmplGeometricConfig(const std::string& planner, const Pa
   si->setup();
   ob::PlannerPtr probe = makeOmplGeometricPlanner(planner, si);
   if (!probe) throw InputError(params.context(), "unknown OMPL planner '" + planner + "'");
-  for (const std::string& key : params.keys()) {
-    if (own.count(key)) continue;
-    std::vector<std::string> known;
-    probe->params().getParamNames(known);
-    if (!probe->params().hasParam(key))
-      throw InputError(params.context() + "." + key,
-                       "not a parameter of OMPL's " + planner + " (its parameters: " + joined(known) + ")");
-    const YAML::Node value = params.raw(key);
-    if (!value.IsScalar()) throw InputError(params.context() + "." + key, "expected a scalar value");
-    const std::string text = value.as<std::string>();
-    bool accepted = false;
-    try {
-      accepted = probe->params().setParam(key, text);
-    } catch (const std::exception&) {
-      accepted = false;
-    }
-    if (!accepted)
-      throw InputError(params.context() + "." + key, "OMPL's " + planner + " rejected the value '" + text + "'");
-    c.plannerParams[key] = text;
-  }
+  c.plannerParams = readOmplPlannerParams(params, own, probe->params(), planner);
   return c;
 }
 
@@ -129,18 +173,8 @@ OmplGeometricFrontEnd::OmplGeometricFrontEnd(OmplGeometricConfig config, std::st
     : config_(std::move(config)), name_(std::move(name)) {}
 
 FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  if (!problem.collision.clearance || !problem.scene || !problem.robot)
-    throw InputError(name_, "the planning problem has no collision models, scene or robot");
-  FrontEndResult res;
-  res.frontend = name_;
-  auto finish = [&](PlanStatus s, const std::string& msg) {
-    res.status = s;
-    res.message = msg;
-    res.stats.wallTimeS = std::chrono::duration<double>(Clock::now() - t0).count();
-    return res;
-  };
+  FrontEndRun run(problem, name_);
+  FrontEndResult& res = run.result();
 
   seedOmpl(problem.seed);
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
@@ -157,13 +191,13 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   start->setPosition(problem.startPosition);
   start->setRadius(std::clamp(problem.startRadius, lo, hi));
   if (!checker->isValid(start.get()))
-    return finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
+    return run.finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
   goal->setPosition(problem.goalPosition);
   const auto goalRadius = resolveGoalRadius(problem, [&](double r) {
     goal->setRadius(r);
     return checker->isValid(goal.get());
   });
-  if (!goalRadius) return finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
+  if (!goalRadius) return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
   goal->setRadius(*goalRadius);
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -178,23 +212,25 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  const double budget = std::max(1e-3, problem.timeBudgetS - std::chrono::duration<double>(Clock::now() - t0).count());
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(budget);
-  if (config_.maxStateChecks > 0) {
-    const std::size_t limit = static_cast<std::size_t>(config_.maxStateChecks);
-    ptc = ob::plannerOrTerminationCondition(
-        ptc, ob::PlannerTerminationCondition([checker, limit] { return checker->evaluations() >= limit; }));
+  const ob::PlannerTerminationCondition ptc =
+      budgetTermination(run.remainingBudget(), [checker] { return checker->evaluations(); },
+                        static_cast<std::size_t>(config_.maxStateChecks));
+  auto roadmapSamples = [this](int fallback) {
+    return static_cast<std::size_t>(config_.roadmapSamples > 0 ? config_.roadmapSamples : fallback);
+  };
+  ob::PlannerStatus status;
+  if (auto* prm = dynamic_cast<WorkLimitedPrm*>(planner.get())) {
+    status = prm->solveWithin(ptc, roadmapSamples(kDefaultPrmMilestones));
+  } else if (auto* lazy = dynamic_cast<WorkLimitedLazyPrm*>(planner.get())) {
+    status = lazy->solveWithin(ptc, roadmapSamples(kDefaultLazyPrmSamples));
+  } else {
+    status = planner->solve(ptc);
   }
-  const ob::PlannerStatus status = planner->solve(ptc);
   // OMPL's PlannerData copy of a PRM roadmap can take longer than the search itself, so the
   // node statistic is the number of full-shape clearance evaluations (states and sweeps).
   res.stats.expandedNodes = checker->evaluations();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    const bool outOfTime = elapsed >= 0.95 * problem.timeBudgetS;
-    return finish(outOfTime ? PlanStatus::Timeout : PlanStatus::NoPath,
-                  std::string("OMPL ") + config_.planner + ": " + status.asString());
-  }
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+    return run.fail(std::string("OMPL ") + config_.planner + ": " + status.asString());
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   og::PathGeometric simplified(*path);
   if (config_.simplify) {
@@ -218,7 +254,7 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   res.waypoints = allocateTimes(vertices, problem.limits, config_.waypointSpacing);
   res.stats.cost = simplified.cost(objective).value();
   res.stats.pathLength = polylineLength(res.waypoints);
-  return finish(PlanStatus::Success, "");
+  return run.finish(PlanStatus::Success, "");
 }
 
 }  // namespace morphplan

@@ -10,7 +10,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <algorithm>
-#include <chrono>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -149,6 +149,32 @@ class NearGoal : public ob::GoalRegion {
   double w_;
 };
 
+/** OMPL's SST. OMPL 1.5.2's SST::freeMemory deletes each witness but not the state and control
+ *  its Motion(si) constructor allocated (LeakSanitizer: two allocations per witness, every run);
+ *  this frees them before the base class deletes the witnesses. */
+class LeakFreeSst : public oc::SST {
+ public:
+  using oc::SST::SST;
+  ~LeakFreeSst() override { freeWitnessStates(); }
+  void clear() override {
+    freeWitnessStates();
+    oc::SST::clear();
+  }
+
+ private:
+  void freeWitnessStates() {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_) si_->freeState(w->state_);
+      if (w->control_) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
+  }
+};
+
 std::set<std::string> ownKeys() {
   return {"propagation_step_s", "min_control_steps", "max_control_steps", "goal_tolerance_m",
           "velocity_goal_weight", "max_state_checks", "output_dt", "w_time", "radius_weight"};
@@ -167,35 +193,14 @@ OmplSstConfig OmplSstConfig::fromParams(const Params& params) {
   c.outputDt = params.getPositive("output_dt", c.outputDt);
   c.wTime = params.getPositive("w_time", c.wTime);
   c.radiusWeight = params.getPositive("radius_weight", c.radiusWeight, true);
-  const std::set<std::string> own = ownKeys();
   seedOmpl(1);
   auto space = std::make_shared<ob::RealVectorStateSpace>(8);
   space->setBounds(-1.0, 1.0);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 4);
   cspace->setBounds(ob::RealVectorBounds(4));
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
-  oc::SST probe(si);
-  for (const std::string& key : params.keys()) {
-    if (own.count(key)) continue;
-    std::vector<std::string> known;
-    probe.params().getParamNames(known);
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    if (!probe.params().hasParam(key))
-      throw InputError(params.context() + "." + key, "not a parameter of OMPL's SST (its parameters: " + list + ")");
-    const YAML::Node value = params.raw(key);
-    if (!value.IsScalar()) throw InputError(params.context() + "." + key, "expected a scalar value");
-    const std::string text = value.as<std::string>();
-    bool accepted = false;
-    try {
-      accepted = probe.params().setParam(key, text);
-    } catch (const std::exception&) {
-      accepted = false;
-    }
-    if (!accepted)
-      throw InputError(params.context() + "." + key, "OMPL's SST rejected the value '" + text + "'");
-    c.plannerParams[key] = text;
-  }
+  LeakFreeSst probe(si);
+  c.plannerParams = readOmplPlannerParams(params, ownKeys(), probe.params(), "SST");
   return c;
 }
 
@@ -203,18 +208,8 @@ OmplSstFrontEnd::OmplSstFrontEnd(OmplSstConfig config, std::string name)
     : config_(std::move(config)), name_(std::move(name)) {}
 
 FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  if (!problem.collision.clearance || !problem.scene || !problem.robot)
-    throw InputError(name_, "the planning problem has no collision models, scene or robot");
-  FrontEndResult res;
-  res.frontend = name_;
-  auto finish = [&](PlanStatus s, const std::string& msg) {
-    res.status = s;
-    res.message = msg;
-    res.stats.wallTimeS = std::chrono::duration<double>(Clock::now() - t0).count();
-    return res;
-  };
+  FrontEndRun run(problem, name_);
+  FrontEndResult& res = run.result();
   const ShapeClearance& clr = *problem.collision.clearance;
   const BodyExtent extent = BodyExtent::of(clr);
   const Bounds& bounds = problem.scene->bounds;
@@ -226,13 +221,13 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   };
   const Vec4 startP(problem.startPosition.x(), problem.startPosition.y(), problem.startPosition.z(),
                     std::clamp(problem.startRadius, lo, hi));
-  if (!freeAt(startP)) return finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
+  if (!freeAt(startP)) return run.finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
   Vec4 goalP(problem.goalPosition.x(), problem.goalPosition.y(), problem.goalPosition.z(), hi);
   const auto goalRadius = resolveGoalRadius(problem, [&](double r) {
     goalP[3] = r;
     return freeAt(goalP);
   });
-  if (!goalRadius) return finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
+  if (!goalRadius) return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
   goalP[3] = *goalRadius;
 
   seedOmpl(problem.seed);
@@ -287,34 +282,20 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   pdef->setOptimizationObjective(
       std::make_shared<StateRadiusObjective>(si, config_.radiusWeight, problem.robot->maxRadius()));
 
-  auto planner = std::make_shared<oc::SST>(si);
+  auto planner = std::make_shared<LeakFreeSst>(si);
   planner->params().setParams(config_.plannerParams);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const double budget = std::max(1e-3, problem.timeBudgetS - std::chrono::duration<double>(Clock::now() - t0).count());
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(budget);
-  if (config_.maxStateChecks > 0) {
-    const std::size_t limit = static_cast<std::size_t>(config_.maxStateChecks);
-    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([checks, limit] { return *checks >= limit; }));
-  }
-  const ob::PlannerStatus status = planner->solve(ptc);
+  const ob::PlannerStatus status =
+      planner->solve(budgetTermination(run.remainingBudget(), [checks] { return checks->load(); },
+                                       static_cast<std::size_t>(config_.maxStateChecks)));
   // Validity evaluations, as for the geometric front-ends (PlannerData copies are costly).
   res.stats.expandedNodes = *checks;
-  const bool outOfTime = std::chrono::duration<double>(Clock::now() - t0).count() >= 0.95 * problem.timeBudgetS;
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
-    return finish(outOfTime ? PlanStatus::Timeout : PlanStatus::NoPath, std::string("OMPL SST: ") + status.asString());
+    return run.fail(std::string("OMPL SST: ") + status.asString());
 
   auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
-  auto waypoint = [](double t, const Vec4& p, const Vec4& v) {
-    Waypoint w;
-    w.t = t;
-    w.p = p.head<3>();
-    w.r = p[3];
-    w.v = v.head<3>();
-    w.vr = v[3];
-    w.hasVelocity = true;
-    return w;
-  };
+  const auto waypoint = kinodynamicWaypoint;
   double t = 0.0, length = 0.0, effort = 0.0;
   X8 x = read(path.getState(0));
   res.waypoints.push_back(waypoint(0.0, x.p, x.v));
@@ -400,11 +381,11 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   }
   if (!connected) {
     res.waypoints.clear();
-    return finish(PlanStatus::NoPath, "OMPL SST reached the goal region but no feasible connection to the goal at rest");
+    return run.finish(PlanStatus::NoPath, "OMPL SST reached the goal region but no feasible connection to the goal at rest");
   }
   res.stats.cost = effort + config_.wTime * t;
   res.stats.pathLength = length;
-  return finish(PlanStatus::Success, "");
+  return run.finish(PlanStatus::Success, "");
 }
 
 }  // namespace morphplan
