@@ -67,12 +67,12 @@ std::shared_ptr<octomap::OcTree> rasterisePrimitives(const std::vector<Primitive
     Bounds box = primitiveBounds(prim);
     box.min = box.min.cwiseMax(bounds.min);
     box.max = box.max.cwiseMin(bounds.max);
+    if (box.min.hasNaN() || box.max.hasNaN()) continue;  // no cell of a NaN box (and no UB below)
     Eigen::Vector3i lo, hi;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = static_cast<int>(std::ceil(box.min[a] / resolution - 0.5));
-      hi[a] = static_cast<int>(std::floor(box.max[a] / resolution - 0.5));
-      lo[a] = std::max(lo[a], -kOffset);
-      hi[a] = std::min(hi[a], kOffset - 1);
+      // Clamp before converting: a coordinate like 1e30 would overflow int (undefined behaviour).
+      lo[a] = static_cast<int>(std::clamp(std::ceil(box.min[a] / resolution - 0.5), double(-kOffset), double(kOffset)));
+      hi[a] = static_cast<int>(std::clamp(std::floor(box.max[a] / resolution - 0.5), double(-kOffset - 1), double(kOffset - 1)));
     }
     for (int i = lo.x(); i <= hi.x(); ++i)
       for (int j = lo.y(); j <= hi.y(); ++j)

@@ -4,13 +4,15 @@
 # test suite replays it.
 #   RUNS=20000 bash scripts/fuzz.sh      # short (CI)
 #   RUNS=1000000 bash scripts/fuzz.sh    # long, by hand
+#   FUZZ_TARGETS="scene_yaml plan_json" bash scripts/fuzz.sh   # a subset, in that order
+# FUZZ_SECONDS caps each target's time; BUILD picks the build dir (default build/fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${RUNS:-20000}
 # Hard cap per target, so a slow machine cannot blow the CI time limit (0: no cap).
 FUZZ_SECONDS=${FUZZ_SECONDS:-0}
 BUILD=${BUILD:-build/fuzz}
-TARGETS=(scene_yaml pipeline_yaml robot_model octree_file plan_json)
+read -r -a TARGETS <<<"${FUZZ_TARGETS:-scene_yaml pipeline_yaml robot_model octree_file plan_json}"
 CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMORPHPLAN_FUZZ=ON \
   -DMORPHPLAN_SANITIZE=address,undefined -DMORPHPLAN_BUILD_BENCHMARKS=OFF >&2
 cmake --build "$BUILD" -j"$(nproc)" --target "${TARGETS[@]/#/fuzz_}" >&2

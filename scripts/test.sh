@@ -10,9 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# Leak detection is off: LeakSanitizer reports leaks in the OMPL LazyPRM* and SST front-end runs
-# (docs/RELIABILITY.md) that are not fixed yet; memory errors and undefined behaviour still fail.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+# LeakSanitizer is on: any leak, memory error or undefined behaviour fails the sanitizer stage.
+# (The OMPL 1.5.2 leaks in LazyPRM and SST are worked around in the front-ends, see
+# docs/RELIABILITY.md.)
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 
 echo "== release build and tests" >&2
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMORPHPLAN_WERROR=ON >&2

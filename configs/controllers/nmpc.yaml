@@ -8,5 +8,6 @@ q_omega: 1
 r: 1                 # on [F, tau_x, tau_y, tau_z]
 terminal_scale: 1    # Q_N = terminal_scale * Q
 rate_hz: 100
+time_budget_s: 0     # wall-clock cap per control step, s; 0 = iteration caps only (reproducible)
 iterations_per_step: 1   # real-time iteration
 initial_iterations: 10   # cold start at the first step

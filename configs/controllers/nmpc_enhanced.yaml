@@ -7,6 +7,7 @@ q_q: 100
 q_omega: 1
 r: 1
 rate_hz: 100
+time_budget_s: 0     # wall-clock cap per control step, s; 0 = iteration caps only (reproducible)
 acceleration_cutoff_hz: 10   # force estimate: acceleration and thrust-vector filters
 angular_cutoff_hz: 20        # INDI: angular acceleration and rotor-torque filters
 force_compensation: true     # Eq. 15-16

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/errors.h"
@@ -24,6 +25,7 @@ NmpcSettings readNmpcSettings(const Params& p) {
   if (s.rateHz > 1000.0) throw InputError(p.context() + ".rate_hz", "must not exceed the 1 kHz simulation rate");
   s.iterationsPerStep = p.getInt("iterations_per_step", s.iterationsPerStep, 1, 100);
   s.initialIterations = p.getInt("initial_iterations", s.initialIterations, 1, 1000);
+  s.timeBudgetS = p.getPositive("time_budget_s", s.timeBudgetS, true);
   return s;
 }
 
@@ -72,6 +74,8 @@ ControllerPlant NmpcCore::plantAt(double r) const {
 }
 
 NmpcInput NmpcCore::solve(const ControllerInput& input, const ControllerPlant& plant, const Eigen::Vector3d& modelForce) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   if (!robot_) throw InputError("nmpc", "computeThrusts before reset");
   problem_.model.mass = plant.mass.mass;
   problem_.model.inertia = plant.mass.inertia;
@@ -98,14 +102,21 @@ NmpcInput NmpcCore::solve(const ControllerInput& input, const ControllerPlant& p
       ur.tail<3>() = J * ref.omegaDot + ref.omega.cross(J * ref.omega);
     }
   }
+  // What is left of the step's budget for the solver (a tiny positive value, not 0 = "no limit",
+  // when the set-up already used it all).
+  auto remaining = [&] {
+    if (settings_.timeBudgetS <= 0.0) return 0.0;
+    return std::max(1e-9, settings_.timeBudgetS - std::chrono::duration<double>(Clock::now() - t0).count());
+  };
   if (!warm_) {
     solver_.initialize(problem_, x0);
-    stats_ = solver_.solve(problem_, x0, settings_.initialIterations, 1e-9);
+    stats_ = solver_.solve(problem_, x0, settings_.initialIterations, 1e-9, remaining());
     warm_ = true;
   } else {
     solver_.shift((1.0 / settings_.rateHz) / settings_.stepSeconds);
-    stats_ = solver_.solve(problem_, x0, settings_.iterationsPerStep, 0.0);
+    stats_ = solver_.solve(problem_, x0, settings_.iterationsPerStep, 0.0, remaining());
   }
+  stats_.wallTimeS = std::chrono::duration<double>(Clock::now() - t0).count();
   NmpcInput u = solver_.inputs()[0];
   if (!u.allFinite()) {
     // Never hand a NaN to the rotors: fall back to the reference input and restart cold.

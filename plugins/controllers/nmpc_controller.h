@@ -21,6 +21,11 @@ struct NmpcSettings {
   int iterationsPerStep = 1;
   /** Iterations at the first step (cold start). */
   int initialIterations = 10;
+  /** Wall-clock budget of one control step (reference sampling + solve), s; 0 = iteration caps
+   *  only (the default: tracking stays reproducible). When it runs out the solver stops with
+   *  NmpcSolveStatus::Timeout and u_0 of the last accepted iterate is applied: the previous
+   *  solution shifted by one control period if no iteration finished [time_budget_s]. */
+  double timeBudgetS = 0.0;
 };
 
 /** Reads and validates the NMPC keys from `params` (does not call finish()). */

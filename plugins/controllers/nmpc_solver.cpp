@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace morphplan {
@@ -20,6 +21,16 @@ double stageCost(const NmpcState& dx, const NmpcInput& du, const NmpcState& q, c
 }
 
 }  // namespace
+
+const char* toString(NmpcSolveStatus status) {
+  switch (status) {
+    case NmpcSolveStatus::Converged: return "converged";
+    case NmpcSolveStatus::IterationLimit: return "iteration_limit";
+    case NmpcSolveStatus::Timeout: return "timeout";
+    case NmpcSolveStatus::Stalled: return "stalled";
+  }
+  return "unknown";
+}
 
 NmpcState NmpcWeights::stateDiagonal() const {
   NmpcState d;
@@ -188,26 +199,39 @@ bool NmpcSolver::backwardPass(const NmpcProblem& problem, double regularisation,
 }
 
 NmpcSolveStats NmpcSolver::solve(const NmpcProblem& problem, const NmpcState& x0, int maxIterations,
-                                 double tolerance) {
+                                 double tolerance, double timeBudgetS) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const bool timed = timeBudgetS > 0.0;
+  const auto deadline =
+      timed ? t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeBudgetS)) : t0;
+  auto outOfTime = [&] { return timed && Clock::now() >= deadline; };
   NmpcSolveStats stats;
+  auto done = [&](NmpcSolveStatus status, double cost) {
+    stats.status = status;
+    stats.converged = status == NmpcSolveStatus::Converged;
+    stats.cost = cost;
+    stats.wallTimeS = std::chrono::duration<double>(Clock::now() - t0).count();
+    return stats;
+  };
   if (!initialized(problem.horizon)) initialize(problem, x0);
   for (auto& u : u_) u = clampInput(u, problem.inputMin, problem.inputMax);
   double J = rollout(problem, x0);
   const NmpcState q = problem.weights.stateDiagonal();
   double regularisation = 0.0;
   for (int it = 0; it < maxIterations; ++it) {
+    if (outOfTime()) return done(NmpcSolveStatus::Timeout, J);
     double dV1 = 0.0, dV2 = 0.0;
     bool ok = backwardPass(problem, regularisation, dV1, dV2);
     stats.iterations = it + 1;
     stats.expectedDecrease = -(dV1 + dV2);
-    if (ok && stats.expectedDecrease < tolerance * (1.0 + std::abs(J))) {
-      stats.converged = true;
-      break;
-    }
+    if (ok && stats.expectedDecrease < tolerance * (1.0 + std::abs(J))) return done(NmpcSolveStatus::Converged, J);
     bool accepted = false;
     if (ok) {
       double alpha = 1.0;
       for (int ls = 0; ls < 12 && !accepted; ++ls, alpha *= 0.5) {
+        // The nominal (u_, x_) is still the last accepted iterate: stopping here is safe.
+        if (outOfTime()) return done(NmpcSolveStatus::Timeout, J);
         xTrial_[0] = x0;
         double Jn = 0.0;
         for (int i = 0; i < problem.horizon; ++i) {
@@ -226,15 +250,14 @@ NmpcSolveStats NmpcSolver::solve(const NmpcProblem& problem, const NmpcState& x0
     if (!accepted) {
       // Levenberg-style fallback: a stiffer input Hessian shortens the step.
       regularisation = std::max(1e-6, regularisation * 10.0);
-      if (regularisation > 1e8) break;
+      if (regularisation > 1e8) return done(NmpcSolveStatus::Stalled, J);
       continue;
     }
     regularisation = 0.0;
     u_ = uTrial_;
     J = rollout(problem, x0);
   }
-  stats.cost = J;
-  return stats;
+  return done(NmpcSolveStatus::IterationLimit, J);
 }
 
 }  // namespace morphplan

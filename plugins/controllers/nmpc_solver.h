@@ -41,6 +41,23 @@ struct NmpcProblem {
   double cost(const NmpcState& x0, const std::vector<NmpcInput>& inputs) const;
 };
 
+/** How one call to the solver ended. */
+enum class NmpcSolveStatus {
+  /** The predicted decrease fell under the tolerance. */
+  Converged,
+  /** maxIterations ran (the normal end of a real-time iteration). */
+  IterationLimit,
+  /** The wall-clock budget ran out first; the nominal is the last accepted iterate, i.e. the
+   *  warm start (the previous solution shifted, or the clamped reference inputs at a cold start)
+   *  when no iteration completed in time. */
+  Timeout,
+  /** No step was accepted even with the strongest regularisation. */
+  Stalled,
+};
+
+/** "converged", "iteration_limit", "timeout" or "stalled". */
+const char* toString(NmpcSolveStatus status);
+
 /** What one call to the solver did. */
 struct NmpcSolveStats {
   int iterations = 0;
@@ -48,6 +65,9 @@ struct NmpcSolveStats {
   /** Predicted cost decrease of the last iteration (a convergence measure). */
   double expectedDecrease = 0.0;
   bool converged = false;
+  NmpcSolveStatus status = NmpcSolveStatus::IterationLimit;
+  /** Wall-clock time of the call, s. */
+  double wallTimeS = 0.0;
 };
 
 /** Box-DDP solver with warm start. Not thread-safe; one per controller. */
@@ -56,8 +76,12 @@ class NmpcSolver {
   /** Sets the nominal inputs to the (clamped) reference inputs and rolls out from x0. */
   void initialize(const NmpcProblem& problem, const NmpcState& x0);
   /** Runs up to maxIterations DDP iterations from the current nominal, stopping when the predicted
-   *  decrease falls under tolerance * (1 + cost). */
-  NmpcSolveStats solve(const NmpcProblem& problem, const NmpcState& x0, int maxIterations, double tolerance);
+   *  decrease falls under tolerance * (1 + cost), or when `timeBudgetS` (> 0; 0 = no clock limit)
+   *  of wall-clock time has passed since the call began: the clock is read before every backward
+   *  pass and every line-search trial, so the call overruns the budget by at most one of those.
+   *  A step whose line search was cut off is not taken (status Timeout). */
+  NmpcSolveStats solve(const NmpcProblem& problem, const NmpcState& x0, int maxIterations, double tolerance,
+                       double timeBudgetS = 0.0);
   /** Moves the nominal inputs forward by `stages` (may be fractional: linear interpolation);
    *  the tail repeats the last input. */
   void shift(double stages);

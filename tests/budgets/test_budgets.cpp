@@ -16,6 +16,8 @@
 #include "core/scene.h"
 #include "plugins/builtin_plugins.h"
 #include "plugins/controller.h"
+#include "plugins/controllers/nmpc_controller.h"
+#include "plugins/controllers/nmpc_solver.h"
 #include "plugins/frontend.h"
 #include "plugins/optimizer.h"
 #include "plugins/pipeline.h"
@@ -72,7 +74,11 @@ TEST_P(FrontEndBudget, UnreachableGoalReturnsWithinBudget) {
   morphplan::PlanningProblem problem = base;
   problem.timeBudgetS = 0.3;
   const auto registry = morphplan::makeBuiltinRegistry();
-  morphplan::FrontEndPtr frontEnd = registry.makeFrontEnd(GetParam(), morphplan::Params("frontend.params"));
+  // The PRM family stops on a work limit (roadmap_samples) before its clock; with a limit it cannot
+  // reach, the time budget is what must stop it.
+  YAML::Node params(YAML::NodeType::Map);
+  if (GetParam() == "ompl_prmstar" || GetParam() == "ompl_lazyprmstar") params["roadmap_samples"] = 100000000;
+  morphplan::FrontEndPtr frontEnd = registry.makeFrontEnd(GetParam(), morphplan::Params(params, "frontend.params"));
   const auto t0 = Clock::now();
   const morphplan::FrontEndResult result = frontEnd->plan(problem);
   const double elapsed = secondsSince(t0);
@@ -121,36 +127,123 @@ std::vector<std::string> optimizers() { return morphplan::makeBuiltinRegistry().
 INSTANTIATE_TEST_SUITE_P(Registered, OptimizerBudget, ::testing::ValuesIn(optimizers()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
-// The NMPC bounds its work per control step. A wall-clock budget is what the brief asks for; the
-// controller currently exposes only iteration caps, so this checks for the parameter and, when
-// present, that one step from a far-off state returns within it.
-TEST(NmpcBudget, ControlStepHonoursTimeBudget) {
-  const auto registry = morphplan::makeBuiltinRegistry();
-  YAML::Node params(YAML::NodeType::Map);
-  params["time_budget_s"] = 0.002;
-  params["horizon"] = 200;
-  params["initial_iterations"] = 1000;
-  morphplan::ControllerPtr nmpc;
-  try {
-    nmpc = registry.makeController("nmpc", morphplan::Params(params, "controller.params"));
-  } catch (const morphplan::InputError& e) {
-    GTEST_SKIP() << "nmpc has no time_budget_s parameter yet (" << e.what() << ")";
-  }
-  const auto robot = morphplan::RobotModel::loadDefault();
+// The NMPC bounds its work per control step by `time_budget_s`. Hard problem: a 200-stage horizon,
+// 300 cold-start iterations at tolerance 1e-9, from 10 m off the reference, upside down and spinning; with no budget the
+// same step takes far longer than the budget (checked first, so the test would catch a budget
+// that is never reached), and with it the step returns `timeout` within 2x the budget.
+morphplan::PiecewiseTrajectory nmpcReference() {
   morphplan::TrajectoryPiece piece;
   piece.duration = 5.0;
   piece.coefficients.setZero();
   piece.coefficients.row(0) << 0.0, 0.0, 1.0, 0.2;
   piece.coefficients.row(1) << 1.0, 0.0, 0.0, 0.0;
-  morphplan::PiecewiseTrajectory reference({piece});
-  nmpc->reset(robot, std::nullopt, reference);
+  return morphplan::PiecewiseTrajectory({piece});
+}
+
+std::unique_ptr<morphplan::NmpcController> makeNmpc(double budget) {
+  YAML::Node params(YAML::NodeType::Map);
+  params["time_budget_s"] = budget;
+  params["horizon"] = 200;
+  params["initial_iterations"] = 300;
+  params["iterations_per_step"] = 100;
+  morphplan::ControllerPtr c =
+      morphplan::makeBuiltinRegistry().makeController("nmpc", morphplan::Params(params, "controller.params"));
+  auto* nmpc = dynamic_cast<morphplan::NmpcController*>(c.get());
+  if (!nmpc) return nullptr;
+  c.release();
+  auto out = std::unique_ptr<morphplan::NmpcController>(nmpc);
+  out->reset(morphplan::RobotModel::loadDefault(), std::nullopt, nmpcReference());
+  return out;
+}
+
+morphplan::ControllerInput farOffInput(double t) {
   morphplan::ControllerInput input;
-  input.state.p = Eigen::Vector3d(3.0, -2.0, 0.0);  // far from the reference: a hard solve
-  const auto t0 = Clock::now();
-  const Eigen::Vector4d thrusts = nmpc->computeThrusts(input);
-  const double elapsed = secondsSince(t0);
-  EXPECT_TRUE(thrusts.allFinite()) << "best iterate must be a usable command";
-  EXPECT_LE(elapsed, 2.0 * 0.002 + kNoiseS);
+  input.t = t;
+  // Far from the reference, upside down and spinning: a hard solve for the box-DDP.
+  input.state.p = Eigen::Vector3d(8.0, -6.0, 0.0);
+  input.state.v = Eigen::Vector3d(-3.0, 2.0, 1.0);
+  input.state.q = Eigen::Quaterniond(Eigen::AngleAxisd(3.0, Eigen::Vector3d(1.0, 0.3, 0.0).normalized()));
+  input.state.omega = Eigen::Vector3d(4.0, -3.0, 2.0);
+  return input;
+}
+
+TEST(NmpcBudget, ControlStepHonoursTimeBudget) {
+  constexpr double kBudget = 0.05;
+  // Unbudgeted, the cold step runs many iterations (it is a hard problem for this budget).
+  auto unlimited = makeNmpc(0.0);
+  ASSERT_NE(unlimited, nullptr) << "the nmpc controller is not an NmpcController";
+  auto t0 = Clock::now();
+  unlimited->computeThrusts(farOffInput(0.0));
+  const double unlimitedS = secondsSince(t0);
+  const morphplan::NmpcSolveStats free = unlimited->core().lastStats();
+  std::cout << "[ budget   ] nmpc without a budget: " << unlimitedS << " s, " << free.iterations << " iterations, "
+            << morphplan::toString(free.status) << "\n";
+  ASSERT_GT(unlimitedS, 2.0 * kBudget) << "the problem is not hard enough to test a " << kBudget << " s budget";
+  EXPECT_NE(free.status, morphplan::NmpcSolveStatus::Timeout);
+
+  auto nmpc = makeNmpc(kBudget);
+  for (int step = 0; step < 3; ++step) {  // the cold start, then two warm steps
+    t0 = Clock::now();
+    const Eigen::Vector4d thrusts = nmpc->computeThrusts(farOffInput(0.01 * step));
+    const double elapsed = secondsSince(t0);
+    const morphplan::NmpcSolveStats& stats = nmpc->core().lastStats();
+    std::cout << "[ budget   ] nmpc step " << step << ": " << elapsed << " s on " << kBudget << " s, "
+              << stats.iterations << " iterations, " << morphplan::toString(stats.status) << "\n";
+    EXPECT_EQ(stats.status, morphplan::NmpcSolveStatus::Timeout) << "step " << step;
+    EXPECT_TRUE(thrusts.allFinite()) << "the fallback must be a usable command";
+    EXPECT_LE(elapsed, 2.0 * kBudget) << "step " << step;
+    EXPECT_LE(stats.wallTimeS, 2.0 * kBudget) << "step " << step;
+  }
+}
+
+TEST(NmpcBudget, BudgetMustBeANonNegativeNumber) {
+  const auto registry = morphplan::makeBuiltinRegistry();
+  for (const char* bad : {"-0.01", ".nan", "fast"}) {
+    try {
+      registry.makeController("nmpc", morphplan::Params(YAML::Load(std::string("{time_budget_s: ") + bad + "}"),
+                                                        "controller.params"));
+      ADD_FAILURE() << "time_budget_s: " << bad << " was accepted";
+    } catch (const morphplan::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("time_budget_s"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(registry.makeController("nmpc", morphplan::Params(YAML::Load("{time_budget_s: 0}"), "controller.params")));
+  EXPECT_NO_THROW(
+      registry.makeController("nmpc_enhanced", morphplan::Params(YAML::Load("{time_budget_s: 0.005}"), "controller.params")));
+}
+
+// The fallback: when the budget runs out before an iteration completes, the solver keeps the
+// previous solution shifted, untouched, and says `timeout`.
+TEST(NmpcBudget, ExhaustedBudgetKeepsThePreviousSolutionShifted) {
+  morphplan::NmpcProblem pr;
+  pr.horizon = 40;
+  pr.model.mass = 1.6;
+  pr.model.update();
+  pr.inputMin << 0.6, -0.5, -0.5, -0.1;
+  pr.inputMax << 32.0, 0.5, 0.5, 0.1;
+  morphplan::NmpcState xr = morphplan::NmpcState::Zero();
+  xr.segment<3>(0) = Eigen::Vector3d(0.6, -0.3, 2.0);
+  xr(6) = 1.0;
+  pr.stateReference.assign(pr.horizon + 1, xr);
+  pr.inputReference.assign(pr.horizon, morphplan::NmpcInput(1.6 * 9.81, 0, 0, 0));
+  morphplan::NmpcState x0 = morphplan::NmpcState::Zero();
+  x0(6) = 1.0;
+  morphplan::NmpcSolver solver;
+  solver.initialize(pr, x0);
+  const morphplan::NmpcSolveStats first = solver.solve(pr, x0, 20, 0.0);
+  ASSERT_EQ(first.status, morphplan::NmpcSolveStatus::IterationLimit);
+  solver.shift(0.2);
+  const std::vector<morphplan::NmpcInput> shifted = solver.inputs();
+  const morphplan::NmpcSolveStats timed = solver.solve(pr, x0, 20, 0.0, 1e-9);
+  EXPECT_EQ(timed.status, morphplan::NmpcSolveStatus::Timeout);
+  EXPECT_FALSE(timed.converged);
+  ASSERT_EQ(solver.inputs().size(), shifted.size());
+  for (std::size_t i = 0; i < shifted.size(); ++i) EXPECT_EQ(solver.inputs()[i], shifted[i]) << "stage " << i;
+  EXPECT_DOUBLE_EQ(timed.cost, pr.cost(x0, shifted));
+  // The same call without a budget does improve on it.
+  const morphplan::NmpcSolveStats untimed = solver.solve(pr, x0, 20, 0.0);
+  EXPECT_EQ(untimed.status, morphplan::NmpcSolveStatus::IterationLimit);
+  EXPECT_LT(untimed.cost, timed.cost);
 }
 
 }  // namespace
