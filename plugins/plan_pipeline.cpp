@@ -10,6 +10,9 @@ namespace morphplan {
 
 using Clock = std::chrono::steady_clock;
 
+/** Outward rounding of the trilinear field at an obstacle corner, in voxels. */
+constexpr double kCornerRounding = 0.62;
+
 nlohmann::json yamlToJson(const YAML::Node& node) {
   if (!node || node.IsNull()) return nullptr;
   if (node.IsMap()) {
@@ -131,6 +134,7 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   vopt.yaw = metricOptions.yaw;
 
   double optimizerTime = 0.0, verifyTime = 0.0;
+  bool collided = false;
   for (int attempt = 0; attempt <= retries; ++attempt) {
     const double remaining = cfg.totalTimeBudgetS - elapsed();
     if (attempt > 0 && remaining <= 0.0) break;
@@ -141,6 +145,13 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     }
     PlanningProblem optProblem = problem;
     optProblem.timeBudgetS = std::max(1e-3, std::min(cfg.optimizerTimeBudgetS, remaining));
+    if (attempt > 0 && collided && problem.collision.field) {
+      // The trilinear field rounds convex obstacle edges and corners outwards by up to 0.62
+      // voxel (collision/distance_field.h), so a trajectory can keep the margin on the field
+      // and still touch a corner; raised weights cannot see that. A retry after a collision
+      // therefore also widens the margin by that rounding bound per attempt.
+      optProblem.safetyMargin = problem.safetyMargin + attempt * kCornerRounding * problem.collision.field->resolution();
+    }
     run.optimizer = optimizer->optimize(optProblem, rec.frontend);
     ++run.attempts;
     optimizerTime += run.optimizer.wallTimeS;
@@ -150,13 +161,17 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     if (run.optimizer.status != PlanStatus::Success) {
       rec.status = run.optimizer.status;
       rec.message = "optimizer: " + run.optimizer.message;
+      // A timeout is the wall-clock safety cap: the plan is `timeout`, and a retry with raised
+      // weights would only run into the clock again.
+      if (run.optimizer.status == PlanStatus::Timeout) break;
       continue;
     }
     run.verification = verifyTrajectory(problem, run.optimizer.trajectory, vopt);
     verifyTime += run.verification.wallTimeS;
     if (options.verbose)
       std::cerr << "verification: " << (run.verification.passed ? "passed" : run.verification.message) << " ("
-                << run.verification.posesChecked << " poses, " << run.verification.wallTimeS << " s)\n";
+                << run.verification.posesChecked << " poses, " << run.verification.fclQueries << " FCL queries, "
+                << run.verification.wallTimeS << " s)\n";
     if (run.verification.passed) {
       rec.status = PlanStatus::Success;
       rec.message.clear();
@@ -165,10 +180,14 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     }
     rec.status = PlanStatus::VerificationFailed;
     rec.message = "verification failed: " + run.verification.message;
+    collided = run.verification.failedCheck == "collision" || run.verification.failedCheck == "payload_collision";
   }
   if (rec.status == PlanStatus::Success) {
+    const auto m0 = Clock::now();
     for (const auto& [key, value] : computeTrajectoryMetrics(problem, rec.trajectory, metricOptions))
       rec.metrics[key] = value;
+    if (options.verbose)
+      std::cerr << "metrics: " << std::chrono::duration<double>(Clock::now() - m0).count() << " s\n";
   }
   rec.metrics["optimizer_time_s"] = optimizerTime;
   rec.metrics["verify_time_s"] = verifyTime;

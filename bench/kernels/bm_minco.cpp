@@ -12,6 +12,7 @@
 #include "plugins/optimizers/minco.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
 #include "plugins/pipeline.h"
+#include "plugins/trajectory_verifier.h"
 
 namespace {
 
@@ -115,10 +116,11 @@ void BM_ObjectiveWithSafety(benchmark::State& state) { objectiveBench(state, tru
 BENCHMARK(BM_ObjectiveNoSafety)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 BENCHMARK(BM_ObjectiveWithSafety)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 
-// One optimizer run on the default scene (narrow_gaps seed 1) from a fixed front-end path.
-void BM_OptimizeDefaultScene(benchmark::State& state) {
-  PlanningProblem problem = SceneCase::get().problem;
-  static FrontEndResult fe = [&] {
+// The default scene's front-end path (narrow_gaps seed 1, kinodynamic A*; RRT-Connect if
+// the A* finds none), computed once.
+const FrontEndResult& defaultScenePath() {
+  static FrontEndResult fe = [] {
+    PlanningProblem problem = SceneCase::get().problem;
     PluginRegistry registry = makeBuiltinRegistry();
     for (const char* type : {"kinodynamic_astar", "ompl_rrtconnect"}) {
       auto frontEnd = registry.makeFrontEnd(type, Params());
@@ -129,11 +131,35 @@ void BM_OptimizeDefaultScene(benchmark::State& state) {
     }
     return FrontEndResult{};
   }();
+  return fe;
+}
+
+ShapeAdaptiveOptions shippedOptions() {
+  const PipelineConfig cfg =
+      loadPipeline(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml");
+  return ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml"));
+}
+
+// The settings shipped before the speed work (for the before/after ratio in one run).
+ShapeAdaptiveOptions previousOptions() {
+  ShapeAdaptiveOptions o = shippedOptions();
+  o.memory = 32;
+  o.maxIterations = 0;
+  o.radiusVariableScale = 1.0;
+  o.penaltyEpsilonDynamics = o.penaltyEpsilon;
+  o.weights.safety = 1e5;
+  return o;
+}
+
+// One optimizer run on the default scene: Arg 0 = previous settings, 1 = shipped settings.
+void BM_OptimizeDefaultScene(benchmark::State& state) {
+  PlanningProblem problem = SceneCase::get().problem;
+  const FrontEndResult& fe = defaultScenePath();
   if (!fe.success()) {
     state.SkipWithError("no front-end path on the default scene");
     return;
   }
-  ShapeAdaptiveOptimizer optimizer{ShapeAdaptiveOptions{}};
+  ShapeAdaptiveOptimizer optimizer{state.range(0) == 0 ? previousOptions() : shippedOptions()};
   problem.timeBudgetS = 5.0;
   int iterations = 0;
   for (auto _ : state) {
@@ -144,6 +170,33 @@ void BM_OptimizeDefaultScene(benchmark::State& state) {
   state.counters["iterations"] = iterations;
   state.SetLabel(fe.frontend);
 }
-BENCHMARK(BM_OptimizeDefaultScene)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_OptimizeDefaultScene)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Exact verification of the optimised default-scene trajectory: Arg 0 = one FCL query per
+// pose, 1 = grouped inflated-window queries (same verdict, see trajectory_verifier.h).
+void BM_VerifyDefaultScene(benchmark::State& state) {
+  const PlanningProblem& problem = SceneCase::get().problem;
+  const FrontEndResult& fe = defaultScenePath();
+  if (!fe.success()) {
+    state.SkipWithError("no front-end path on the default scene");
+    return;
+  }
+  static const OptimizerResult optimised = [&] {
+    PlanningProblem p = problem;
+    p.timeBudgetS = 5.0;
+    return ShapeAdaptiveOptimizer{shippedOptions()}.optimize(p, fe);
+  }();
+  VerificationOptions options;
+  if (state.range(0) == 0) options.windowInflations.clear();
+  VerificationResult v;
+  for (auto _ : state) {
+    v = verifyTrajectory(problem, optimised.trajectory, options);
+    benchmark::DoNotOptimize(v.passed);
+  }
+  state.counters["poses"] = static_cast<double>(v.posesChecked);
+  state.counters["fcl_queries"] = static_cast<double>(v.fclQueries);
+  state.SetLabel(v.passed ? "passed" : v.message);
+}
+BENCHMARK(BM_VerifyDefaultScene)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

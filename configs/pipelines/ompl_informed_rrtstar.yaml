@@ -6,7 +6,7 @@ mode: adaptive
 limits: {max_vel: 2.0, max_acc: 3.0, max_radius_rate: 0.3, max_radius_acc: 1.0}
 safety_margin_m: 0.05
 body: {n_theta: 16, n_l: 2}
-time_budget_s: {frontend: 1.0, optimizer: 0.5, total: 3.0}
+time_budget_s: {frontend: 1.0, optimizer: 1.0, total: 3.0}
 frontend:
   type: ompl_informed_rrtstar
   params:
@@ -22,6 +22,7 @@ optimizer:
     sorr_weight: 3.0
     penalty: smoothed_l1
     penalty_epsilon: 0.01
+    penalty_epsilon_dynamics: 0.5
     weight_vel: 10000
     weight_acc: 10000
     weight_radius_rate: 10000
@@ -29,8 +30,11 @@ optimizer:
     weight_radius_range: 100000
     weight_safety: 100000
     weight_bounds: 10000
-    lbfgs_memory: 32
+    lbfgs_memory: 64
     rel_cost_tolerance: 1.0e-5
+    past: 3
+    max_iterations: 2000
+    radius_variable_scale: 0.1
     line_search: backtracking_wolfe
     initial_time_scaling: false
     verify_retries: 2

@@ -92,25 +92,33 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
   PenaltyBreakdown* samples = breakdown ? &breakdown->samples : nullptr;
   FlatState s, g;
   for (int i = 0; i < pieces_; ++i) {
+    // Coefficients of sigma and of its first three derivatives (rows: powers of t), so that
+    // each sample is a few short Horner chains per column; the basis vectors are only formed
+    // for samples whose penalty is active.
     const Eigen::Matrix<double, 6, 4> c = coeffs.middleRows<6>(6 * i);
+    Eigen::Matrix<double, 5, 4> cv;
+    Eigen::Matrix<double, 4, 4> ca;
+    Eigen::Matrix<double, 3, 4> cj;
+    for (int k = 0; k < 5; ++k) cv.row(k) = (k + 1.0) * c.row(k + 1);
+    for (int k = 0; k < 4; ++k) ca.row(k) = (k + 1.0) * cv.row(k + 1);
+    for (int k = 0; k < 3; ++k) cj.row(k) = (k + 1.0) * ca.row(k + 1);
     const double T = durations_(i), h = T / K;
     Eigen::Matrix<double, 6, 4> gc = Eigen::Matrix<double, 6, 4>::Zero();
     double gT = 0.0;
     for (int j = 0; j <= K; ++j) {
-      const double t = j * h, t2 = t * t, t3 = t2 * t, t4 = t2 * t2, t5 = t4 * t;
-      Eigen::Matrix<double, 6, 1> b0, b1, b2, b3;
-      b0 << 1.0, t, t2, t3, t4, t5;
-      b1 << 0.0, 1.0, 2.0 * t, 3.0 * t2, 4.0 * t3, 5.0 * t4;
-      b2 << 0.0, 0.0, 2.0, 6.0 * t, 12.0 * t2, 20.0 * t3;
-      b3 << 0.0, 0.0, 0.0, 6.0, 24.0 * t, 60.0 * t2;
-      s.pos = c.transpose() * b0;
-      s.vel = c.transpose() * b1;
-      s.acc = c.transpose() * b2;
+      const double t = j * h;
+      s.pos = c.row(5).transpose();
+      for (int k = 4; k >= 0; --k) s.pos = s.pos * t + c.row(k).transpose();
+      s.vel = cv.row(4).transpose();
+      for (int k = 3; k >= 0; --k) s.vel = s.vel * t + cv.row(k).transpose();
+      s.acc = ca.row(3).transpose();
+      for (int k = 2; k >= 0; --k) s.acc = s.acc * t + ca.row(k).transpose();
       g.pos.setZero();
       g.vel.setZero();
       g.acc.setZero();
       PenaltyBreakdown local;
-      const double value = settings_.penalty.evaluate(s, g, samples ? &local : nullptr);
+      bool active = false;
+      const double value = settings_.penalty.evaluate(s, g, samples ? &local : nullptr, &active);
       const double trap = (j == 0 || j == K) ? 0.5 : 1.0;
       const double omega = trap * h;
       if (samples) {
@@ -121,10 +129,15 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
         samples->bounds += omega * local.bounds;
         samples->bodyQueries += local.bodyQueries;
       }
+      if (!active) continue;
       cost += omega * value;
-      if (value == 0.0 && g.pos.isZero(0.0) && g.vel.isZero(0.0) && g.acc.isZero(0.0)) continue;
+      const double t2 = t * t, t3 = t2 * t, t4 = t2 * t2, t5 = t4 * t;
+      Eigen::Matrix<double, 6, 1> b0, b1, b2;
+      b0 << 1.0, t, t2, t3, t4, t5;
+      b1 << 0.0, 1.0, 2.0 * t, 3.0 * t2, 4.0 * t3, 5.0 * t4;
+      b2 << 0.0, 0.0, 2.0, 6.0 * t, 12.0 * t2, 20.0 * t3;
       gc.noalias() += omega * (b0 * g.pos.transpose() + b1 * g.vel.transpose() + b2 * g.acc.transpose());
-      const Eigen::Vector4d jerk = c.transpose() * b3;
+      const Eigen::Vector4d jerk = (cj.row(0) + t * cj.row(1) + t2 * cj.row(2)).transpose();
       // The sample sits at t = (j / K) T: it moves with T, and so does its weight.
       gT += trap / K * value + omega * (double(j) / K) * (g.pos.dot(s.vel) + g.vel.dot(s.acc) + g.acc.dot(jerk));
     }

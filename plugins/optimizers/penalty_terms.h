@@ -17,8 +17,28 @@ enum class PenaltyKind {
   SmoothedL1,
 };
 
-/** phi(x) and phi'(x) (both zero for x <= 0). */
-void penaltyFunction(PenaltyKind kind, double epsilon, double x, double& value, double& slope);
+/** phi(x) and phi'(x) (both zero for x <= 0). Inline: it runs ~10 times per sample, almost
+ *  always on an inactive constraint (x <= 0). */
+inline void penaltyFunction(PenaltyKind kind, double epsilon, double x, double& value, double& slope) {
+  if (x <= 0.0) {
+    value = 0.0;
+    slope = 0.0;
+    return;
+  }
+  if (kind == PenaltyKind::Cubic) {
+    value = x * x * x;
+    slope = 3.0 * x * x;
+    return;
+  }
+  if (x < epsilon) {
+    const double e3 = epsilon * epsilon * epsilon;
+    value = (epsilon - 0.5 * x) * x * x * x / e3;
+    slope = (3.0 * epsilon - 2.0 * x) * x * x / e3;
+  } else {
+    value = x - 0.5 * epsilon;
+    slope = 1.0;
+  }
+}
 
 /** Weights of every term (already including any retry scale). */
 struct PenaltyWeights {
@@ -51,7 +71,10 @@ struct PenaltyBreakdown {
 class SamplePenalty {
  public:
   PenaltyKind kind = PenaltyKind::SmoothedL1;
+  /** Smoothing width of the safety, radius-range and bounds terms (violations in m). */
   double epsilon = 1e-2;
+  /** Smoothing width of the speed and acceleration terms (violations of v^2, a^2). */
+  double epsilonDynamics = 1e-2;
   PenaltyWeights weights;
   double maxVel = 2.0, maxAcc = 3.0, maxRadiusRate = 0.3, maxRadiusAcc = 1.0;
   /** Radius bounds for the range penalty; the SORR reference r_max of the robot. */
@@ -70,15 +93,28 @@ class SamplePenalty {
   Bounds bounds;
   double boundsMargin = -1.0;
 
-  /** Returns P and adds dP/d(state) to `grad`; accumulates the breakdown when given. */
-  double evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown = nullptr) const;
+  /** Returns P and adds dP/d(state) to `grad`; accumulates the breakdown when given. When
+   *  `active` is given it is set to whether any term contributed a value or a gradient (false
+   *  means P = 0 and nothing was added to `grad`). */
+  double evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown = nullptr,
+                  bool* active = nullptr) const;
 
   /** Only the full-shape safety term (exposed for tests and benchmarks). */
   double safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP, double& dR,
                     Eigen::Vector3d& dA, bool* queriedBody = nullptr) const;
 
  private:
-  double bound(double x, double weight, double& slope) const;
+  double bound(double x, double weight, double& slope) const { return bound(x, weight, slope, epsilon); }
+  double bound(double x, double weight, double& slope, double eps) const {
+    if (x <= 0.0) {
+      slope = 0.0;
+      return 0.0;
+    }
+    double value = 0.0;
+    penaltyFunction(kind, eps, x, value, slope);
+    slope *= weight;
+    return weight * value;
+  }
 };
 
 }  // namespace morphplan

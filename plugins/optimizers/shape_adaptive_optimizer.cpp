@@ -23,6 +23,7 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   const std::string kind = params.getChoice("penalty", "smoothed_l1", {"smoothed_l1", "cubic"});
   o.penalty = kind == "cubic" ? PenaltyKind::Cubic : PenaltyKind::SmoothedL1;
   o.penaltyEpsilon = params.getPositive("penalty_epsilon", o.penaltyEpsilon);
+  o.penaltyEpsilonDynamics = params.getPositive("penalty_epsilon_dynamics", o.penaltyEpsilon);
   PenaltyWeights& w = o.weights;
   w.velocity = params.getPositive("weight_vel", w.velocity, true);
   w.acceleration = params.getPositive("weight_acc", w.acceleration, true);
@@ -38,6 +39,7 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.relCostTolerance = params.getPositive("rel_cost_tolerance", o.relCostTolerance);
   o.past = params.getInt("past", o.past, 1, 100);
   o.maxIterations = params.getInt("max_iterations", o.maxIterations, 0, 1000000);
+  o.radiusVariableScale = params.getPositive("radius_variable_scale", o.radiusVariableScale);
   o.timeScaling = params.getBool("initial_time_scaling", o.timeScaling);
   const std::string ls = params.getChoice("line_search", "backtracking_wolfe",
                                           {"more_thuente", "backtracking_wolfe", "backtracking_strong_wolfe", "armijo"});
@@ -74,6 +76,7 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   SamplePenalty& pen = settings.penalty;
   pen.kind = options.penalty;
   pen.epsilon = options.penaltyEpsilon;
+  pen.epsilonDynamics = options.penaltyEpsilonDynamics;
   pen.weights = options.weights;
   const double s = options.penaltyScale;
   pen.weights.velocity *= s;
@@ -107,20 +110,27 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
 namespace {
 
 struct SolverContext {
-  MincoObjective* objective;
-  std::chrono::steady_clock::time_point start;
-  double budget;
+  MincoObjective* objective = nullptr;
+  std::chrono::steady_clock::time_point start{};
+  double budget = 0.0;
   bool timedOut = false;
   int iterations = 0;
   bool nonFinite = false;
   long evaluations = 0;
+  /** Diagonal variable scaling: the solver sees y = x / scale. */
+  Eigen::VectorXd scale;
+  Eigen::VectorXd xBuffer, gBuffer;
 };
 
 lbfgsfloatval_t evaluateCallback(void* instance, const lbfgsfloatval_t* x, lbfgsfloatval_t* g, const int /*n*/,
                                  const lbfgsfloatval_t /*step*/) {
   auto* ctx = static_cast<SolverContext*>(instance);
   ++ctx->evaluations;
-  const double cost = ctx->objective->evaluate(x, g);
+  const int n = static_cast<int>(ctx->scale.size());
+  for (int i = 0; i < n; ++i) ctx->xBuffer(i) = x[i] * ctx->scale(i);
+  const double cost = ctx->objective->evaluate(ctx->xBuffer.data(), g ? ctx->gBuffer.data() : nullptr);
+  if (g)
+    for (int i = 0; i < n; ++i) g[i] = ctx->gBuffer(i) * ctx->scale(i);
   if (!std::isfinite(cost)) ctx->nonFinite = true;
   return cost;
 }
@@ -219,8 +229,18 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
     result.message = "out of memory";
     return result;
   }
-  for (int i = 0; i < n; ++i) x[i] = x0(i);
-  SolverContext ctx{&objective, t0, problem.timeBudgetS};
+  SolverContext ctx;
+  ctx.objective = &objective;
+  ctx.start = t0;
+  ctx.budget = problem.timeBudgetS;
+  ctx.scale = Eigen::VectorXd::Ones(n);
+  // Diagonal scaling of the radius variables (the solver sees r / scale): their range
+  // (0.08 m) and curvature differ from the positions' by orders of magnitude.
+  if (problem.radiusMode == RadiusMode::Adaptive && objective.pieceCount() > 1)
+    ctx.scale.tail(objective.pieceCount() - 1).setConstant(options_.radiusVariableScale);
+  ctx.xBuffer.resize(n);
+  ctx.gBuffer.resize(n);
+  for (int i = 0; i < n; ++i) x[i] = x0(i) / ctx.scale(i);
   lbfgsfloatval_t fx = 0.0;
   const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
 
@@ -231,6 +251,7 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
                       ret == LBFGSERR_MAXIMUMSTEP || ret == LBFGSERR_MAXIMUMLINESEARCH ||
                       ret == LBFGSERR_WIDTHTOOSMALL || ret == LBFGSERR_INCORRECT_TMINMAX ||
                       ret == LBFGSERR_OUTOFINTERVAL || ret == LBFGSERR_INCREASEGRADIENT;
+  for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
   ObjectiveBreakdown breakdown;
   const double cost = objective.evaluate(x, nullptr, &breakdown);
   std::ostringstream msg;
@@ -238,13 +259,26 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
       << "; cost " << cost << " (energy " << breakdown.positionEnergy + breakdown.radiusEnergy << ", time "
       << breakdown.timeCost << ", sorr " << breakdown.samples.sorr << ", penalties dynamics "
       << breakdown.samples.dynamics << " radius " << breakdown.samples.radius << " safety " << breakdown.samples.safety
-      << " bounds " << breakdown.samples.bounds << ")";
-  if (ctx.timedOut) msg << "; stopped at the time budget " << problem.timeBudgetS << " s";
+      << " bounds " << breakdown.samples.bounds << "); body points read at " << breakdown.samples.bodyQueries
+      << " of " << objective.pieceCount() * (options_.samplesPerPiece + 1) << " samples";
+  if (ret == LBFGS_STOP || ret == LBFGS_SUCCESS || ret == LBFGS_ALREADY_MINIMIZED)
+    msg << "; converged (tolerance)";
+  else if (ret == LBFGSERR_MAXIMUMITERATION)
+    msg << "; stopped at the iteration cap " << options_.maxIterations;
   result.iterations = ctx.iterations;
   result.cost = cost;
   if (!usable || !std::isfinite(cost) || ctx.nonFinite) {
     result.status = PlanStatus::OptimizerFailed;
     msg << "; " << (std::isfinite(cost) ? "solver error" : "non-finite cost");
+  } else if (ctx.timedOut) {
+    // The wall-clock budget is a safety cap only: normal runs stop on the tolerances or the
+    // iteration cap, which makes the result a function of the input alone. An iterate cut off
+    // by the clock depends on the machine's speed, so it is reported as a timeout, never as a
+    // success (the trajectory is kept for diagnostics).
+    result.status = PlanStatus::Timeout;
+    result.trajectory = objective.trajectory(x);
+    msg << "; stopped at the wall-clock budget " << problem.timeBudgetS
+        << " s before the tolerances or the iteration cap (safety cap; not reached on normal inputs)";
   } else {
     result.trajectory = objective.trajectory(x);
     result.status = PlanStatus::Success;

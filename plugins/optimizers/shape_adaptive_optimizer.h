@@ -22,6 +22,9 @@ struct ShapeAdaptiveOptions {
   /** [penalty] "smoothed_l1" | "cubic", [penalty_epsilon]. */
   PenaltyKind penalty = PenaltyKind::SmoothedL1;
   double penaltyEpsilon = 1e-2;
+  /** [penalty_epsilon_dynamics] smoothing width of the speed and acceleration terms (their
+   *  violations are in m^2/s^2 and m^2/s^4); defaults to penalty_epsilon. */
+  double penaltyEpsilonDynamics = 1e-2;
   /** [weight_vel], [weight_acc], [weight_radius_rate], [weight_radius_acc], [weight_radius_range],
    *  [weight_safety], [weight_bounds], [sorr_weight]. */
   PenaltyWeights weights;
@@ -29,11 +32,17 @@ struct ShapeAdaptiveOptions {
   double penaltyScale = 1.0;
   /** [yaw] heading of the attitude R(a), rad. */
   double yaw = 0.0;
-  /** [lbfgs_memory], [rel_cost_tolerance], [past], [max_iterations] (0: unlimited). */
-  int memory = 32;
+  /** [lbfgs_memory], [rel_cost_tolerance] over [past] iterations, [max_iterations] (0:
+   *  unlimited). The tolerance and the iteration cap end every normal run, so the result is a
+   *  function of the input alone; the wall-clock budget (problem.timeBudgetS) is a safety cap
+   *  whose hit is reported as PlanStatus::Timeout. */
+  int memory = 64;
   double relCostTolerance = 1e-5;
   int past = 3;
-  int maxIterations = 0;
+  int maxIterations = 2000;
+  /** [radius_variable_scale]: the solver's radius variables are r / scale (diagonal
+   *  preconditioning of L-BFGS; the objective and its optimum are unchanged). */
+  double radiusVariableScale = 0.1;
   /** [line_search] "more_thuente" | "backtracking_wolfe" | "backtracking_strong_wolfe" | "armijo". */
   int lineSearch = 2;
   /** [initial_time_scaling]: 1-D search of a uniform time scale of the warm start first. */

@@ -128,6 +128,28 @@ TEST(Determinism, PlanOnGeneratedSceneSameSeedSameJson) {
   EXPECT_NE(plan.value("status", ""), "timeout") << "a timeout is timing-dependent: the comparison proves nothing";
 }
 
+// The shipped pipeline exactly as installed (kinodynamic A*, its own 1 s front-end and 0.5 s
+// optimizer budgets): the A* ends on its search, the optimizer
+// stops on its tolerance or iteration cap, never on the clock, so even without generous
+// budgets the same seed gives the same bytes.
+TEST(Determinism, PlanWithTheShippedPipelineAsIsSameSeedSameJson) {
+  const fs::path dir = scratchDir("plan_shipped");
+  if (!commandExists({"plan"}, dir) || !commandExists({"scene", "generate"}, dir))
+    GTEST_SKIP() << "plan or scene generate not available yet";
+  const RunResult g = runCli({"scene", "generate", "--preset", "narrow_gaps", "--seed", "2", "--length", "20",
+                              "--out", (dir / "scene").string()},
+                             dir);
+  ASSERT_EQ(g.exitCode, 0) << g.stderrText;
+  const json plan =
+      expectSamePlanTwice(dir, {"plan", "--scene", (dir / "scene" / "narrow_gaps.yaml").string(), "--pipeline",
+                                std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml",
+                                "--seed", "2"});
+  ASSERT_TRUE(plan.is_object());
+  EXPECT_EQ(plan.value("status", ""), "success") << plan.value("message", "");
+  ASSERT_TRUE(plan.contains("trajectory"));
+  EXPECT_FALSE(plan["trajectory"]["pieces"].empty());
+}
+
 // Every registered front-end, alone (--frontend-only), with the same seed twice. The OMPL
 // planners are anytime: they stop on `max_state_checks` (a work budget) well before the
 // generous time budget, which is what makes them reproducible.
@@ -146,10 +168,6 @@ class FrontEndDeterminism : public ::testing::TestWithParam<std::string> {};
 TEST_P(FrontEndDeterminism, FrontEndOnlySameSeedSameJson) {
   const fs::path dir = scratchDir("frontend_" + GetParam());
   if (!commandExists({"plan"}, dir)) GTEST_SKIP() << "plan command not available yet";
-  // Known defect, recorded in docs/RELIABILITY.md: OMPL 1.5's PRM family grows its roadmap while a
-  // second thread looks for a solution, so where it stops depends on thread timing.
-  if (GetParam() == "ompl_prmstar" || GetParam() == "ompl_lazyprmstar")
-    GTEST_SKIP() << GetParam() << " is not reproducible (OMPL PRM's solution thread), see docs/RELIABILITY.md";
   writeText(dir / "box_room.yaml", kBoxRoom);
   writeText(dir / "pipeline.yaml", frontEndPipeline(GetParam()));
   const json plan = expectSamePlanTwice(dir, {"plan", "--scene", (dir / "box_room.yaml").string(), "--pipeline",

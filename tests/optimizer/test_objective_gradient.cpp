@@ -57,9 +57,8 @@ FrontEndResult straightLine(const PlanningProblem& p, int n) {
   return fe;
 }
 
-void checkGradient(RadiusMode mode, bool payload, PenaltyKind kind) {
+void checkGradient(RadiusMode mode, bool payload, PenaltyKind kind, ShapeAdaptiveOptions options = {}) {
   const PlanningProblem problem = makeProblem(mode, payload);
-  ShapeAdaptiveOptions options;
   options.penalty = kind;
   options.warmStart.pieceLength = 1.5;
   options.samplesPerPiece = 8;
@@ -114,6 +113,21 @@ TEST(ObjectiveGradient, FixedRadiusWithPayloadMatchesFiniteDifferences) {
 }
 TEST(ObjectiveGradient, MaxSizeMatchesFiniteDifferences) {
   checkGradient(RadiusMode::MaxSize, false, PenaltyKind::SmoothedL1);
+}
+// The shipped settings: a wider smoothing of the speed and acceleration terms than of the
+// safety term (penalty_epsilon_dynamics), weights as shipped, with and without payload.
+ShapeAdaptiveOptions shippedOptions() {
+  const PipelineConfig cfg =
+      loadPipeline(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml");
+  ShapeAdaptiveOptions o = ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml"));
+  EXPECT_NE(o.penaltyEpsilonDynamics, o.penaltyEpsilon) << "the test would not cover the separate width";
+  return o;
+}
+TEST(ObjectiveGradient, ShippedSettingsMatchFiniteDifferences) {
+  checkGradient(RadiusMode::Adaptive, false, PenaltyKind::SmoothedL1, shippedOptions());
+}
+TEST(ObjectiveGradient, ShippedSettingsWithPayloadMatchFiniteDifferences) {
+  checkGradient(RadiusMode::Adaptive, true, PenaltyKind::SmoothedL1, shippedOptions());
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <memory>
 
+#include <random>
+
+#include "core/flatness.h"
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
 #include "plugins/optimizers/penalty_terms.h"
@@ -126,6 +129,94 @@ TEST(SamplePenalty, SafetyTermGradientThroughAttitude) {
     }
     EXPECT_GT(tested, 0) << "payload " << payload;
   }
+}
+
+// The safety term skips body points whose violation is provably <= 0 (field Lipschitz bound
+// from a nearby queried point): it must give exactly what the plain sum over every point gives
+// (ShapeClearance::penaltySum), value and gradients, near walls, pillars and inside obstacles,
+// with and without payload.
+TEST(SamplePenalty, SafetyTermPointSkipMatchesTheFullPointSum) {
+  SceneGeneratorOptions o;
+  o.length = 16.0;
+  o.width = 5.0;
+  o.wallCount = 2;
+  const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", 7, o));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (bool payload : {false, true}) {
+    PipelineConfig cfg;
+    cfg.path = "test";
+    cfg.usePayload = payload;
+    const PlanningProblem problem = makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+    SamplePenalty pen;
+    pen.clearance = problem.collision.clearance.get();
+    pen.weights.safety = 1e5;
+    const Bounds& b = scene->bounds;
+    int violating = 0, compared = 0;
+    for (int k = 0; k < 4000; ++k) {
+      Eigen::Vector3d p, a;
+      for (int i = 0; i < 3; ++i) p(i) = b.min(i) + u(rng) * (b.max(i) - b.min(i));
+      a << 4.0 * u(rng) - 2.0, 4.0 * u(rng) - 2.0, 2.0 * u(rng) - 1.0;
+      const double r = 0.131 + 0.08 * u(rng);
+      pen.margin = 0.02 + 0.1 * u(rng);
+      Eigen::Vector3d dP = Eigen::Vector3d::Zero(), dA = Eigen::Vector3d::Zero();
+      double dR = 0.0;
+      bool queried = false;
+      const double v = pen.safetyTerm(p, r, a, dP, dR, dA, &queried);
+      if (!queried) {
+        EXPECT_EQ(v, 0.0);
+        continue;
+      }
+      const Eigen::Matrix3d R = attitudeFromAcceleration(a, pen.yaw);
+      Eigen::Vector3d gP = Eigen::Vector3d::Zero();
+      double gR = 0.0;
+      Eigen::Matrix3d gRot = Eigen::Matrix3d::Zero();
+      const PenaltyKind kind = pen.kind;
+      const double eps = pen.epsilon;
+      const double ref = pen.clearance->penaltySum(
+          p, r, R, pen.margin, [&](double x, double& f, double& df) { penaltyFunction(kind, eps, x, f, df); }, gP, gR,
+          gRot);
+      ++compared;
+      const double w = pen.weights.safety;
+      ASSERT_NEAR(v, w * ref, 1e-9 * (1.0 + w * ref)) << "payload " << payload << " sample " << k;
+      if (ref == 0.0) {
+        EXPECT_TRUE(dP.isZero(0.0) && dA.isZero(0.0) && dR == 0.0);
+        continue;
+      }
+      ++violating;
+      EXPECT_LE((dP - w * gP).norm(), 1e-9 * (1.0 + w * gP.norm()));
+      EXPECT_NEAR(dR, w * gR, 1e-9 * (1.0 + std::abs(w * gR)));
+      const Eigen::Vector3d dARef = attitudeGradientToAcceleration(a, pen.yaw, w * gRot);
+      EXPECT_LE((dA - dARef).norm(), 1e-9 * (1.0 + dARef.norm()));
+    }
+    EXPECT_GT(compared, 200) << "payload " << payload;
+    EXPECT_GT(violating, 50) << "payload " << payload;
+    EXPECT_LT(violating, compared) << "payload " << payload;
+  }
+}
+
+// evaluate() reports a sample as inactive only when it added nothing.
+TEST(SamplePenalty, InactiveSamplesAddNothing) {
+  SamplePenalty pen;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.5);
+  int active = 0, inactive = 0;
+  for (int k = 0; k < 2000; ++k) {
+    FlatState s, g;
+    s.pos << n(rng), n(rng), n(rng), 0.17 + 0.03 * n(rng);
+    s.vel << n(rng), n(rng), n(rng), 0.2 * n(rng);
+    s.acc << 2.0 * n(rng), 2.0 * n(rng), 2.0 * n(rng), 0.6 * n(rng);
+    g.pos.setZero();
+    g.vel.setZero();
+    g.acc.setZero();
+    bool isActive = true;
+    const double v = pen.evaluate(s, g, nullptr, &isActive);
+    const bool added = v != 0.0 || !g.pos.isZero(0.0) || !g.vel.isZero(0.0) || !g.acc.isZero(0.0);
+    EXPECT_EQ(isActive, added) << k;
+    (isActive ? active : inactive)++;
+  }
+  EXPECT_GT(active, 100);
+  EXPECT_GT(inactive, 20);
 }
 
 }  // namespace

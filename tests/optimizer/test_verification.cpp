@@ -13,6 +13,9 @@
 namespace morphplan {
 namespace {
 
+ScenePtr slotRoomScene();
+PipelineConfig pipelineFile(const std::string& name);
+
 ScenePtr smallNarrowGaps() {
   static ScenePtr scene = [] {
     SceneGeneratorOptions o;
@@ -78,6 +81,68 @@ TEST(Verification, CatchesARadiusOutsideTheMode) {
   const VerificationResult v = verifyTrajectory(p, straightQuintic(p, 30.0, 0.2));
   ASSERT_FALSE(v.passed);
   EXPECT_EQ(v.failedCheck, "radius_range");
+}
+
+// The grouped (inflated-window) collision check against one FCL query per pose: the same
+// verdict, the same first failing pose, on colliding and on free trajectories, with and
+// without payload; and fewer FCL queries on a free one.
+void expectSameVerdict(const PlanningProblem& p, const PiecewiseTrajectory& traj, const std::string& what) {
+  VerificationOptions single;
+  single.windowInflations.clear();
+  const VerificationResult a = verifyTrajectory(p, traj);
+  const VerificationResult b = verifyTrajectory(p, traj, single);
+  EXPECT_EQ(a.passed, b.passed) << what << ": " << a.message << " vs " << b.message;
+  EXPECT_EQ(a.failedCheck, b.failedCheck) << what;
+  EXPECT_EQ(a.time, b.time) << what;
+  EXPECT_EQ(a.message, b.message) << what;
+  EXPECT_EQ(a.posesChecked, b.posesChecked) << what;
+  EXPECT_EQ(b.fclQueries, b.posesChecked) << what;
+}
+
+TEST(Verification, GroupedCollisionCheckGivesTheSingleQueryVerdict) {
+  PipelineConfig cfg = pipelineFile("shape_adaptive.yaml");
+  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  // Straight lines through the walls at several radii and speeds: colliding.
+  for (double r : {0.131, 0.17, 0.211})
+    for (double T : {20.0, 30.0}) expectSameVerdict(p, straightQuintic(p, T, r), "straight");
+  // A verified plan, then the same plan shifted sideways by a few centimetres: free or grazing.
+  PluginRegistry registry = makeBuiltinRegistry();
+  PlanRunOptions options;
+  options.frontendType = "ompl_rrtconnect";
+  const PlanRunResult run = runPlanPipeline(p, cfg, registry, options);
+  ASSERT_TRUE(run.success()) << run.record.message;
+  const VerificationResult free = verifyTrajectory(p, run.record.trajectory);
+  ASSERT_TRUE(free.passed);
+  EXPECT_LT(free.fclQueries, free.posesChecked / 2) << "the grouping saves nothing";
+  expectSameVerdict(p, run.record.trajectory, "plan");
+  int collided = 0;
+  for (double dy : {-0.12, -0.08, -0.04, 0.02, 0.04, 0.08, 0.12}) {
+    std::vector<TrajectoryPiece> pieces = run.record.trajectory.pieces();
+    for (TrajectoryPiece& piece : pieces) piece.coefficients(0, 1) += dy;
+    const PiecewiseTrajectory shifted(std::move(pieces));
+    expectSameVerdict(p, shifted, "shifted by " + std::to_string(dy));
+    if (!verifyTrajectory(p, shifted).passed) ++collided;
+  }
+  EXPECT_GT(collided, 0) << "no shifted plan collided: the comparison would not cover a failure";
+}
+
+TEST(Verification, GroupedCollisionCheckWithPayload) {
+  const ScenePtr scene = slotRoomScene();
+  const PipelineConfig cfg = pipelineFile("grasp_transport.yaml");
+  const PlanningProblem withPayload = problemFor(scene, cfg);
+  ASSERT_TRUE(withPayload.payload.has_value());
+  // Straight through the slot at several heights: the ring fits, the hanging box does not.
+  int payloadHits = 0;
+  for (double dz : {-0.1, 0.0, 0.05, 0.1, 0.3}) {
+    PiecewiseTrajectory traj = straightQuintic(withPayload, 12.0, cfg.fixedRadius);
+    std::vector<TrajectoryPiece> pieces = traj.pieces();
+    for (TrajectoryPiece& piece : pieces) piece.coefficients(0, 2) += dz;
+    const PiecewiseTrajectory shifted(std::move(pieces));
+    expectSameVerdict(withPayload, shifted, "dz " + std::to_string(dz));
+    const VerificationResult v = verifyTrajectory(withPayload, shifted);
+    if (v.failedCheck == "payload_collision") ++payloadHits;
+  }
+  EXPECT_GT(payloadHits, 0) << "no payload collision: the comparison would not cover one";
 }
 
 // Dense independent re-check of a returned plan: every 2 ms, FCL and the limits.
@@ -150,7 +215,8 @@ TEST(GraspTransport, PostGraspPlanWithPayloadVerifies) {
 }
 
 // A room split by a wall whose only opening is a slot for the ring alone (h + 0.10 m high).
-ScenePtr slotRoom() {
+ScenePtr slotRoom() { return slotRoomScene(); }
+ScenePtr slotRoomScene() {
   auto scene = std::make_shared<Scene>();
   scene->name = "slot_room";
   scene->resolution = 0.02;
