@@ -13,24 +13,13 @@
 #include "plugins/builtin_plugins.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
 #include "plugins/plan_pipeline.h"
+#include "tests/optimizer/optimizer_test_scenes.h"
 
 namespace morphplan {
 namespace {
 
-ScenePtr smallScene() {
-  static ScenePtr scene = [] {
-    SceneGeneratorOptions o;
-    o.length = 16.0;
-    o.width = 5.0;
-    o.wallCount = 2;
-    return std::make_shared<Scene>(generateScene("narrow_gaps", 3, o));
-  }();
-  return scene;
-}
-
-PipelineConfig shipped(const std::string& name) {
-  return loadPipeline(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/" + name);
-}
+using test::shippedPipeline;
+using test::smallNarrowGaps;
 
 // A fixed warm start (no front-end involved): start -> a point beside the line -> goal.
 FrontEndResult fixedWarmStart(const PlanningProblem& p) {
@@ -63,13 +52,13 @@ bool sameBytes(const PiecewiseTrajectory& a, const PiecewiseTrajectory& b) {
 }
 
 ShapeAdaptiveOptions shippedOptions() {
-  const PipelineConfig cfg = shipped("shape_adaptive.yaml");
+  const PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
   return ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml: optimizer.params"));
 }
 
 TEST(Termination, ShippedSettingsStopOnTheToleranceNotTheClock) {
-  PipelineConfig cfg = shipped("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallScene(), RobotModel::loadDefault(), cfg);
+  PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
+  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
   // A generous clock: whatever ends the run, it is not the budget.
   p.timeBudgetS = 30.0;
   const ShapeAdaptiveOptions options = shippedOptions();
@@ -87,8 +76,8 @@ TEST(Termination, ShippedSettingsStopOnTheToleranceNotTheClock) {
 }
 
 TEST(Termination, IterationCapEndsTheRunDeterministically) {
-  PipelineConfig cfg = shipped("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallScene(), RobotModel::loadDefault(), cfg);
+  PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
+  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
   p.timeBudgetS = 30.0;
   ShapeAdaptiveOptions options = shippedOptions();
   options.maxIterations = 7;
@@ -103,8 +92,8 @@ TEST(Termination, IterationCapEndsTheRunDeterministically) {
 }
 
 TEST(Termination, WallClockCapIsReportedAsTimeout) {
-  PipelineConfig cfg = shipped("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallScene(), RobotModel::loadDefault(), cfg);
+  PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
+  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
   p.timeBudgetS = 1e-6;  // below one iteration's work
   ShapeAdaptiveOptimizer optimizer(shippedOptions());
   const OptimizerResult r = optimizer.optimize(p, fixedWarmStart(p));
@@ -116,9 +105,9 @@ TEST(Termination, WallClockCapIsReportedAsTimeout) {
 }
 
 TEST(Termination, PipelineTurnsAnOptimizerTimeoutIntoATimeoutPlan) {
-  PipelineConfig cfg = shipped("shape_adaptive.yaml");
+  PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
   cfg.optimizerTimeBudgetS = 1e-6;
-  const PlanningProblem p = makePlanningProblem(smallScene(), RobotModel::loadDefault(), cfg);
+  const PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
   options.frontendType = "ompl_rrtconnect";
@@ -133,8 +122,8 @@ TEST(Termination, PipelineTurnsAnOptimizerTimeoutIntoATimeoutPlan) {
 // The solver sees r / radius_variable_scale: the optimum it finds may differ, but the
 // objective at a point is the same; and a different scale still converges on the tolerance.
 TEST(Termination, RadiusScalingConvergesForOtherScales) {
-  PipelineConfig cfg = shipped("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallScene(), RobotModel::loadDefault(), cfg);
+  PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
+  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
   p.timeBudgetS = 30.0;
   const FrontEndResult fe = fixedWarmStart(p);
   for (double scale : {1.0, 0.1}) {

@@ -9,23 +9,14 @@
 #include "core/scene_generator.h"
 #include "plugins/builtin_plugins.h"
 #include "plugins/plan_pipeline.h"
+#include "tests/optimizer/optimizer_test_scenes.h"
 
 namespace morphplan {
 namespace {
 
 ScenePtr slotRoomScene();
-PipelineConfig pipelineFile(const std::string& name);
 
-ScenePtr smallNarrowGaps() {
-  static ScenePtr scene = [] {
-    SceneGeneratorOptions o;
-    o.length = 16.0;
-    o.width = 5.0;
-    o.wallCount = 2;
-    return std::make_shared<Scene>(generateScene("narrow_gaps", 3, o));
-  }();
-  return scene;
-}
+using test::smallNarrowGaps;
 
 PlanningProblem problemFor(ScenePtr scene, const PipelineConfig& cfg) {
   return makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
@@ -100,7 +91,7 @@ void expectSameVerdict(const PlanningProblem& p, const PiecewiseTrajectory& traj
 }
 
 TEST(Verification, GroupedCollisionCheckGivesTheSingleQueryVerdict) {
-  PipelineConfig cfg = pipelineFile("shape_adaptive.yaml");
+  PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
   const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
   // Straight lines through the walls at several radii and speeds: colliding.
   for (double r : {0.131, 0.17, 0.211})
@@ -128,7 +119,7 @@ TEST(Verification, GroupedCollisionCheckGivesTheSingleQueryVerdict) {
 
 TEST(Verification, GroupedCollisionCheckWithPayload) {
   const ScenePtr scene = slotRoomScene();
-  const PipelineConfig cfg = pipelineFile("grasp_transport.yaml");
+  const PipelineConfig cfg = test::shippedPipeline("grasp_transport.yaml");
   const PlanningProblem withPayload = problemFor(scene, cfg);
   ASSERT_TRUE(withPayload.payload.has_value());
   // Straight through the slot at several heights: the ring fits, the hanging box does not.
@@ -162,12 +153,9 @@ void recheck(const PlanningProblem& p, const PiecewiseTrajectory& traj) {
   }
 }
 
-PipelineConfig pipelineFile(const std::string& name) {
-  return loadPipeline(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/" + name);
-}
 
 TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
-  const PipelineConfig cfg = pipelineFile("shape_adaptive.yaml");
+  const PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
   const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
@@ -185,7 +173,7 @@ TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
 }
 
 TEST(PlanPipeline, MaxSizeHoldsTheRadius) {
-  const PipelineConfig cfg = pipelineFile("max_size.yaml");
+  const PipelineConfig cfg = test::shippedPipeline("max_size.yaml");
   const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
@@ -200,7 +188,7 @@ TEST(PlanPipeline, MaxSizeHoldsTheRadius) {
 
 TEST(GraspTransport, PostGraspPlanWithPayloadVerifies) {
   const ScenePtr scene = std::make_shared<Scene>(generateScene("grasp_transport", 1));
-  const PipelineConfig cfg = pipelineFile("grasp_transport.yaml");
+  const PipelineConfig cfg = test::shippedPipeline("grasp_transport.yaml");
   ASSERT_TRUE(cfg.usePayload);
   ASSERT_EQ(cfg.radiusMode, RadiusMode::Fixed);
   PluginRegistry registry = makeBuiltinRegistry();
@@ -240,7 +228,7 @@ ScenePtr slotRoomScene() {
 
 TEST(GraspTransport, PlanWithoutPayloadInTheModelCollidesWhenCheckedWithIt) {
   const ScenePtr scene = slotRoom();
-  PipelineConfig cfg = pipelineFile("grasp_transport.yaml");
+  PipelineConfig cfg = test::shippedPipeline("grasp_transport.yaml");
   PluginRegistry registry = makeBuiltinRegistry();
   PipelineConfig bare = cfg;
   bare.usePayload = false;
