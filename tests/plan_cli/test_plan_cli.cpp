@@ -1,6 +1,7 @@
 // `morphplan plan` exit codes and outputs (docs/CONTRACT.md): 0 success, 1 no verified solution
 // (JSON still written), 2 bad input (one error line, no output file).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -24,7 +25,8 @@ struct CliRun {
 
 fs::path workDir() {
   static fs::path dir = [] {
-    fs::path d = fs::path(MORPHPLAN_BINARY_DIR) / "test_plan_cli_work";
+    // Per process: ctest runs these tests in parallel processes that would share stderr.txt.
+    fs::path d = fs::path(MORPHPLAN_BINARY_DIR) / ("test_plan_cli_work_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
   }();

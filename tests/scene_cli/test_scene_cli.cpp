@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -35,7 +36,9 @@ fs::path scratch(const std::string& name) {
 
 CliRun run(const std::string& args) {
   static int counter = 0;
-  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / "cli_io";
+  // One directory per test process: ctest runs the tests of this file as parallel processes,
+  // each counting from 0 (regression: one test read another's out0.txt).
+  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("cli_io_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path out = dir / ("out" + std::to_string(counter) + ".txt");
   const fs::path err = dir / ("err" + std::to_string(counter++) + ".txt");
