@@ -130,16 +130,27 @@ Params Params::child(const std::string& key) const { return Params(lookup(key), 
 
 YAML::Node Params::raw(const std::string& key) const { return lookup(key); }
 
+namespace {
+
+// A mapping key that is not a plain scalar (a null key "? :", a sequence or map as key) cannot
+// name a parameter; yaml-cpp's conversion would throw a bare "bad conversion".
+std::string keyName(const YAML::Node& key, const std::string& context) {
+  if (!key.IsScalar()) throw InputError(context, "a key is not a plain name (null, list or map used as a key)");
+  return key.as<std::string>();
+}
+
+}  // namespace
+
 std::vector<std::string> Params::keys() const {
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(keyName(kv.first, context_));
   return out;
 }
 
 void Params::finish() const {
   std::string unknown;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = keyName(kv.first, context_);
     if (!used_->count(k)) unknown += (unknown.empty() ? "" : ", ") + k;
   }
   if (!unknown.empty()) throw InputError(context_, "unknown key(s): " + unknown);

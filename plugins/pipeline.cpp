@@ -40,6 +40,7 @@ PipelineConfig loadPipeline(const std::string& path) {
     if (!libs.IsSequence()) throw InputError(path + ": plugin_libraries", "expected a list of paths");
     const auto base = std::filesystem::path(path).parent_path();
     for (const auto& l : libs) {
+      if (!l.IsScalar()) throw InputError(path + ": plugin_libraries", "expected a list of paths");
       std::filesystem::path p(l.as<std::string>());
       if (p.is_relative() && !std::filesystem::exists(p)) p = base / p;
       cfg.pluginLibraries.push_back(p.string());
