@@ -72,8 +72,8 @@ void BM_FindPassagesNarrowGaps(benchmark::State& state) {
 }
 BENCHMARK(BM_FindPassagesNarrowGaps)->Unit(benchmark::kMillisecond);
 
-void BM_AStarNarrowGapsAdaptive(benchmark::State& state) {
-  const PlanningProblem& pb = narrowGaps();
+// Plans `pb` with the default A* once per iteration; reports expansions and success.
+void runAStar(benchmark::State& state, const PlanningProblem& pb) {
   KinodynamicAStar astar{KinodynamicAStarConfig{}};
   FrontEndResult res;
   for (auto _ : state) {
@@ -83,18 +83,16 @@ void BM_AStarNarrowGapsAdaptive(benchmark::State& state) {
   state.counters["expanded"] = static_cast<double>(res.stats.expandedNodes);
   state.counters["solved"] = res.status == PlanStatus::Success ? 1.0 : 0.0;
 }
+
+void BM_AStarNarrowGapsAdaptive(benchmark::State& state) {
+  const PlanningProblem& pb = narrowGaps();
+  runAStar(state, pb);
+}
 BENCHMARK(BM_AStarNarrowGapsAdaptive)->Unit(benchmark::kMillisecond);
 
 void BM_AStarPillarsMaxSize(benchmark::State& state) {
   const PlanningProblem pb = problemFor("pillars", static_cast<double>(state.range(0)), RadiusMode::MaxSize);
-  KinodynamicAStar astar{KinodynamicAStarConfig{}};
-  FrontEndResult res;
-  for (auto _ : state) {
-    res = astar.plan(pb);
-    benchmark::DoNotOptimize(res.stats.cost);
-  }
-  state.counters["expanded"] = static_cast<double>(res.stats.expandedNodes);
-  state.counters["solved"] = res.status == PlanStatus::Success ? 1.0 : 0.0;
+  runAStar(state, pb);
 }
 BENCHMARK(BM_AStarPillarsMaxSize)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 
