@@ -207,10 +207,4 @@ std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene
   return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, maxDistance, method);
 }
 
-double DistanceField::voxelDistance(int ix, int iy, int iz) const {
-  if (ix < 0 || iy < 0 || iz < 0 || ix >= dims_.x() || iy >= dims_.y() || iz >= dims_.z())
-    return maxDistance_;
-  return data_[(static_cast<std::size_t>(ix) * dims_.y() + iy) * dims_.z() + iz];
-}
-
 }  // namespace morphplan

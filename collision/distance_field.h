@@ -53,8 +53,18 @@ class DistanceField {
   double distance(const Eigen::Vector3d& p) const;
   /** Interpolated signed distance and its gradient d/dp. */
   double distance(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const;
-  /** Distance stored at a voxel centre (no interpolation), for tests; maxDistance outside. */
-  double voxelDistance(int ix, int iy, int iz) const;
+  /** Distance stored at a voxel centre (no interpolation); maxDistance outside the grid. */
+  double voxelDistance(int ix, int iy, int iz) const {
+    if (ix < 0 || iy < 0 || iz < 0 || ix >= dims_.x() || iy >= dims_.y() || iz >= dims_.z())
+      return maxDistance_;
+    return data_[voxelIndex(ix, iy, iz)];
+  }
+  /** Storage index of voxel (ix, iy, iz), z fastest; the caller keeps it inside the grid. */
+  std::size_t voxelIndex(int ix, int iy, int iz) const {
+    return (static_cast<std::size_t>(ix) * dims_.y() + iy) * dims_.z() + iz;
+  }
+  /** The stored voxel distances (see voxelIndex), for loops over whole voxel boxes. */
+  const float* voxelData() const { return data_.data(); }
   /** Centre of voxel (ix, iy, iz). */
   Eigen::Vector3d voxelCentre(int ix, int iy, int iz) const {
     return origin_ + resolution_ * Eigen::Vector3d(ix, iy, iz);

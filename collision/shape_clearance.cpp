@@ -22,18 +22,77 @@ ShapeClearance::ShapeClearance(DistanceFieldPtr field, BodyShape shape, BodySamp
     const double axial = std::abs(pl.offset.z()) + 0.5 * pl.size.z();
     payloadBoundingRadius_ = std::max(payloadBoundingRadius_, std::hypot(radial, axial));
   }
+  for (std::size_t i = 0; i < samples_.ringDirections.size(); ++i) {
+    ringReach_ = std::max(ringReach_, samples_.ringDirections[i].lpNorm<1>());
+    const Eigen::Vector3d& z = samples_.axialOffsets[i];
+    if (std::none_of(levels_.begin(), levels_.end(), [&](const Eigen::Vector3d& l) { return l == z; }))
+      levels_.push_back(z);
+  }
+  for (const auto& q : samples_.payloadPoints) payloadReach_ = std::max(payloadReach_, q.lpNorm<1>());
+}
+
+ShapeClearance::LevelBound ShapeClearance::levelBoundAt(const Eigen::Vector3d& p, double r) const {
+  LevelBound out;
+  double value = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& z : levels_) {
+    const Eigen::Vector3d c = p + z;
+    if (!field_->interpolates(c)) return out;
+    const double b = field_->distance(c) - r * ringReach_;
+    if (b < value) {
+      value = b;
+      out.centre = c;
+      out.dRadius = -ringReach_;
+    }
+  }
+  if (!samples_.payloadPoints.empty()) {
+    if (!field_->interpolates(p)) return out;
+    const double b = field_->distance(p) - payloadReach_;
+    if (b < value) {
+      value = b;
+      out.centre = p;
+      out.dRadius = 0.0;
+    }
+  }
+  out.value = value;
+  return out;
+}
+
+double ShapeClearance::levelBound(const Eigen::Vector3d& p, double r) const {
+  return levelBoundAt(p, r).value;
 }
 
 double ShapeClearance::clearance(const Eigen::Vector3d& p, double r) const {
   const double bound = lowerBound(p, r);
   if (bound > skipMargin_) return bound;
+  const LevelBound levels = levelBoundAt(p, r);
+  if (levels.value > skipMargin_) return levels.value;
+  // The interpolated field changes by at most the L1 distance between two points (each axis's
+  // slope is a blend of neighbouring voxel differences, at most one voxel per voxel), so a point
+  // within (d_ref - best) in L1 of a queried point at d_ref cannot lower the minimum: skipping it
+  // leaves the value exact. Saturated values are not references (outside the grid the field
+  // jumps to the saturation distance).
+  const double saturated = field_->maxDistance();
   double best = std::numeric_limits<double>::infinity();
+  // Two references: the last point queried (the next one on its ring is close) and the clearest.
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  Eigen::Vector3d last = p, top = p;
+  double lastD = kNone, topD = kNone;
+  auto visit = [&](const Eigen::Vector3d& w) {
+    if (lastD - best > (w - last).lpNorm<1>() || topD - best > (w - top).lpNorm<1>()) return;
+    const double d = field_->distance(w);
+    best = std::min(best, d);
+    if (d < saturated) {
+      last = w;
+      lastD = d;
+      if (d > topD) {
+        top = w;
+        topD = d;
+      }
+    }
+  };
   const std::size_t nCyl = samples_.ringDirections.size();
-  for (std::size_t i = 0; i < nCyl; ++i) {
-    const Eigen::Vector3d w = p + r * samples_.ringDirections[i] + samples_.axialOffsets[i];
-    best = std::min(best, field_->distance(w));
-  }
-  for (const auto& q : samples_.payloadPoints) best = std::min(best, field_->distance(p + q));
+  for (std::size_t i = 0; i < nCyl; ++i) visit(p + r * samples_.ringDirections[i] + samples_.axialOffsets[i]);
+  for (const auto& q : samples_.payloadPoints) visit(p + q);
   return best;
 }
 
@@ -50,6 +109,17 @@ ClearanceResult ShapeClearance::evaluate(const Eigen::Vector3d& p, double r, con
     result.dPosition = g;
     result.dRadius = cylinderBound >= payloadBoundingRadius_ ? -kSqrt3 * r / cylinderBound : 0.0;
     return result;
+  }
+  if (R.isIdentity(0.0)) {
+    const LevelBound levels = levelBoundAt(p, r);
+    if (levels.value > skipMargin_) {
+      Eigen::Vector3d g;
+      field_->distance(levels.centre, g);
+      result.clearance = levels.value;
+      result.dPosition = g;
+      result.dRadius = levels.dRadius;
+      return result;
+    }
   }
   double best = std::numeric_limits<double>::infinity();
   int bestIndex = -1;

@@ -11,6 +11,13 @@
 //   - clearance()/evaluate() return lowerBound itself (> skipMargin, activePoint = -1) with
 //     the gradient of that bound (centre gradient, -sqrt(3) dB/dr, zero attitude term);
 //   - penaltySum() returns 0 with no gradient when lowerBound > margin.
+// Second tier, upright body only (clearance(), evaluate() with R = I): each side ring sits at
+// a level centre c_l = p + z_l, and its points lie within r |u|_1 <= r L (L = ringReach(),
+// sqrt(2) for the side rings) of it in L1, payload points within |q|_1 of p; so
+// levelBound = min(min_l D(c_l) - r L, D(p) - max |q|_1) bounds every sample point from three or
+// four queries. Above skipMargin() it is returned like lowerBound (activePoint = -1; gradient of
+// the bound at its minimising centre). Below, the exact minimum starts from those centres as
+// references for skipping points (see clearance()).
 // So any caller whose margin is <= skipMargin() gets exact minima, penalties and gradients
 // whenever the body is within its margin of an obstacle. setSkipMargin(infinity) disables
 // the early exit (benchmarks, tests).
@@ -75,6 +82,11 @@ class ShapeClearance {
   double skipMargin() const { return skipMargin_; }
   /** Sets the early-exit threshold; +infinity means always evaluate every point. */
   void setSkipMargin(double margin) { skipMargin_ = margin; }
+  /** The upright body's level bound (see the file comment); -infinity where a centre leaves
+   *  the grid. */
+  double levelBound(const Eigen::Vector3d& p, double r) const;
+  /** Largest |u|_1 over the cylinder samples' radial directions (sqrt(2) for the side rings). */
+  double ringReach() const { return ringReach_; }
 
  private:
   static constexpr double kSqrt3 = 1.7320508075688772;
@@ -83,6 +95,16 @@ class ShapeClearance {
   BodySamples samples_;
   double payloadBoundingRadius_ = 0.0;
   double skipMargin_ = 0.5;
+  /** Distinct axial offsets of the cylinder samples (the ring levels). */
+  std::vector<Eigen::Vector3d> levels_;
+  double ringReach_ = 0.0, payloadReach_ = 0.0;
+  /** Level bound with the centre that attains it (for its gradient) and d bound / d r. */
+  struct LevelBound {
+    double value = -std::numeric_limits<double>::infinity();
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double dRadius = 0.0;
+  };
+  LevelBound levelBoundAt(const Eigen::Vector3d& p, double r) const;
 };
 
 /** Shared ownership. */

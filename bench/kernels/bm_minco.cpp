@@ -147,6 +147,8 @@ ShapeAdaptiveOptions previousOptions() {
   o.maxIterations = 0;
   o.radiusVariableScale = 1.0;
   o.penaltyEpsilonDynamics = o.penaltyEpsilon;
+  o.penaltyEpsilonSafety = o.penaltyEpsilon;
+  o.relCostTolerance = 1e-5;
   o.weights.safety = 1e5;
   return o;
 }

@@ -22,6 +22,7 @@ optimizer:
     sorr_weight: 3.0
     penalty: smoothed_l1
     penalty_epsilon: 0.01
+    penalty_epsilon_safety: 0.1
     penalty_epsilon_dynamics: 0.5
     weight_vel: 10000
     weight_acc: 10000
@@ -31,7 +32,7 @@ optimizer:
     weight_safety: 100000
     weight_bounds: 10000
     lbfgs_memory: 64
-    rel_cost_tolerance: 1.0e-5
+    rel_cost_tolerance: 1.0e-4
     past: 3
     max_iterations: 2000
     radius_variable_scale: 0.1

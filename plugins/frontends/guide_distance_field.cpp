@@ -137,9 +137,15 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
             voxelRange(0, c.x(), x0, x1);
             voxelRange(1, c.y(), y0, y1);
             voxelRange(2, c.z(), z0, z1);
+            // voxelRange clamps to the grid, so the box is read directly.
+            const float* vox = field.voxelData();
+            float top = -std::numeric_limits<float>::infinity();
             for (int vx = x0; vx <= x1; ++vx)
-              for (int vy = y0; vy <= y1; ++vy)
-                for (int vz = z0; vz <= z1; ++vz) est = std::max(est, field.voxelDistance(vx, vy, vz));
+              for (int vy = y0; vy <= y1; ++vy) {
+                const float* row = vox + field.voxelIndex(vx, vy, 0);
+                for (int vz = z0; vz <= z1; ++vz) top = std::max(top, row[vz]);
+              }
+            est = std::max(est, static_cast<double>(top));
           }
           if (est >= threshold) {
             m |= static_cast<unsigned char>(1 << l);
@@ -190,6 +196,13 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
     float* dist = dist_.data();
     const unsigned char* mask = mask_.data();
     const float* fac = factor.data();
+    std::vector<unsigned char> borderFlags(n, 0);
+    for (int bx = 0; bx < nx; ++bx)
+      for (int by = 0; by < ny; ++by)
+        for (int bz = 0; bz < nz; ++bz)
+          if (bx == 0 || by == 0 || bz == 0 || bx == nx - 1 || by == ny - 1 || bz == nz - 1)
+            borderFlags[static_cast<std::size_t>(index(bx, by, bz))] = 1;
+    const unsigned char* border = borderFlags.data();
     const unsigned char(*touch)[256] = tt.touch;
     for (std::size_t b = 0; b < buckets.size(); ++b) {
       // Indexed, not by reference: a push may grow `buckets` and move its elements.
@@ -197,10 +210,15 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
         const int i = buckets[b][q];
         const float d = dist[i];
         if (static_cast<std::size_t>(d * invRes) != b) continue;  // stale entry
-        const int ix = i / nyz, iy = (i / nz) % ny, iz = i % nz;
         const unsigned char mi = mask[i];
-        // Interior blocks skip the per-neighbour bounds test.
-        const bool interior = ix > 0 && iy > 0 && iz > 0 && ix < nx - 1 && iy < ny - 1 && iz < nz - 1;
+        // Interior blocks skip the per-neighbour bounds test (and the index divisions).
+        const bool interior = !border[i];
+        int ix = 0, iy = 0, iz = 0;
+        if (!interior) {
+          ix = i / nyz;
+          iy = (i / nz) % ny;
+          iz = i % nz;
+        }
         for (int k = 0; k < 26; ++k) {
           if (!interior) {
             const int jx = ix + offs[k][0], jy = iy + offs[k][1], jz = iz + offs[k][2];

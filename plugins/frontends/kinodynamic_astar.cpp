@@ -20,6 +20,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+/** Clearance above safety margin + this is bounded, not computed exactly, in the sweeps, m. */
+constexpr double kSweepSkipAboveMargin = 0.05;
+
 struct Shot {
   double T = 0.0, cost = 0.0;
   Vec4 c2 = Vec4::Zero(), c3 = Vec4::Zero();
@@ -51,10 +54,22 @@ class Search {
  public:
   /** @param useGuide build the guide field (when the config enables it); @param maxExpansions
    *  stop with `capped()` after this many expansions (0: no cap); @param budget wall clock, s. */
-  Search(const KinodynamicAStarConfig& cfg, const PlanningProblem& pb, bool useGuide, std::size_t maxExpansions,
-         double budget)
-      : buildGuide_(useGuide && cfg.guideHeuristic), maxExpansions_(maxExpansions), budget_(budget), cfg_(cfg), pb_(pb), clr_(*pb.collision.clearance), pool_(static_cast<std::size_t>(cfg.maxNodes)) {
+  Search(const KinodynamicAStarConfig& cfg, const PlanningProblem& pb, bool useGuide,
+         std::size_t maxExpansions, double budget)
+      : buildGuide_(useGuide && cfg.guideHeuristic),
+        maxExpansions_(maxExpansions),
+        budget_(budget),
+        cfg_(cfg),
+        pb_(pb),
+        clr_(*pb.collision.clearance),
+        sweepClr_(*pb.collision.clearance),
+        pool_(static_cast<std::size_t>(cfg.maxNodes)) {
     extent_ = BodyExtent::of(clr_);
+    // Sweeps only need the clearance exactly near the margin: above it a lower bound just
+    // shortens their steps, and the cheap bounds (one or three field queries instead of dozens)
+    // hold much more often at a lower threshold. Validity is unchanged: a bound above the
+    // threshold (>= margin) proves the pose clear.
+    sweepClr_.setSkipMargin(std::min(sweepClr_.skipMargin(), pb.safetyMargin + kSweepSkipAboveMargin));
     rLo_ = pb.lowerRadius();
     rHi_ = pb.upperRadius();
     rMax_ = pb.robot->maxRadius();
@@ -275,7 +290,7 @@ class Search {
 
   double stateClearance(const Vec4& s) const {
     if (!extent_.inside(bounds_, s.head<3>(), s[3])) return -1e9;
-    return clr_.clearance(s.head<3>(), s[3]);
+    return sweepClr_.clearance(s.head<3>(), s[3]);
   }
 
   // Radius accelerations to try from node n over tau: the fixed levels, the ones landing on
@@ -319,7 +334,7 @@ class Search {
     // Velocity is linear along a primitive, so its norm peaks at an end.
     const double speed = std::max(n.v.head<3>().norm(), v1.head<3>().norm()) + std::max(std::abs(n.v[3]), std::abs(v1[3]));
     const SweepResult sw = sweepClearance(
-        clr_, pb_.safetyMargin, speed * tau, cfg_.checkNum, startClr,
+        sweepClr_, pb_.safetyMargin, speed * tau, cfg_.checkNum, startClr,
         [&](double s, Eigen::Vector3d& p, double& r) {
           const double t = s * tau;
           const Vec4 x = n.p + n.v * t + 0.5 * u * t * t;
@@ -337,7 +352,7 @@ class Search {
   bool cubicIsFree(const AStarNode& n, const Vec4& c2, const Vec4& c3, double T, double startClr) const {
     const double speed = pb_.limits.maxVel + pb_.limits.maxRadiusRate;
     const SweepResult sw = sweepClearance(
-        clr_, pb_.safetyMargin, speed * T, cfg_.checkNum, startClr,
+        sweepClr_, pb_.safetyMargin, speed * T, cfg_.checkNum, startClr,
         [&](double s, Eigen::Vector3d& p, double& r) {
           const double t = s * T;
           const Vec4 x = n.p + n.v * t + c2 * t * t + c3 * t * t * t;
@@ -386,7 +401,7 @@ class Search {
       // The straight segment does not depend on the node: check it once with the same sweep.
       const double len = (p.exit - p.entry).norm();
       const SweepResult sw = sweepClearance(
-          clr_, pb_.safetyMargin, len, cfg_.checkNum, -1.0,
+          sweepClr_, pb_.safetyMargin, len, cfg_.checkNum, -1.0,
           [&](double s, Eigen::Vector3d& q, double& r) {
             q = p.entry + s * (p.exit - p.entry);
             r = p.radius;
@@ -548,7 +563,8 @@ class Search {
 
   const KinodynamicAStarConfig& cfg_;
   const PlanningProblem& pb_;
-  const ShapeClearance& clr_;
+  const ShapeClearance& clr_;  // exact values (passage centring)
+  ShapeClearance sweepClr_;    // lower skip margin: primitive, shot and state checks
   AStarNodePool pool_;
   std::vector<double> clearance_;  // clearance of each node's state, parallel to the pool
   BodyExtent extent_;

@@ -50,7 +50,7 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
     const double violation = margin - d;
     if (violation <= 0.0) continue;
     double f = 0.0, df = 0.0;
-    penaltyFunction(kind, epsilon, violation, f, df);
+    penaltyFunction(kind, epsilonSafety, violation, f, df);
     value += f;
     gP -= df * grad;
     gRot -= df * grad * qB.transpose();

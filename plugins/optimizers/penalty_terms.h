@@ -71,8 +71,11 @@ struct PenaltyBreakdown {
 class SamplePenalty {
  public:
   PenaltyKind kind = PenaltyKind::SmoothedL1;
-  /** Smoothing width of the safety, radius-range and bounds terms (violations in m). */
+  /** Smoothing width of the radius-range and bounds terms (violations in m) and of the radius
+   *  rate and acceleration terms. */
   double epsilon = 1e-2;
+  /** Smoothing width of the full-shape safety term (violation margin - D, m). */
+  double epsilonSafety = 1e-2;
   /** Smoothing width of the speed and acceleration terms (violations of v^2, a^2). */
   double epsilonDynamics = 1e-2;
   PenaltyWeights weights;

@@ -24,6 +24,7 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.penalty = kind == "cubic" ? PenaltyKind::Cubic : PenaltyKind::SmoothedL1;
   o.penaltyEpsilon = params.getPositive("penalty_epsilon", o.penaltyEpsilon);
   o.penaltyEpsilonDynamics = params.getPositive("penalty_epsilon_dynamics", o.penaltyEpsilon);
+  o.penaltyEpsilonSafety = params.getPositive("penalty_epsilon_safety", o.penaltyEpsilon);
   PenaltyWeights& w = o.weights;
   w.velocity = params.getPositive("weight_vel", w.velocity, true);
   w.acceleration = params.getPositive("weight_acc", w.acceleration, true);
@@ -77,6 +78,7 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   pen.kind = options.penalty;
   pen.epsilon = options.penaltyEpsilon;
   pen.epsilonDynamics = options.penaltyEpsilonDynamics;
+  pen.epsilonSafety = options.penaltyEpsilonSafety;
   pen.weights = options.weights;
   const double s = options.penaltyScale;
   pen.weights.velocity *= s;

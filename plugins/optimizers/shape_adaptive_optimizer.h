@@ -25,6 +25,10 @@ struct ShapeAdaptiveOptions {
   /** [penalty_epsilon_dynamics] smoothing width of the speed and acceleration terms (their
    *  violations are in m^2/s^2 and m^2/s^4); defaults to penalty_epsilon. */
   double penaltyEpsilonDynamics = 1e-2;
+  /** [penalty_epsilon_safety] smoothing width of the full-shape safety term, m; defaults to
+   *  penalty_epsilon. A width near the margin keeps the barrier soft enough for L-BFGS to
+   *  settle in a few hundred iterations; the exact FCL check still decides success. */
+  double penaltyEpsilonSafety = 1e-2;
   /** [weight_vel], [weight_acc], [weight_radius_rate], [weight_radius_acc], [weight_radius_range],
    *  [weight_safety], [weight_bounds], [sorr_weight]. */
   PenaltyWeights weights;

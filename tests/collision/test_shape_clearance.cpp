@@ -64,6 +64,32 @@ TEST_F(ShapeClearanceTest, MinimumOverSamplePointsAndUprightAgree) {
   EXPECT_GE(res.activePoint, 0);
 }
 
+// clearance() skips body points the field's L1-Lipschitz bound proves cannot lower the minimum;
+// the value must still be the plain minimum over every sample point, near walls, inside
+// obstacles, at the grid's edge, with and without payload; and levelBound() must bound it.
+TEST_F(ShapeClearanceTest, PointSkippingKeepsTheExactMinimum) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> ux(-0.3, 4.3), uz(-0.3, 2.3), ur(0.131, 0.211);
+  for (const bool payload : {false, true}) {
+    const ShapeClearance c = payload ? make(Payload{}) : make();
+    const BodySamples& s = c.samples();
+    int near = 0;
+    for (int k = 0; k < 4000; ++k) {
+      const Eigen::Vector3d p(ux(rng), ux(rng), uz(rng));
+      const double r = ur(rng);
+      double manual = kInf;
+      for (std::size_t i = 0; i < s.ringDirections.size(); ++i)
+        manual = std::min(manual, c.field().distance(p + s.cylinderPoint(i, r)));
+      for (const Eigen::Vector3d& q : s.payloadPoints) manual = std::min(manual, c.field().distance(p + q));
+      ASSERT_EQ(c.clearance(p, r), manual) << "payload " << payload << " at " << p.transpose() << " r " << r;
+      // The upright early exit's second tier bounds every point from the ring-level centres.
+      ASSERT_LE(c.levelBound(p, r), manual) << "payload " << payload << " at " << p.transpose() << " r " << r;
+      near += manual < 0.3 ? 1 : 0;
+    }
+    EXPECT_GT(near, 400) << "the sample must reach the obstacles";
+  }
+}
+
 TEST_F(ShapeClearanceTest, PayloadNearObstacleReducesClearance) {
   const ShapeClearance bare = make();
   const ShapeClearance loaded = make(Payload{});  // box hanging 0.3 m below the body origin

@@ -172,7 +172,7 @@ TEST(SamplePenalty, SafetyTermPointSkipMatchesTheFullPointSum) {
       double gR = 0.0;
       Eigen::Matrix3d gRot = Eigen::Matrix3d::Zero();
       const PenaltyKind kind = pen.kind;
-      const double eps = pen.epsilon;
+      const double eps = pen.epsilonSafety;
       const double ref = pen.clearance->penaltySum(
           p, r, R, pen.margin, [&](double x, double& f, double& df) { penaltyFunction(kind, eps, x, f, df); }, gP, gR,
           gRot);
