@@ -20,19 +20,40 @@ namespace {
 
 constexpr double kRMin = 0.131, kRMax = 0.211, kMargin = 0.05;
 
+// One passage query: the problem, the state clearance the finder reads (optionally -1e9 outside
+// the scene bounds, as the A* gives it) and the guide grid built towards the goal.
+struct PassageCase {
+  PassageCase(const ScenePtr& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+              RadiusMode mode, bool boundsAware = false, const GuideCostModel& costs = {})
+      : pb(makeProblem(scene, start, goal, mode, 5.0)), clr(*pb.collision.clearance) {
+    const ShapeClearance* c = pb.collision.clearance.get();
+    if (boundsAware) {
+      const BodyExtent extent = BodyExtent::of(*c);
+      const Bounds bounds = scene->bounds;
+      sc = [c, extent, bounds](const Eigen::Vector3d& p, double r) {
+        return extent.inside(bounds, p, r) ? c->clearance(p, r) : -1e9;
+      };
+    } else {
+      sc = [c](const Eigen::Vector3d& p, double r) { return c->clearance(p, r); };
+    }
+    guide.build(*pb.collision.field, scene->bounds, goal, 0.2, kRMin + kMargin, 0.05, costs);
+  }
+  PlanningProblem pb;
+  const ShapeClearance& clr;
+  StateClearanceFn sc;
+  GuideDistanceField guide;
+};
+
 // A wall at x = 3 with one 0.40 m gap at (3, 0, 1) and the way round it over 1 m beyond |y| = 2:
 // the gap saves about 4 m.
 TEST(NarrowPassage, WallGapIsFoundCentredAndAlongTheWallNormal) {
   const ScenePtr scene = wallScene();
-  const PlanningProblem pb = makeProblem(scene, {1.5, 0.0, 1.0}, {4.5, 0.0, 1.0}, RadiusMode::Adaptive, 5.0);
-  const ShapeClearance& clr = *pb.collision.clearance;
-  const BodyExtent extent = BodyExtent::of(clr);
-  const StateClearanceFn sc = [&](const Eigen::Vector3d& p, double r) {
-    return extent.inside(scene->bounds, p, r) ? clr.clearance(p, r) : -1e9;
-  };
-  GuideDistanceField guide;
-  GuideCostModel costs{2.0, kRMin, kRMax, kRMax, kMargin};
-  guide.build(*pb.collision.field, scene->bounds, {4.5, 0.0, 1.0}, 0.2, kRMin + kMargin, 0.05, costs);
+  const PassageCase q(scene, {1.5, 0.0, 1.0}, {4.5, 0.0, 1.0}, RadiusMode::Adaptive, true,
+                      GuideCostModel{2.0, kRMin, kRMax, kRMax, kMargin});
+  const PlanningProblem& pb = q.pb;
+  const ShapeClearance& clr = q.clr;
+  const StateClearanceFn& sc = q.sc;
+  const GuideDistanceField& guide = q.guide;
   // Through the gap (about 3 m plus the radius penalty), not round the wall (> 7 m).
   EXPECT_LT(guide.distance({1.5, 0.0, 1.0}), 4.0);
   NarrowPassageOptions o;
@@ -57,12 +78,10 @@ TEST(NarrowPassage, WallGapIsFoundCentredAndAlongTheWallNormal) {
 }
 
 TEST(NarrowPassage, NoneInOpenSpaceOrForAFixedRadius) {
-  const ScenePtr open = openScene();
-  const PlanningProblem pb = makeProblem(open, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive, 5.0);
-  const ShapeClearance& clr = *pb.collision.clearance;
-  const StateClearanceFn sc = [&](const Eigen::Vector3d& p, double r) { return clr.clearance(p, r); };
-  GuideDistanceField guide;
-  guide.build(*pb.collision.field, open->bounds, {5.0, 0.0, 1.0}, 0.2, kRMin + kMargin, 0.05);
+  const PassageCase q(openScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive);
+  const ShapeClearance& clr = q.clr;
+  const StateClearanceFn& sc = q.sc;
+  const GuideDistanceField& guide = q.guide;
   EXPECT_TRUE(findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, NarrowPassageOptions{}).empty());
   NarrowPassageOptions fixed;
   fixed.rLo = fixed.rHi = kRMax;
@@ -113,12 +132,11 @@ TEST(AStarNarrowPassages, AdaptiveShrinksThroughTheWallGap) {
 // A fixed small radius cannot shrink, but the gap leaves its centre a window of about 2 cm: the
 // passage is offered at that radius, and the search threads it instead of flooding the wall.
 TEST(AStarNarrowPassages, MinSizeThreadsTheGapAtItsFixedRadius) {
-  const ScenePtr scene = wallScene();
-  const PlanningProblem pb = makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MinSize, 5.0);
-  const ShapeClearance& clr = *pb.collision.clearance;
-  const StateClearanceFn sc = [&](const Eigen::Vector3d& p, double r) { return clr.clearance(p, r); };
-  GuideDistanceField guide;
-  guide.build(*pb.collision.field, scene->bounds, {5.0, 0.0, 1.0}, 0.2, kRMin + kMargin, 0.05);
+  const PassageCase q(wallScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MinSize);
+  const PlanningProblem& pb = q.pb;
+  const ShapeClearance& clr = q.clr;
+  const StateClearanceFn& sc = q.sc;
+  const GuideDistanceField& guide = q.guide;
   NarrowPassageOptions fixed;
   fixed.rLo = fixed.rHi = kRMin;
   const std::vector<NarrowPassage> ps = findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, fixed);

@@ -95,17 +95,27 @@ TEST(SamplePenalty, BoundsTermGradient) {
   checkTerm(pen, s, "bounds");
 }
 
-TEST(SamplePenalty, SafetyTermGradientThroughAttitude) {
+// A 16 m x 5 m narrow-gap field with two walls (seed 7), and its planning problem with or
+// without the payload in the collision model.
+ScenePtr twoWallScene() {
   SceneGeneratorOptions o;
   o.length = 16.0;
   o.width = 5.0;
   o.wallCount = 2;
-  const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", 7, o));
+  return std::make_shared<Scene>(generateScene("narrow_gaps", 7, o));
+}
+
+PlanningProblem twoWallProblem(const ScenePtr& scene, bool payload) {
+  PipelineConfig cfg;
+  cfg.path = "test";
+  cfg.usePayload = payload;
+  return makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+}
+
+TEST(SamplePenalty, SafetyTermGradientThroughAttitude) {
+  const ScenePtr scene = twoWallScene();
   for (bool payload : {false, true}) {
-    PipelineConfig cfg;
-    cfg.path = "test";
-    cfg.usePayload = payload;
-    const PlanningProblem problem = makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+    const PlanningProblem problem = twoWallProblem(scene, payload);
     SamplePenalty pen;
     pen.clearance = problem.collision.clearance.get();
     pen.margin = 0.1;
@@ -136,18 +146,11 @@ TEST(SamplePenalty, SafetyTermGradientThroughAttitude) {
 // (ShapeClearance::penaltySum), value and gradients, near walls, pillars and inside obstacles,
 // with and without payload.
 TEST(SamplePenalty, SafetyTermPointSkipMatchesTheFullPointSum) {
-  SceneGeneratorOptions o;
-  o.length = 16.0;
-  o.width = 5.0;
-  o.wallCount = 2;
-  const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", 7, o));
+  const ScenePtr scene = twoWallScene();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (bool payload : {false, true}) {
-    PipelineConfig cfg;
-    cfg.path = "test";
-    cfg.usePayload = payload;
-    const PlanningProblem problem = makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+    const PlanningProblem problem = twoWallProblem(scene, payload);
     SamplePenalty pen;
     pen.clearance = problem.collision.clearance.get();
     pen.weights.safety = 1e5;
