@@ -4,7 +4,6 @@
 // compiled straight into the executable, not pulled from a static library.)
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <functional>
 #include <string>

@@ -2,8 +2,8 @@
 // the contract's exit codes (2 bad input, 1 no solution).
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
   cli.set_help_all_flag("--help-all", "Show help for every command");
   std::map<std::string, CLI::App*> groups;
   groups["scene"] = cli.add_subcommand("scene", "Generate and inspect scenes")->require_subcommand(1);
-  groups["bench"] = cli.add_subcommand("bench", "Benchmarks (CSV + markdown into --out)")->require_subcommand(1);
+  groups["bench"] =
+      cli.add_subcommand("bench", "Benchmarks (CSV + markdown into --out)")->require_subcommand(1);
   std::function<int()> run;
   for (auto& spec : app::commandTable()) {
     CLI::App* parent = spec.parent.empty() ? &cli : groups.at(spec.parent);
@@ -99,7 +100,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (argc >= 3 && groups.count(argv[1]) && argv[2][0] != '-' && !knows(groups.at(argv[1]), argv[2])) {
-    std::cerr << "error: " << argv[1] << " " << argv[2] << ": unknown command (see " << argv[1] << " --help)\n";
+    std::cerr << "error: " << argv[1] << " " << argv[2] << ": unknown command (see " << argv[1]
+              << " --help)\n";
     return 2;
   }
   try {

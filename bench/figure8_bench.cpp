@@ -14,14 +14,16 @@ namespace morphplan {
 
 PiecewiseTrajectory makeFigureEight(double peakSpeed, int laps, double rMin, double rMax, double amplitude,
                                     double height, int piecesPerLap) {
-  if (!(peakSpeed > 0.0) || !std::isfinite(peakSpeed)) throw InputError("--speeds", "speeds must be positive");
+  if (!(peakSpeed > 0.0) || !std::isfinite(peakSpeed))
+    throw InputError("--speeds", "speeds must be positive");
   if (laps < 1) throw InputError("--laps", "must be at least 1");
   const double A = amplitude;
   const double w = peakSpeed / (std::sqrt(2.0) * A);
   const double rm = 0.5 * (rMin + rMax), ra = 0.5 * (rMax - rMin);
   // Flat output and its first two derivatives at time t.
   auto sample = [&](double t, int order) {
-    const double s1 = std::sin(w * t), c1 = std::cos(w * t), s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
+    const double s1 = std::sin(w * t), c1 = std::cos(w * t), s2 = std::sin(2 * w * t),
+                 c2 = std::cos(2 * w * t);
     Eigen::Vector4d o;
     if (order == 0) o << A * s1, 0.5 * A * s2, height, rm + ra * c2;
     if (order == 1) o << A * w * c1, A * w * c2, 0.0, -2 * w * ra * s2;
@@ -73,9 +75,10 @@ std::vector<Figure8Result> runFigure8Bench(const Figure8Options& options, std::o
       out.simulatedSeconds = r.simulatedSeconds;
       out.wallSeconds = r.wallSeconds;
       results.push_back(out);
-      progress << "figure8 speed " << speed << " m/s " << name << ": rmse " << r.rmse << " m, max " << r.maxError
-               << " m" << (r.diverged ? " (diverged: " + r.divergence + ")" : "") << ", " << r.wallSeconds
-               << " s wall (" << r.cpuSeconds << " s CPU) for " << r.simulatedSeconds << " s\n";
+      progress << "figure8 speed " << speed << " m/s " << name << ": rmse " << r.rmse << " m, max "
+               << r.maxError << " m" << (r.diverged ? " (diverged: " + r.divergence + ")" : "") << ", "
+               << r.wallSeconds << " s wall (" << r.cpuSeconds << " s CPU) for " << r.simulatedSeconds
+               << " s\n";
     }
   }
   return results;
@@ -85,8 +88,8 @@ std::string figure8Csv(const std::vector<Figure8Result>& results) {
   std::ostringstream os;
   os << std::setprecision(6) << "controller,speed_mps,rmse_m,max_error_m,diverged,simulated_s,wall_s\n";
   for (const auto& r : results) {
-    os << r.controller << ',' << r.speed << ',' << r.rmse << ',' << r.maxError << ',' << (r.diverged ? 1 : 0) << ','
-       << r.simulatedSeconds << ',' << r.wallSeconds << '\n';
+    os << r.controller << ',' << r.speed << ',' << r.rmse << ',' << r.maxError << ',' << (r.diverged ? 1 : 0)
+       << ',' << r.simulatedSeconds << ',' << r.wallSeconds << '\n';
   }
   return os.str();
 }
@@ -100,16 +103,17 @@ std::string figure8Markdown(const std::vector<Figure8Result>& results, const Fig
   os << "| speed (m/s) | controller | RMSE (m) | max error (m) | diverged |\n|---|---|---|---|---|\n";
   std::map<double, std::map<std::string, double>> rmse;
   for (const auto& r : results) {
-    os << "| " << std::setprecision(1) << r.speed << std::setprecision(4) << " | " << r.controller << " | " << r.rmse
-       << " | " << r.maxError << " | " << (r.diverged ? "yes" : "no") << " |\n";
+    os << "| " << std::setprecision(1) << r.speed << std::setprecision(4) << " | " << r.controller << " | "
+       << r.rmse << " | " << r.maxError << " | " << (r.diverged ? "yes" : "no") << " |\n";
     if (!r.diverged) rmse[r.speed][r.controller] = r.rmse;
   }
   os << "\n| speed (m/s) | nmpc RMSE (m) | nmpc_enhanced RMSE (m) | reduction |\n|---|---|---|---|\n";
   for (const auto& [speed, byName] : rmse) {
     auto b = byName.find("nmpc"), e = byName.find("nmpc_enhanced");
     if (b == byName.end() || e == byName.end()) continue;
-    os << "| " << std::setprecision(1) << speed << std::setprecision(4) << " | " << b->second << " | " << e->second
-       << " | " << std::setprecision(1) << 100.0 * (b->second - e->second) / b->second << "% |\n";
+    os << "| " << std::setprecision(1) << speed << std::setprecision(4) << " | " << b->second << " | "
+       << e->second << " | " << std::setprecision(1) << 100.0 * (b->second - e->second) / b->second
+       << "% |\n";
   }
   return os.str();
 }

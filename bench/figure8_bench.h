@@ -15,8 +15,8 @@ namespace morphplan {
 /** Figure-eight geometry: x = A sin(w t), y = (A / 2) sin(2 w t), z = height, with the peak speed
  *  sqrt(2) A w; r = (r_min + r_max) / 2 + (r_max - r_min) / 2 cos(2 w t). Fitted as C^2 quintic
  *  Hermite pieces (position, velocity, acceleration matched at every knot). */
-PiecewiseTrajectory makeFigureEight(double peakSpeed, int laps, double rMin, double rMax, double amplitude = 1.5,
-                                    double height = 1.0, int piecesPerLap = 32);
+PiecewiseTrajectory makeFigureEight(double peakSpeed, int laps, double rMin, double rMax,
+                                    double amplitude = 1.5, double height = 1.0, int piecesPerLap = 32);
 
 /** Benchmark options. */
 struct Figure8Options {

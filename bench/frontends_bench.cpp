@@ -33,8 +33,11 @@ Sample hermite(const Waypoint& w0, const Waypoint& w1, double s) {
   Sample out{p0 + s * (p1 - p0), Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   if (!(w0.hasVelocity && w1.hasVelocity) || T <= 0.0) return out;
   const double s2 = s * s, s3 = s2 * s;
-  out.x = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
-  out.v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * T * v1) / T;
+  out.x =
+      (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
+  out.v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 +
+           (3 * s2 - 2 * s) * T * v1) /
+          T;
   out.a = ((12 * s - 6) * p0 + (6 * s - 4) * T * v0 + (-12 * s + 6) * p1 + (6 * s - 2) * T * v1) / (T * T);
   return out;
 }
@@ -54,8 +57,9 @@ std::string num(double x) {
   return s.str();
 }
 
-const PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::NoPath,          PlanStatus::Timeout,
-                                PlanStatus::OutOfNodes,       PlanStatus::StartInCollision, PlanStatus::GoalInCollision,
+const PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::NoPath,
+                                PlanStatus::Timeout,          PlanStatus::OutOfNodes,
+                                PlanStatus::StartInCollision, PlanStatus::GoalInCollision,
                                 PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed};
 
 int statusIndex(PlanStatus s) {
@@ -132,8 +136,8 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
     for (const auto& name : result.frontends) {
       if (options.progress) {
         const int width = 30, filled = static_cast<int>(width * done / std::max<std::size_t>(1, total));
-        progress << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
-                 << total << " " << name << " seed " << seed << "        " << std::flush;
+        progress << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
+                 << "/" << total << " " << name << " seed " << seed << "        " << std::flush;
       }
       FrontEndPtr fe = registry.makeFrontEnd(name, Params(YAML::Node(YAML::NodeType::Map), "bench: " + name));
       const auto start = std::chrono::steady_clock::now();
@@ -165,7 +169,9 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
       ++done;
     }
   }
-  if (options.progress) progress << "\r[" << std::string(30, '#') << "] " << done << "/" << total << " done" << std::string(30, ' ') << "\n";
+  if (options.progress)
+    progress << "\r[" << std::string(30, '#') << "] " << done << "/" << total << " done"
+             << std::string(30, ' ') << "\n";
   result.totalTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -175,7 +181,8 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
   // The Debian build leaves OMPL_VERSION empty; the numeric parts are reliable.
-  o << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << "\n";
+  o << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION
+    << "\n";
   o << "Experiment morphplan_frontends_" << options.preset << "\n";
   // OMPL writes "<name> <TYPE> = <value>"; its statistics script splits on " = ".
   o << "2 experiment properties\n";
@@ -199,10 +206,17 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
   for (PlanStatus s : kStatuses) o << "|" << toString(s);
   o << "\n";
   o << result.frontends.size() << " planners\n";
-  const char* props[] = {"time REAL",          "solved BOOLEAN",          "status ENUM",
-                         "solution length REAL", "solution cost REAL",      "min radius REAL",
-                         "mean radius REAL",   "graph states INTEGER",    "solution segments INTEGER",
-                         "correct solution BOOLEAN", "within limits BOOLEAN"};
+  const char* props[] = {"time REAL",
+                         "solved BOOLEAN",
+                         "status ENUM",
+                         "solution length REAL",
+                         "solution cost REAL",
+                         "min radius REAL",
+                         "mean radius REAL",
+                         "graph states INTEGER",
+                         "solution segments INTEGER",
+                         "correct solution BOOLEAN",
+                         "within limits BOOLEAN"};
   for (const auto& name : result.frontends) {
     o << name << "\n";
     o << "0 common properties\n";
@@ -215,10 +229,11 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
     for (const auto* r : runs) {
       const bool ok = r->status == PlanStatus::Success;
       o << num(r->timeS) << "; " << (ok ? 1 : 0) << "; " << statusIndex(r->status) << "; "
-        << (ok ? num(r->length) : "") << "; " << (ok ? num(r->cost) : "") << "; " << (ok ? num(r->minRadius) : "")
-        << "; " << (ok ? num(r->meanRadius) : "") << "; " << r->nodes << "; "
-        << (ok ? std::to_string(r->waypoints > 0 ? r->waypoints - 1 : 0) : "") << "; " << (ok ? (r->verified ? "1" : "0") : "")
-        << "; " << (ok ? (r->withinLimits ? "1" : "0") : "") << "; \n";
+        << (ok ? num(r->length) : "") << "; " << (ok ? num(r->cost) : "") << "; "
+        << (ok ? num(r->minRadius) : "") << "; " << (ok ? num(r->meanRadius) : "") << "; " << r->nodes << "; "
+        << (ok ? std::to_string(r->waypoints > 0 ? r->waypoints - 1 : 0) : "") << "; "
+        << (ok ? (r->verified ? "1" : "0") : "") << "; " << (ok ? (r->withinLimits ? "1" : "0") : "")
+        << "; \n";
     }
     o << ".\n";
   }
@@ -229,17 +244,19 @@ std::string frontendsBenchCsv(const FrontendsBenchResult& result) {
   std::ostringstream o;
   o << "frontend,seed,status,time_s,length_m,cost,min_radius_m,mean_radius_m,nodes,verified,within_limits\n";
   for (const auto& r : result.runs)
-    o << r.frontend << "," << r.seed << "," << toString(r.status) << "," << num(r.timeS) << "," << num(r.length) << ","
-      << num(r.cost) << "," << num(r.minRadius) << "," << num(r.meanRadius) << "," << r.nodes << "," << (r.verified ? 1 : 0)
-      << "," << (r.withinLimits ? 1 : 0) << "\n";
+    o << r.frontend << "," << r.seed << "," << toString(r.status) << "," << num(r.timeS) << ","
+      << num(r.length) << "," << num(r.cost) << "," << num(r.minRadius) << "," << num(r.meanRadius) << ","
+      << r.nodes << "," << (r.verified ? 1 : 0) << "," << (r.withinLimits ? 1 : 0) << "\n";
   return o.str();
 }
 
 std::string frontendsBenchMarkdown(const FrontendsBenchResult& result, const FrontendsBenchOptions& options) {
   std::ostringstream o;
-  o << "# Front-end benchmark: " << options.preset << " (" << options.length << " m), mode " << toString(options.mode)
-    << ", " << options.runs << " seeds from " << options.seed << ", budget " << options.budgetS << " s\n\n";
-  o << "| front-end | success | median time (s) | median time solved (s) | median length (m) | mean min radius (m) | "
+  o << "# Front-end benchmark: " << options.preset << " (" << options.length << " m), mode "
+    << toString(options.mode) << ", " << options.runs << " seeds from " << options.seed << ", budget "
+    << options.budgetS << " s\n\n";
+  o << "| front-end | success | median time (s) | median time solved (s) | median length (m) | mean min "
+       "radius (m) | "
        "mean mean radius (m) | median nodes | FCL-verified | within limits |\n";
   o << "|---|---|---|---|---|---|---|---|---|---|\n";
   o << std::fixed;
@@ -262,11 +279,13 @@ std::string frontendsBenchMarkdown(const FrontendsBenchResult& result, const Fro
       limits += r.withinLimits;
     }
     o << "| " << name << " | " << ok << "/" << n << " | " << std::setprecision(4) << median(times) << " | "
-      << median(solvedTimes) << " | " << std::setprecision(2) << median(lengths) << " | " << std::setprecision(3)
-      << (ok ? minR / ok : std::nan("")) << " | " << (ok ? meanR / ok : std::nan("")) << " | " << std::setprecision(0)
-      << median(nodes) << " | " << verified << "/" << ok << " | " << limits << "/" << ok << " |\n";
+      << median(solvedTimes) << " | " << std::setprecision(2) << median(lengths) << " | "
+      << std::setprecision(3) << (ok ? minR / ok : std::nan("")) << " | " << (ok ? meanR / ok : std::nan(""))
+      << " | " << std::setprecision(0) << median(nodes) << " | " << verified << "/" << ok << " | " << limits
+      << "/" << ok << " |\n";
   }
-  o << "\nTotal " << std::setprecision(1) << result.totalTimeS << " s. Times are wall-clock per run; anytime OMPL planners use "
+  o << "\nTotal " << std::setprecision(1) << result.totalTimeS
+    << " s. Times are wall-clock per run; anytime OMPL planners use "
        "their whole budget. `within limits` only means something for front-ends that report velocities "
        "(kinodynamic_astar, ompl_sst); geometric paths are time-allocated rest-to-rest.\n";
   return o.str();

@@ -20,9 +20,19 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* const kModes[] = {"shape_adaptive", "max_size", "min_size"};
-const char* const kMetricKeys[] = {"pce", "rce", "sorr", "time_cost", "total_cost", "energy_kj",
-                                   "duration_s", "min_clearance_m", "max_speed", "max_acc",
-                                   "frontend_time_s", "optimizer_time_s", "verify_time_s"};
+const char* const kMetricKeys[] = {"pce",
+                                   "rce",
+                                   "sorr",
+                                   "time_cost",
+                                   "total_cost",
+                                   "energy_kj",
+                                   "duration_s",
+                                   "min_clearance_m",
+                                   "max_speed",
+                                   "max_acc",
+                                   "frontend_time_s",
+                                   "optimizer_time_s",
+                                   "verify_time_s"};
 
 // The per-mode query on a shared scene: same collision models, the mode's radius bounds and
 // limits (what makePlanningProblem would build, without rebuilding the distance field).
@@ -46,8 +56,8 @@ PlanningProblem forMode(const PlanningProblem& base, const PipelineConfig& cfg) 
 void progressBar(std::ostream* out, int done, int total) {
   if (!out) return;
   const int width = 30, filled = total > 0 ? width * done / total : width;
-  *out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total
-       << std::flush;
+  *out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
+       << total << std::flush;
   if (done == total) *out << "\n";
 }
 
@@ -72,15 +82,16 @@ std::string table1Markdown(const std::vector<Table1Row>& rows, const Table1Optio
   md << "| mode | PCE | RCE | SORR | time cost | total cost | energy (kJ) | success | planning time (s) |\n";
   md << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    md << "| " << r.mode << " | " << r.pce << " | " << r.rce << " | " << r.sorr << " | " << r.timeCost << " | "
-       << r.totalCost << " | " << r.energyKj << " | " << r.successes << "/" << r.runs << " | ";
+    md << "| " << r.mode << " | " << r.pce << " | " << r.rce << " | " << r.sorr << " | " << r.timeCost
+       << " | " << r.totalCost << " | " << r.energyKj << " | " << r.successes << "/" << r.runs << " | ";
     md.precision(3);
     md << r.planningTimeAllS << " |\n";
     md.precision(2);
   }
   md << "\nMeans over the " << (rows.empty() ? 0 : rows.front().commonRuns)
      << " scenes where all three modes verified; narrow_gaps seeds " << options.seed << ".."
-     << options.seed + options.runs - 1 << "; planning time = front-end + optimizer + verification, mean over all runs.\n";
+     << options.seed + options.runs - 1
+     << "; planning time = front-end + optimizer + verification, mean over all runs.\n";
   return md.str();
 }
 
@@ -89,9 +100,11 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
   if (options.outDir.empty()) throw InputError("--out", "an output directory is required");
   std::error_code ec;
   fs::create_directories(options.outDir, ec);
-  if (!fs::is_directory(options.outDir)) throw InputError("--out", "cannot create directory '" + options.outDir + "'");
+  if (!fs::is_directory(options.outDir))
+    throw InputError("--out", "cannot create directory '" + options.outDir + "'");
   std::vector<PipelineConfig> configs;
-  for (const char* mode : kModes) configs.push_back(loadPipeline((fs::path(options.pipelineDir) / (std::string(mode) + ".yaml")).string()));
+  for (const char* mode : kModes)
+    configs.push_back(loadPipeline((fs::path(options.pipelineDir) / (std::string(mode) + ".yaml")).string()));
   PluginRegistry registry = makeBuiltinRegistry();
   for (const auto& c : configs) loadPipelinePlugins(c, registry);
   if (options.frontend) {
@@ -127,7 +140,8 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
       rows[m].runs++;
       rows[m].planningTimeAllS += r.wallTimeS;
       if (r.success()) rows[m].successes++;
-      runsCsv << k << ',' << seed << ',' << rows[m].mode << ',' << toString(r.record.status) << ',' << r.wallTimeS;
+      runsCsv << k << ',' << seed << ',' << rows[m].mode << ',' << toString(r.record.status) << ','
+              << r.wallTimeS;
       for (const char* key : kMetricKeys) {
         const auto it = r.record.metrics.find(key);
         runsCsv << ',';
@@ -135,7 +149,8 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
       }
       runsCsv << '\n';
     }
-    const bool all = std::all_of(results.begin(), results.end(), [](const PlanRunResult& r) { return r.success(); });
+    const bool all =
+        std::all_of(results.begin(), results.end(), [](const PlanRunResult& r) { return r.success(); });
     if (all) {
       for (int m = 0; m < nModes; ++m) {
         rows[m].commonRuns++;
@@ -160,11 +175,12 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
   }
   std::ostringstream csv;
   csv.precision(10);
-  csv << "mode,runs,successes,success_rate,common_runs,pce,rce,sorr,time_cost,total_cost,energy_kj,planning_time_s\n";
+  csv << "mode,runs,successes,success_rate,common_runs,pce,rce,sorr,time_cost,total_cost,energy_kj,planning_"
+         "time_s\n";
   for (const auto& r : rows)
     csv << r.mode << ',' << r.runs << ',' << r.successes << ',' << double(r.successes) / r.runs << ','
-        << r.commonRuns << ',' << r.pce << ',' << r.rce << ',' << r.sorr << ',' << r.timeCost << ',' << r.totalCost
-        << ',' << r.energyKj << ',' << r.planningTimeAllS << '\n';
+        << r.commonRuns << ',' << r.pce << ',' << r.rce << ',' << r.sorr << ',' << r.timeCost << ','
+        << r.totalCost << ',' << r.energyKj << ',' << r.planningTimeAllS << '\n';
   auto write = [&](const std::string& name, const std::string& text) {
     const fs::path p = fs::path(options.outDir) / name;
     const fs::path tmp = p.string() + ".tmp";

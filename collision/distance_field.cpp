@@ -201,10 +201,11 @@ DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds
 }
 
 std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene, double maxDistance,
-                                                             EdtMethod method) {
+                                                              EdtMethod method) {
   if (!scene.octree)
     throw InputError(scene.sourcePath.empty() ? "scene" : scene.sourcePath, "scene has no octree");
-  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, maxDistance, method);
+  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, maxDistance,
+                                               method);
 }
 
 }  // namespace morphplan

@@ -47,7 +47,7 @@ class DistanceField {
                 double maxDistance = 2.0, EdtMethod method = EdtMethod::DynamicEdt3d);
   /** Builds from a scene at the scene's resolution. */
   static std::shared_ptr<const DistanceField> fromScene(const Scene& scene, double maxDistance = 2.0,
-                                                       EdtMethod method = EdtMethod::DynamicEdt3d);
+                                                        EdtMethod method = EdtMethod::DynamicEdt3d);
 
   /** Interpolated signed distance at p, m. */
   double distance(const Eigen::Vector3d& p) const;

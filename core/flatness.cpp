@@ -16,7 +16,7 @@ struct Frame {
   Eigen::Vector3d thrust;  // a + g e_z
   double thrustNorm = 0.0;
   Eigen::Vector3d x, y, z;
-  Eigen::Vector3d xc, yc;  // heading [cos, sin, 0] and its left normal
+  Eigen::Vector3d xc, yc;    // heading [cos, sin, 0] and its left normal
   double headingNorm = 0.0;  // |z_B x x_C|; 0 when the fallback was used
 };
 
@@ -52,8 +52,8 @@ Eigen::Matrix3d attitudeFromAcceleration(const Eigen::Vector3d& acceleration, do
   return r;
 }
 
-Eigen::Vector3d bodyRatesFromJerk(const Eigen::Vector3d& acceleration, const Eigen::Vector3d& jerk, double yaw,
-                                  double yawRate) {
+Eigen::Vector3d bodyRatesFromJerk(const Eigen::Vector3d& acceleration, const Eigen::Vector3d& jerk,
+                                  double yaw, double yawRate) {
   const Frame f = buildFrame(acceleration, yaw);
   if (f.thrustNorm <= kMinThrust) return Eigen::Vector3d::Zero();
   // dz_B/dt is the part of the jerk normal to the thrust, over the mass-normalised thrust;
@@ -62,7 +62,8 @@ Eigen::Vector3d bodyRatesFromJerk(const Eigen::Vector3d& acceleration, const Eig
   const double wx = -f.y.dot(zDot);
   const double wy = f.x.dot(zDot);
   // w_z = y_B . dx_B/dt, differentiated through y_B = z_B x x_C / |z_B x x_C|.
-  const double wz = f.headingNorm > 0.0 ? (wx * f.xc.dot(f.z) + yawRate * f.yc.dot(f.y)) / f.headingNorm : 0.0;
+  const double wz =
+      f.headingNorm > 0.0 ? (wx * f.xc.dot(f.z) + yawRate * f.yc.dot(f.y)) / f.headingNorm : 0.0;
   return Eigen::Vector3d(wx, wy, wz);
 }
 

@@ -16,6 +16,8 @@ const char* toString(PlanStatus status) {
   return "unknown";
 }
 
-int exitCodeOf(PlanStatus status) { return status == PlanStatus::Success ? 0 : 1; }
+int exitCodeOf(PlanStatus status) {
+  return status == PlanStatus::Success ? 0 : 1;
+}
 
 }  // namespace morphplan

@@ -13,7 +13,9 @@ void requireFinite(double x, const std::string& where) {
 }
 
 Params::Params(std::string context)
-    : node_(YAML::NodeType::Map), context_(std::move(context)), used_(std::make_shared<std::set<std::string>>()) {}
+    : node_(YAML::NodeType::Map),
+      context_(std::move(context)),
+      used_(std::make_shared<std::set<std::string>>()) {}
 
 namespace {
 // A missing key yields an invalid node, which cannot even be assigned to, so it is replaced
@@ -25,20 +27,26 @@ YAML::Node usableMapping(const YAML::Node& node) {
 }  // namespace
 
 Params::Params(const YAML::Node& node, std::string context)
-    : node_(usableMapping(node)), context_(std::move(context)), used_(std::make_shared<std::set<std::string>>()) {
+    : node_(usableMapping(node)),
+      context_(std::move(context)),
+      used_(std::make_shared<std::set<std::string>>()) {
   if (!node_.IsMap()) {
     throw InputError(context_, "must be a mapping of key: value");
   }
 }
 
-bool Params::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool Params::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
 YAML::Node Params::lookup(const std::string& key) const {
   used_->insert(key);
   return node_[key];
 }
 
-void Params::markUsed(const std::string& key) const { used_->insert(key); }
+void Params::markUsed(const std::string& key) const {
+  used_->insert(key);
+}
 
 double Params::getDouble(const std::string& key, double fallback) const {
   const YAML::Node n = lookup(key);
@@ -126,16 +134,21 @@ Eigen::Vector3d Params::getVector3(const std::string& key, const Eigen::Vector3d
   return v;
 }
 
-Params Params::child(const std::string& key) const { return Params(lookup(key), context_ + "." + key); }
+Params Params::child(const std::string& key) const {
+  return Params(lookup(key), context_ + "." + key);
+}
 
-YAML::Node Params::raw(const std::string& key) const { return lookup(key); }
+YAML::Node Params::raw(const std::string& key) const {
+  return lookup(key);
+}
 
 namespace {
 
 // A mapping key that is not a plain scalar (a null key "? :", a sequence or map as key) cannot
 // name a parameter; yaml-cpp's conversion would throw a bare "bad conversion".
 std::string keyName(const YAML::Node& key, const std::string& context) {
-  if (!key.IsScalar()) throw InputError(context, "a key is not a plain name (null, list or map used as a key)");
+  if (!key.IsScalar())
+    throw InputError(context, "a key is not a plain name (null, list or map used as a key)");
   return key.as<std::string>();
 }
 

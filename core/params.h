@@ -3,12 +3,11 @@
 // ("max_vell") is an error naming the key instead of a silently ignored setting.
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace morphplan {
 
@@ -17,7 +16,8 @@ class Params {
  public:
   /** Empty parameters (every get() returns its default). @param context names the source in errors. */
   explicit Params(std::string context = "params");
-  /** Wraps a YAML mapping (null is treated as empty). @param context e.g. "pipeline.yaml: frontend.params". */
+  /** Wraps a YAML mapping (null is treated as empty). @param context e.g. "pipeline.yaml: frontend.params".
+   */
   Params(const YAML::Node& node, std::string context);
 
   /** True when the key is present. Does not mark it as read. */

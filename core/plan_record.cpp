@@ -18,7 +18,9 @@ constexpr PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::No
                                     PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed};
 
 /** A double as JSON; non-finite values become null (JSON has no NaN). */
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 template <typename Vec>
 json row(const Vec& v) {
@@ -36,7 +38,8 @@ json payloadJson(const Payload& p) {
 
 json samplesJson(const PiecewiseTrajectory& trajectory, double sampleRate, double yaw) {
   json s = {{"rate_hz", sampleRate}};
-  for (const char* key : {"t", "p", "v", "a", "jerk", "r", "r_dot", "r_ddot", "q", "omega"}) s[key] = json::array();
+  for (const char* key : {"t", "p", "v", "a", "jerk", "r", "r_dot", "r_ddot", "q", "omega"})
+    s[key] = json::array();
   if (trajectory.empty()) return s;
   for (const FlatSample& f : sampleTrajectory(trajectory, 1.0 / sampleRate, yaw)) {
     s["t"].push_back(number(f.t));
@@ -87,7 +90,8 @@ class Reader {
   }
   const json& array(const json& v, const std::string& key, std::size_t size = 0) const {
     if (!v.is_array()) fail(key, "must be an array");
-    if (size && v.size() != size) fail(key, "must have " + std::to_string(size) + " entries, has " + std::to_string(v.size()));
+    if (size && v.size() != size)
+      fail(key, "must have " + std::to_string(size) + " entries, has " + std::to_string(v.size()));
     return v;
   }
   Eigen::Vector3d vector3(const json& v, const std::string& key) const {
@@ -122,12 +126,14 @@ FrontEndResult readFrontend(const Reader& in, const json& f) {
     const json& w = in.array(waypoints[i], key, 5);
     Waypoint wp;
     wp.t = in.finite(w[0], key + "[0]");
-    wp.p = Eigen::Vector3d(in.finite(w[1], key + "[1]"), in.finite(w[2], key + "[2]"), in.finite(w[3], key + "[3]"));
+    wp.p = Eigen::Vector3d(in.finite(w[1], key + "[1]"), in.finite(w[2], key + "[2]"),
+                           in.finite(w[3], key + "[3]"));
     wp.r = in.finite(w[4], key + "[4]");
     if (velocities && !(*velocities)[i].is_null()) {
       const std::string vkey = "frontend.velocities[" + std::to_string(i) + "]";
       const json& v = in.array((*velocities)[i], vkey, 4);
-      wp.v = Eigen::Vector3d(in.finite(v[0], vkey + "[0]"), in.finite(v[1], vkey + "[1]"), in.finite(v[2], vkey + "[2]"));
+      wp.v = Eigen::Vector3d(in.finite(v[0], vkey + "[0]"), in.finite(v[1], vkey + "[1]"),
+                             in.finite(v[2], vkey + "[2]"));
       wp.vr = in.finite(v[3], vkey + "[3]");
       wp.hasVelocity = true;
     }
@@ -137,9 +143,11 @@ FrontEndResult readFrontend(const Reader& in, const json& f) {
     if (!expanded->is_number_unsigned()) in.fail("frontend.expanded_nodes", "must be a non-negative integer");
     out.stats.expandedNodes = expanded->get<std::size_t>();
   }
-  if (const json* wall = in.optional(f, "wall_time_s")) out.stats.wallTimeS = in.finite(*wall, "frontend.wall_time_s");
+  if (const json* wall = in.optional(f, "wall_time_s"))
+    out.stats.wallTimeS = in.finite(*wall, "frontend.wall_time_s");
   if (const json* cost = in.optional(f, "cost")) out.stats.cost = in.finite(*cost, "frontend.cost");
-  if (const json* length = in.optional(f, "path_length")) out.stats.pathLength = in.finite(*length, "frontend.path_length");
+  if (const json* length = in.optional(f, "path_length"))
+    out.stats.pathLength = in.finite(*length, "frontend.path_length");
   return out;
 }
 
@@ -160,7 +168,8 @@ PiecewiseTrajectory readTrajectory(const Reader& in, const json& t, double& yaw)
       const std::string rkey = key + ".coefficients[" + std::to_string(k) + "]";
       const json& r = in.array(c[static_cast<std::size_t>(k)], rkey, 4);
       for (int d = 0; d < 4; ++d)
-        piece.coefficients(k, d) = in.finite(r[static_cast<std::size_t>(d)], rkey + "[" + std::to_string(d) + "]");
+        piece.coefficients(k, d) =
+            in.finite(r[static_cast<std::size_t>(d)], rkey + "[" + std::to_string(d) + "]");
     }
     out.push_back(piece);
   }
@@ -200,7 +209,8 @@ json toJson(const FrontEndResult& result) {
 }
 
 json toJson(const PlanRecord& plan, double sampleRate) {
-  if (!std::isfinite(sampleRate) || sampleRate <= 0.0) throw InputError("sample rate", "must be a finite number > 0");
+  if (!std::isfinite(sampleRate) || sampleRate <= 0.0)
+    throw InputError("sample rate", "must be a finite number > 0");
   json metrics = json::object();
   for (const auto& [key, value] : plan.metrics) metrics[key] = number(value);
   json pieces = json::array();
@@ -272,7 +282,8 @@ PlanRecord readPlanFile(const std::string& path) {
       }
     }
 
-    if (const json* mode = in.optional(root, "radius_mode")) plan.radiusMode = in.string(*mode, "radius_mode");
+    if (const json* mode = in.optional(root, "radius_mode"))
+      plan.radiusMode = in.string(*mode, "radius_mode");
     if (const json* p = in.optional(root, "payload")) {
       Payload payload;
       const std::string shape = in.string(in.member(*p, "shape", "payload"), "payload.shape");
@@ -292,7 +303,8 @@ PlanRecord readPlanFile(const std::string& path) {
     if (const json* frontend = in.optional(root, "frontend")) plan.frontend = readFrontend(in, *frontend);
     if (const json* metrics = in.optional(root, "metrics")) {
       if (!metrics->is_object()) in.fail("metrics", "must be an object");
-      for (const auto& [key, value] : metrics->items()) plan.metrics[key] = in.numberOrNull(value, "metrics." + key);
+      for (const auto& [key, value] : metrics->items())
+        plan.metrics[key] = in.numberOrNull(value, "metrics." + key);
     }
     plan.trajectory = readTrajectory(in, in.member(root, "trajectory", ""), plan.yaw);
     return plan;

@@ -12,7 +12,9 @@ namespace morphplan {
 namespace {
 
 // Which horizontal axis a wall's openings are measured along: the slab's longer one.
-int wallWidthAxis(const Primitive& p) { return p.size.x() <= p.size.y() ? 1 : 0; }
+int wallWidthAxis(const Primitive& p) {
+  return p.size.x() <= p.size.y() ? 1 : 0;
+}
 
 bool insideGap(const Primitive::Gap& g, double u, double z, double cu) {
   const double du = std::abs(u - cu);
@@ -30,10 +32,10 @@ bool insideGap(const Primitive::Gap& g, double u, double z, double cu) {
 bool primitiveContains(const Primitive& prim, const Eigen::Vector3d& p) {
   const Eigen::Vector3d d = p - prim.centre;
   switch (prim.kind) {
-    case Primitive::Kind::Box:
-      return (d.cwiseAbs().array() <= 0.5 * prim.size.array()).all();
+    case Primitive::Kind::Box: return (d.cwiseAbs().array() <= 0.5 * prim.size.array()).all();
     case Primitive::Kind::Cylinder:
-      return d.x() * d.x() + d.y() * d.y() <= prim.radius * prim.radius && std::abs(d.z()) <= 0.5 * prim.height;
+      return d.x() * d.x() + d.y() * d.y() <= prim.radius * prim.radius &&
+             std::abs(d.z()) <= 0.5 * prim.height;
     case Primitive::Kind::Wall: {
       if (!(d.cwiseAbs().array() <= 0.5 * prim.size.array()).all()) return false;
       const int axis = wallWidthAxis(prim);
@@ -48,7 +50,8 @@ bool primitiveContains(const Primitive& prim, const Eigen::Vector3d& p) {
 Bounds primitiveBounds(const Primitive& prim) {
   Bounds b;
   Eigen::Vector3d half = 0.5 * prim.size;
-  if (prim.kind == Primitive::Kind::Cylinder) half = Eigen::Vector3d(prim.radius, prim.radius, 0.5 * prim.height);
+  if (prim.kind == Primitive::Kind::Cylinder)
+    half = Eigen::Vector3d(prim.radius, prim.radius, 0.5 * prim.height);
   b.min = prim.centre - half;
   b.max = prim.centre + half;
   return b;
@@ -71,8 +74,10 @@ std::shared_ptr<octomap::OcTree> rasterisePrimitives(const std::vector<Primitive
     Eigen::Vector3i lo, hi;
     for (int a = 0; a < 3; ++a) {
       // Clamp before converting: a coordinate like 1e30 would overflow int (undefined behaviour).
-      lo[a] = static_cast<int>(std::clamp(std::ceil(box.min[a] / resolution - 0.5), double(-kOffset), double(kOffset)));
-      hi[a] = static_cast<int>(std::clamp(std::floor(box.max[a] / resolution - 0.5), double(-kOffset - 1), double(kOffset - 1)));
+      lo[a] = static_cast<int>(
+          std::clamp(std::ceil(box.min[a] / resolution - 0.5), double(-kOffset), double(kOffset)));
+      hi[a] = static_cast<int>(
+          std::clamp(std::floor(box.max[a] / resolution - 0.5), double(-kOffset - 1), double(kOffset - 1)));
     }
     for (int i = lo.x(); i <= hi.x(); ++i)
       for (int j = lo.y(); j <= hi.y(); ++j)

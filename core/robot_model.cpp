@@ -4,8 +4,8 @@
 #include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -80,7 +80,8 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& path) {
   // urdfdom skips a malformed element with an error and still returns a model: any error counts.
   if (!model || !handler.errors.empty()) {
     std::string what = "not a valid URDF";
-    for (std::size_t i = 0; i < handler.errors.size() && i < 2; ++i) what += (i ? "; " : ": ") + handler.errors[i];
+    for (std::size_t i = 0; i < handler.errors.size() && i < 2; ++i)
+      what += (i ? "; " : ": ") + handler.errors[i];
     throw InputError(path, what);
   }
   return model;
@@ -97,15 +98,15 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose, const std::string& where) {
 }
 
 /** Inertia tensor about the link's centre of mass, link axes; rejects non-physical tensors. */
-Eigen::Matrix3d linkInertia(const urdf::Inertial& in, const Eigen::Matrix3d& frame, const std::string& where) {
+Eigen::Matrix3d linkInertia(const urdf::Inertial& in, const Eigen::Matrix3d& frame,
+                            const std::string& where) {
   const double v[6] = {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
   for (double x : v) requireFinite(x, where + " inertia");
   Eigen::Matrix3d inertia;
   inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
   const double tol = 1e-9 * principal.cwiseAbs().maxCoeff();
-  if (principal.minCoeff() <= 0.0)
-    throw InputError(where + " inertia", "must be positive definite");
+  if (principal.minCoeff() <= 0.0) throw InputError(where + " inertia", "must be positive definite");
   if (principal[0] + principal[1] < principal[2] - tol)
     throw InputError(where + " inertia", "principal moments violate the triangle inequality");
   return frame * inertia * frame.transpose();
@@ -135,7 +136,7 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
   std::map<std::string, int> index;
   int mimicCount = 0;
   std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link,
-                                                                          int parent) {
+                                                                        int parent) {
     const std::string where = urdfPath + ": link '" + link->name + "'";
     auto data = std::make_shared<LinkData>();
     data->name = link->name;
@@ -181,15 +182,16 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
   if (!urdfModel->getRoot()) throw InputError(urdfPath, "no root link");
   visit(urdfModel->getRoot(), -1);
   if (mimicCount != 3)
-    throw InputError(urdfPath, "expected 3 joints with <mimic joint=\"morph\">, found " + std::to_string(mimicCount));
+    throw InputError(urdfPath,
+                     "expected 3 joints with <mimic joint=\"morph\">, found " + std::to_string(mimicCount));
 
   // Actuator YAML.
   const Params yaml(loadYamlFile(yamlPath), yamlPath);
   // Every figure must be in the file: a forgotten key must not fall back to a built-in value.
-  for (const char* key : {"thrust_coefficient_n_per_rpm2", "torque_coefficient_nm_per_rpm2", "motor_time_constant_s",
-                          "rotor_thrust_min_n", "rotor_thrust_max_n", "servo_time_constant_s",
-                          "servo_angle_at_min_radius_rad", "servo_angle_at_max_radius_rad", "rotors",
-                          "collision_height_m"})
+  for (const char* key :
+       {"thrust_coefficient_n_per_rpm2", "torque_coefficient_nm_per_rpm2", "motor_time_constant_s",
+        "rotor_thrust_min_n", "rotor_thrust_max_n", "servo_time_constant_s", "servo_angle_at_min_radius_rad",
+        "servo_angle_at_max_radius_rad", "rotors", "collision_height_m"})
     if (!yaml.has(key)) throw InputError(yamlPath + "." + key, "missing key");
   ActuatorParams& a = robot->actuators_;
   a.thrustCoefficient = yaml.getPositive("thrust_coefficient_n_per_rpm2", a.thrustCoefficient);
@@ -203,7 +205,8 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
   a.servoAngleAtMinRadius = yaml.getDouble("servo_angle_at_min_radius_rad", a.servoAngleAtMinRadius);
   a.servoAngleAtMaxRadius = yaml.getDouble("servo_angle_at_max_radius_rad", a.servoAngleAtMaxRadius);
   if (a.servoAngleAtMinRadius == a.servoAngleAtMaxRadius)
-    throw InputError(yamlPath + ".servo_angle_at_max_radius_rad", "must differ from servo_angle_at_min_radius_rad");
+    throw InputError(yamlPath + ".servo_angle_at_max_radius_rad",
+                     "must differ from servo_angle_at_min_radius_rad");
   a.collisionHeight = yaml.getPositive("collision_height_m", a.collisionHeight);
 
   const YAML::Node rotors = yaml.raw("rotors");
@@ -212,9 +215,11 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
   for (std::size_t j = 0; j < 4; ++j) {
     const Params rotor(rotors[j], yamlPath + ".rotors[" + std::to_string(j) + "]");
     const std::string link = rotor.getString("link", "");
-    if (!index.count(link)) throw InputError(rotor.context() + ".link", "no link '" + link + "' in " + urdfPath);
+    if (!index.count(link))
+      throw InputError(rotor.context() + ".link", "no link '" + link + "' in " + urdfPath);
     for (std::size_t k = 0; k < j; ++k)
-      if (robot->rotorLinks_[k] == link) throw InputError(rotor.context() + ".link", "rotor '" + link + "' listed twice");
+      if (robot->rotorLinks_[k] == link)
+        throw InputError(rotor.context() + ".link", "rotor '" + link + "' listed twice");
     const int spin = rotor.getInt("spin", 0, -1, 1);
     if (spin == 0) throw InputError(rotor.context() + ".spin", "must be +1 or -1");
     rotor.finish();
@@ -226,11 +231,13 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
 
   // The URDF collision cylinder, when present, must agree with the YAML height.
   const urdf::LinkConstSharedPtr root = urdfModel->getRoot();
-  if (root->collision && root->collision->geometry && root->collision->geometry->type == urdf::Geometry::CYLINDER) {
+  if (root->collision && root->collision->geometry &&
+      root->collision->geometry->type == urdf::Geometry::CYLINDER) {
     const auto* cyl = static_cast<const urdf::Cylinder*>(root->collision->geometry.get());
     if (std::abs(cyl->length - a.collisionHeight) > 1e-9)
-      throw InputError(yamlPath + ".collision_height_m",
-                       "disagrees with the collision cylinder length of link '" + root->name + "' in " + urdfPath);
+      throw InputError(
+          yamlPath + ".collision_height_m",
+          "disagrees with the collision cylinder length of link '" + root->name + "' in " + urdfPath);
   }
 
   // Thrust must point along body z, and the layout must be controllable over the whole range.
@@ -240,7 +247,8 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
     for (std::size_t j = 0; j < 4; ++j) {
       const Eigen::Vector3d axis = poses[robot->rotorIndex_[j]].linear().col(2);
       if (axis.z() < 1.0 - 1e-9)
-        throw InputError(urdfPath, "rotor link '" + robot->rotorLinks_[j] + "' z axis must be the body z axis");
+        throw InputError(urdfPath,
+                         "rotor link '" + robot->rotorLinks_[j] + "' z axis must be the body z axis");
     }
     const Eigen::JacobiSVD<Eigen::Matrix4d> svd(robot->allocation(r));
     if (svd.singularValues()(3) < 1e-9 * svd.singularValues()(0))
@@ -283,7 +291,9 @@ std::shared_ptr<const RobotModel> RobotModel::loadDefault() {
   throw InputError("rr.urdf", "shipped robot model not found (looked in " + tried + ")");
 }
 
-double RobotModel::clampRadius(double r) const { return std::min(std::max(r, rMin_), rMax_); }
+double RobotModel::clampRadius(double r) const {
+  return std::min(std::max(r, rMin_), rMax_);
+}
 
 double RobotModel::checkedRadius(double r) const {
   requireFinite(r, "radius");
@@ -309,7 +319,8 @@ MassProperties RobotModel::massProperties(double r, const Payload* payload) cons
   parts.reserve(links_.size() + 1);
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const Eigen::Matrix3d& rot = poses[i].linear();
-    parts.emplace_back(links_[i]->mass, poses[i] * links_[i]->com, rot * links_[i]->inertia * rot.transpose());
+    parts.emplace_back(links_[i]->mass, poses[i] * links_[i]->com,
+                       rot * links_[i]->inertia * rot.transpose());
   }
   if (payload) {
     payload->validate("payload");
@@ -345,14 +356,16 @@ Eigen::Matrix4d RobotModel::allocation(double r, const Eigen::Vector3d& com) con
   for (std::size_t j = 0; j < 4; ++j) {
     const Eigen::Vector3d arm = l[j] - com;
     // tau = arm x (t e_z) = t [arm_y, -arm_x, 0]; a counter-clockwise rotor (+1) pushes the body clockwise.
-    h.col(static_cast<Eigen::Index>(j)) << 1.0, arm.y(), -arm.x(), -actuators_.spinDirections[j] * yawPerThrust;
+    h.col(static_cast<Eigen::Index>(j)) << 1.0, arm.y(), -arm.x(),
+        -actuators_.spinDirections[j] * yawPerThrust;
   }
   return h;
 }
 
 double RobotModel::servoAngle(double r) const {
   const double s = (checkedRadius(r) - rMin_) / (rMax_ - rMin_);
-  return actuators_.servoAngleAtMinRadius + s * (actuators_.servoAngleAtMaxRadius - actuators_.servoAngleAtMinRadius);
+  return actuators_.servoAngleAtMinRadius +
+         s * (actuators_.servoAngleAtMaxRadius - actuators_.servoAngleAtMinRadius);
 }
 
 double RobotModel::radiusFromServoAngle(double theta) const {

@@ -10,9 +10,13 @@ namespace detail {
 
 SceneRng::SceneRng(std::uint64_t seed) : engine_(seed) {}
 
-double SceneRng::unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+double SceneRng::unit() {
+  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+}
 
-double SceneRng::uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+double SceneRng::uniform(double lo, double hi) {
+  return lo + (hi - lo) * unit();
+}
 
 std::uint64_t SceneRng::below(std::uint64_t n) {
   if (n <= 1) return 0;
@@ -23,11 +27,15 @@ std::uint64_t SceneRng::below(std::uint64_t n) {
   return x % n;
 }
 
-double snapTo(double x, double step) { return std::round(x / step) * step; }
+double snapTo(double x, double step) {
+  return std::round(x / step) * step;
+}
 
 }  // namespace detail
 
-std::vector<std::string> scenePresetNames() { return {"narrow_gaps", "grasp_transport", "pillars"}; }
+std::vector<std::string> scenePresetNames() {
+  return {"narrow_gaps", "grasp_transport", "pillars"};
+}
 
 Scene generateScene(const std::string& preset, std::uint64_t seed, const SceneGeneratorOptions& options) {
   if (!std::isfinite(options.rMin) || !std::isfinite(options.rMax) || options.rMin <= 0.0 ||

@@ -76,7 +76,6 @@ void finishScene(Scene& scene);
 std::vector<std::string> scenePresetNames();
 
 /** Generates a preset scene. InputError for an unknown preset (listing the known ones). */
-Scene generateScene(const std::string& preset, std::uint64_t seed,
-                    const SceneGeneratorOptions& options = {});
+Scene generateScene(const std::string& preset, std::uint64_t seed, const SceneGeneratorOptions& options = {});
 
 }  // namespace morphplan

@@ -159,8 +159,10 @@ void requireReasonableGrid(const std::vector<Primitive>& prims, const Bounds& bo
     const Eigen::Vector3d n = ((b.max - b.min) / res).cwiseMax(0.0) + Eigen::Vector3d::Ones();
     cells += n.prod();
   }
-  if (cells > 5e7) throw InputError(where, "resolution too fine for the primitives (over 5e7 voxels to test)");
-  if ((bounds.min.cwiseAbs().array() / res >= 32000.0).any() || (bounds.max.cwiseAbs().array() / res >= 32000.0).any())
+  if (cells > 5e7)
+    throw InputError(where, "resolution too fine for the primitives (over 5e7 voxels to test)");
+  if ((bounds.min.cwiseAbs().array() / res >= 32000.0).any() ||
+      (bounds.max.cwiseAbs().array() / res >= 32000.0).any())
     throw InputError(where, "bounds too large for the octree at this resolution");
 }
 
@@ -173,7 +175,8 @@ ScenePtr loadYamlScene(const std::string& path) {
   scene->name = fs::path(path).stem().string();
   if (top.has("name")) {
     const YAML::Node n = top.raw("name");
-    if (!n.IsScalar() || n.as<std::string>().empty()) throw InputError(path + ": name", "expected a non-empty string");
+    if (!n.IsScalar() || n.as<std::string>().empty())
+      throw InputError(path + ": name", "expected a non-empty string");
     scene->name = n.as<std::string>();
   }
   if (!top.has("map")) throw InputError(path + ": map", "is required (file: or primitives:)");
@@ -182,7 +185,8 @@ ScenePtr loadYamlScene(const std::string& path) {
     const YAML::Node list = map.raw("primitives");
     if (!list.IsSequence()) throw InputError(map.context() + ".primitives", "expected a list");
     for (std::size_t i = 0; i < list.size(); ++i)
-      scene->primitives.push_back(parsePrimitive(list[i], map.context() + ".primitives[" + std::to_string(i) + "]"));
+      scene->primitives.push_back(
+          parsePrimitive(list[i], map.context() + ".primitives[" + std::to_string(i) + "]"));
   }
   const bool hasResolution = map.has("resolution");
   const double resolution = map.getPositive("resolution", 0.1);
@@ -210,7 +214,8 @@ ScenePtr loadYamlScene(const std::string& path) {
     }
     scene->bounds = bounds ? *bounds : treeBox(*scene->octree);
   } else {
-    if (scene->primitives.empty()) throw InputError(map.context(), "needs file: or a non-empty primitives: list");
+    if (scene->primitives.empty())
+      throw InputError(map.context(), "needs file: or a non-empty primitives: list");
     scene->resolution = resolution;
     scene->bounds = bounds ? *bounds : primitivesBox(scene->primitives);
     requireReasonableGrid(scene->primitives, scene->bounds, resolution, map.context() + ".resolution");
@@ -230,7 +235,8 @@ ScenePtr loadYamlScene(const std::string& path) {
     } catch (const YAML::Exception&) {
       throw InputError(path + ": grasp_radius_m", "expected a number");
     }
-    if (!std::isfinite(r) || r <= 0.0) throw InputError(path + ": grasp_radius_m", "must be a finite number > 0");
+    if (!std::isfinite(r) || r <= 0.0)
+      throw InputError(path + ": grasp_radius_m", "must be a finite number > 0");
     scene->graspRadius = r;
   }
   top.finish();
@@ -238,8 +244,8 @@ ScenePtr loadYamlScene(const std::string& path) {
     const auto& e = std::string(which) == "start" ? scene->start : scene->goal;
     if (e && !scene->bounds.contains(e->position))
       throw InputError(path + ": " + which + ".position",
-                       formatVector(e->position) + " lies outside the bounds " + formatVector(scene->bounds.min) +
-                           " .. " + formatVector(scene->bounds.max));
+                       formatVector(e->position) + " lies outside the bounds " +
+                           formatVector(scene->bounds.min) + " .. " + formatVector(scene->bounds.max));
   }
   return scene;
 }
@@ -249,7 +255,8 @@ ScenePtr loadYamlScene(const std::string& path) {
 ScenePtr loadScene(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path, "is a directory, expected a scene YAML or .bt/.ot map");
+  if (fs::is_directory(path, ec))
+    throw InputError(path, "is a directory, expected a scene YAML or .bt/.ot map");
   if (hasExtension(path, ".bt") || hasExtension(path, ".ot")) {
     auto scene = std::make_shared<Scene>();
     scene->sourcePath = path;

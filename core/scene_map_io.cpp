@@ -65,7 +65,8 @@ Header parseHeader(const std::string& bytes, const std::string& firstLine, const
       haveId = true;
     } else if (key == "size") {
       long long v = -1;
-      if (!(ls >> v) || v < 0 || v > 0xffffffffLL) throw InputError(path, "corrupt OctoMap header (bad size)");
+      if (!(ls >> v) || v < 0 || v > 0xffffffffLL)
+        throw InputError(path, "corrupt OctoMap header (bad size)");
       h.size = static_cast<unsigned long long>(v);
       haveSize = true;
     } else if (key == "res") {
@@ -128,7 +129,8 @@ class FullValidator {
 
  private:
   void node(int depth) {
-    if (pos_ + sizeof(float) + 1 > bytes_.size()) throw InputError(path_, "corrupt OctoMap file (truncated data)");
+    if (pos_ + sizeof(float) + 1 > bytes_.size())
+      throw InputError(path_, "corrupt OctoMap file (truncated data)");
     float value = 0.0f;
     std::memcpy(&value, bytes_.data() + pos_, sizeof(float));
     if (!std::isfinite(value)) throw InputError(path_, "corrupt OctoMap file (non-finite occupancy)");
@@ -171,8 +173,7 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
   const bool full = endsWith(path, ".ot");
   const char* first = full ? kFullHeader : kBinaryHeader;
   const Header h = parseHeader(bytes, first, path);
-  if (h.id != "OcTree")
-    throw InputError(path, "unsupported octree type '" + h.id + "' (expected OcTree)");
+  if (h.id != "OcTree") throw InputError(path, "unsupported octree type '" + h.id + "' (expected OcTree)");
   std::size_t end = h.dataOffset;
   unsigned long long nodes = 0;
   if (h.size > 0) {

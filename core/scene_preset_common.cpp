@@ -15,7 +15,9 @@ double gridCoord(double units, double res) {
   return units * res;
 }
 
-double roundMm(double x) { return std::round(x * 1000.0) / 1000.0; }
+double roundMm(double x) {
+  return std::round(x * 1000.0) / 1000.0;
+}
 
 void requireRange(double value, double lo, double hi, const std::string& name) {
   if (!std::isfinite(value) || value < lo || value > hi) {

@@ -12,10 +12,10 @@
 namespace morphplan::detail {
 namespace {
 
-constexpr double kRes = 0.02;           // fine enough to hold the 8 cm margins exactly
+constexpr double kRes = 0.02;  // fine enough to hold the 8 cm margins exactly
 constexpr double kLength = 8.0, kWidth = 4.0, kHeight = 3.0;
-constexpr double kMargin = 0.08;        // total extra width/height of the gap, m
-constexpr double kBodyHeight = 0.10;    // ring (collision cylinder) height h, m
+constexpr double kMargin = 0.08;      // total extra width/height of the gap, m
+constexpr double kBodyHeight = 0.10;  // ring (collision cylinder) height h, m
 constexpr double kWallThickness = 0.10;
 
 // The gap's dimensions must be whole voxels so the octree holds them exactly.

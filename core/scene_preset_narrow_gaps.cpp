@@ -14,12 +14,12 @@ namespace {
 
 constexpr double kFlightHeight = 1.5;
 constexpr double kWallThickness = 0.2;
-constexpr double kOpenEnd = 1.2;        // width of each wall's open end, m
-constexpr double kGapHeight = 0.8;      // height of a gap window, m
-constexpr double kWallKeepOut = 1.0;    // pillar-free distance before and after every wall, m
+constexpr double kOpenEnd = 1.2;          // width of each wall's open end, m
+constexpr double kGapHeight = 0.8;        // height of a gap window, m
+constexpr double kWallKeepOut = 1.0;      // pillar-free distance before and after every wall, m
 constexpr double kEndpointKeepOut = 1.5;  // pillar-free distance around start and goal, m
-constexpr double kPillarSpacing = 0.7;  // min distance between pillar bounding circles, m
-constexpr double kGapMargin = 0.05;     // min clearance per side for a min-size robot in a gap, m
+constexpr double kPillarSpacing = 0.7;    // min distance between pillar bounding circles, m
+constexpr double kGapMargin = 0.05;       // min clearance per side for a min-size robot in a gap, m
 
 struct Pillar {
   double x, y, radius;  // bounding circle
@@ -34,16 +34,19 @@ Scene generateNarrowGaps(std::uint64_t seed, const SceneGeneratorOptions& o) {
   requireRange(o.resolution, 0.02, 0.2, "resolution");
   requireRange(o.wallCount, 1, 200, "wallCount");
   if (o.length / (o.wallCount + 1) < 4.0) throw InputError("wallCount", "walls must be at least 4 m apart");
-  if (o.pillarCount < -1 || o.pillarCount > 100000) throw InputError("pillarCount", "must be -1 or in [0, 100000]");
+  if (o.pillarCount < -1 || o.pillarCount > 100000)
+    throw InputError("pillarCount", "must be -1 or in [0, 100000]");
   const double res = o.resolution, L = o.length, W = o.width, H = o.height;
 
   // Gap widths measured on the voxel grid: whole voxels in (2 r_min + 2 margin, 2 r_max).
   std::vector<int> gapVoxels;
   for (int n = 1; n * res < 2.0 * o.rMax; ++n)
-    if (n * res > 2.0 * o.rMin + 2.0 * kGapMargin + 1e-9 && n * res < 2.0 * o.rMax - 1e-9) gapVoxels.push_back(n);
+    if (n * res > 2.0 * o.rMin + 2.0 * kGapMargin + 1e-9 && n * res < 2.0 * o.rMax - 1e-9)
+      gapVoxels.push_back(n);
   if (gapVoxels.empty()) {
     std::ostringstream os;
-    os << "no whole number of " << res << " m voxels lies between 2 r_min + " << 2 * kGapMargin << " and 2 r_max";
+    os << "no whole number of " << res << " m voxels lies between 2 r_min + " << 2 * kGapMargin
+       << " and 2 r_max";
     throw InputError("resolution", os.str());
   }
 
@@ -76,7 +79,8 @@ Scene generateNarrowGaps(std::uint64_t seed, const SceneGeneratorOptions& o) {
 
     auto addGap = [&](long yLo, long zLo, long n) {
       Primitive::Gap g;
-      g.centre = Eigen::Vector3d(wall.centre.x(), gridCoord(yLo + 0.5 * n, res), gridCoord(zLo + 0.5 * gapHVox, res));
+      g.centre = Eigen::Vector3d(wall.centre.x(), gridCoord(yLo + 0.5 * n, res),
+                                 gridCoord(zLo + 0.5 * gapHVox, res));
       g.width = gridCoord(n, res);
       g.height = gridCoord(gapHVox, res);
       wall.gaps.push_back(g);
@@ -98,7 +102,8 @@ Scene generateNarrowGaps(std::uint64_t seed, const SceneGeneratorOptions& o) {
         if (std::abs(y2 - yLo) * res < 1.5) continue;
         const long zHi = heightVox - gapHVox - std::lround(0.5 / res);
         const long zMin = std::lround(0.5 / res);
-        const long z2 = zMin + static_cast<long>(rng.below(static_cast<std::uint64_t>(std::max(1L, zHi - zMin + 1))));
+        const long z2 =
+            zMin + static_cast<long>(rng.below(static_cast<std::uint64_t>(std::max(1L, zHi - zMin + 1))));
         addGap(y2, z2, n2);
         break;
       }

@@ -11,7 +11,8 @@ Scene generatePillars(std::uint64_t seed, const SceneGeneratorOptions& o) {
   requireRange(o.length, 4.0, 2000.0, "length");
   requireRange(o.width, 4.0, 100.0, "width");
   requireRange(o.resolution, 0.02, 0.5, "resolution");
-  if (o.pillarCount < -1 || o.pillarCount > 100000) throw InputError("pillarCount", "must be -1 or in [0, 100000]");
+  if (o.pillarCount < -1 || o.pillarCount > 100000)
+    throw InputError("pillarCount", "must be -1 or in [0, 100000]");
   constexpr double kHeight = 3.0, kFlight = 1.5, kKeepOut = 1.0;
   const double L = o.length, W = o.width;
   SceneRng rng(seed);

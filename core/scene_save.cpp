@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 
 // Shortest decimal that reads back as the same double ("0.1", not "0.10000000000000001").
 
-std::string vec(const Eigen::Vector3d& v) { return "[" + shortestDecimal(v.x()) + ", " + shortestDecimal(v.y()) + ", " + shortestDecimal(v.z()) + "]"; }
+std::string vec(const Eigen::Vector3d& v) {
+  return "[" + shortestDecimal(v.x()) + ", " + shortestDecimal(v.y()) + ", " + shortestDecimal(v.z()) + "]";
+}
 
 bool plainName(const std::string& s) {
   if (s.empty()) return false;
@@ -42,8 +44,8 @@ std::string quoted(const std::string& s) {
 std::string gapYaml(const Primitive::Gap& g) {
   std::ostringstream os;
   const bool cross = g.shape == Primitive::Gap::Shape::Cross;
-  os << "{shape: " << (cross ? "cross" : "rectangle") << ", centre: " << vec(g.centre) << ", width: " << shortestDecimal(g.width)
-     << ", height: " << shortestDecimal(g.height);
+  os << "{shape: " << (cross ? "cross" : "rectangle") << ", centre: " << vec(g.centre)
+     << ", width: " << shortestDecimal(g.width) << ", height: " << shortestDecimal(g.height);
   if (cross)
     os << ", arm_width: " << shortestDecimal(g.armWidth) << ", arm_height: " << shortestDecimal(g.armHeight)
        << ", arm_offset: " << shortestDecimal(g.armOffset);
@@ -131,8 +133,9 @@ std::string sceneToYaml(const Scene& scene, const std::string& mapFile) {
   }
   if (scene.payload) {
     const Payload& p = *scene.payload;
-    os << "payload: {shape: " << (p.shape == Payload::Shape::Cylinder ? "cylinder" : "box") << ", size: " << vec(p.size)
-       << ", mass_kg: " << shortestDecimal(p.mass) << ", offset: " << vec(p.offset) << "}\n";
+    os << "payload: {shape: " << (p.shape == Payload::Shape::Cylinder ? "cylinder" : "box")
+       << ", size: " << vec(p.size) << ", mass_kg: " << shortestDecimal(p.mass)
+       << ", offset: " << vec(p.offset) << "}\n";
   }
   if (scene.graspRadius) os << "grasp_radius_m: " << shortestDecimal(*scene.graspRadius) << "\n";
   return os.str();
@@ -150,7 +153,8 @@ void saveScene(const Scene& scene, const std::string& yamlPath) {
   // The header OctoMap's writeBinaryConst writes, followed by the header-only data writer
   // (the library's own writer prints debug output on stderr).
   std::ostringstream bt;
-  bt << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
+  bt << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
+        "is!)\n#\n";
   bt << "id " << tree->getTreeType() << "\n";
   bt << "size " << tree->size() << "\n";
   bt << "res " << shortestDecimal(tree->getResolution()) << "\n";

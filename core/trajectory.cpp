@@ -17,7 +17,8 @@ PiecewiseTrajectory::PiecewiseTrajectory(std::vector<TrajectoryPiece> pieces) : 
     const std::string where = "trajectory.pieces[" + std::to_string(i) + "]";
     const double d = pieces_[i].duration;
     if (!std::isfinite(d) || d <= 0.0) throw InputError(where + ".duration", "must be a finite number > 0");
-    if (!pieces_[i].coefficients.allFinite()) throw InputError(where + ".coefficients", "must be finite numbers");
+    if (!pieces_[i].coefficients.allFinite())
+      throw InputError(where + ".coefficients", "must be finite numbers");
     startTimes_.push_back(totalDuration_);
     totalDuration_ += d;
   }

@@ -59,9 +59,10 @@ PipelineConfig loadPipeline(const std::string& path) {
 
   cfg.safetyMargin = root.getPositive("safety_margin_m", cfg.safetyMargin, true);
   cfg.fieldMaxDistance = root.getPositive("field_max_distance_m", cfg.fieldMaxDistance);
-  cfg.fieldMethod = root.getChoice("field_method", "dynamic_edt3d", {"dynamic_edt3d", "separable"}) == "separable"
-                        ? EdtMethod::Separable
-                        : EdtMethod::DynamicEdt3d;
+  cfg.fieldMethod =
+      root.getChoice("field_method", "dynamic_edt3d", {"dynamic_edt3d", "separable"}) == "separable"
+          ? EdtMethod::Separable
+          : EdtMethod::DynamicEdt3d;
 
   Params body = root.child("body");
   cfg.sampling.nTheta = body.getInt("n_theta", cfg.sampling.nTheta, 3, 720);
@@ -141,7 +142,8 @@ PlanningProblem makePlanningProblem(ScenePtr scene, RobotModelPtr robot, const P
   problem.limits = pipeline.limits;
   problem.safetyMargin = pipeline.safetyMargin;
   problem.sampling = pipeline.sampling;
-  if (pipeline.usePayload) problem.payload = pipeline.payload ? pipeline.payload : scene->payload ? scene->payload : Payload{};
+  if (pipeline.usePayload)
+    problem.payload = pipeline.payload ? pipeline.payload : scene->payload ? scene->payload : Payload{};
   problem.timeBudgetS = pipeline.frontendTimeBudgetS;
   problem.seed = overrides.seed.value_or(1);
 

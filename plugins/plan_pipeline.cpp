@@ -59,7 +59,8 @@ MetricOptions metricOptionsFor(const PipelineConfig& pipeline) {
 
 namespace {
 
-nlohmann::json pipelineJson(const PipelineConfig& cfg, const std::string& frontendType, const YAML::Node& frontendParams) {
+nlohmann::json pipelineJson(const PipelineConfig& cfg, const std::string& frontendType,
+                            const YAML::Node& frontendParams) {
   nlohmann::json j;
   j["name"] = cfg.name;
   j["path"] = cfg.path;
@@ -81,8 +82,8 @@ nlohmann::json pipelineJson(const PipelineConfig& cfg, const std::string& fronte
 
 }  // namespace
 
-PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& cfg, const PluginRegistry& registry,
-                              const PlanRunOptions& options) {
+PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& cfg,
+                              const PluginRegistry& registry, const PlanRunOptions& options) {
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   PlanRunResult run;
@@ -117,8 +118,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   rec.metrics["frontend_time_s"] = rec.frontend.stats.wallTimeS;
   if (options.verbose)
     std::cerr << "front-end: " << toString(rec.frontend.status) << ", " << rec.frontend.waypoints.size()
-              << " waypoints, " << rec.frontend.stats.wallTimeS << " s" << (rec.frontend.message.empty() ? "" : ": ")
-              << rec.frontend.message << "\n";
+              << " waypoints, " << rec.frontend.stats.wallTimeS << " s"
+              << (rec.frontend.message.empty() ? "" : ": ") << rec.frontend.message << "\n";
   if (!rec.frontend.success() || options.frontendOnly) {
     rec.status = rec.frontend.status;
     rec.message = rec.frontend.message;
@@ -150,7 +151,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
       // voxel (collision/distance_field.h), so a trajectory can keep the margin on the field
       // and still touch a corner; raised weights cannot see that. A retry after a collision
       // therefore also widens the margin by that rounding bound per attempt.
-      optProblem.safetyMargin = problem.safetyMargin + attempt * kCornerRounding * problem.collision.field->resolution();
+      optProblem.safetyMargin =
+          problem.safetyMargin + attempt * kCornerRounding * problem.collision.field->resolution();
     }
     run.optimizer = optimizer->optimize(optProblem, rec.frontend);
     ++run.attempts;
@@ -170,8 +172,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     verifyTime += run.verification.wallTimeS;
     if (options.verbose)
       std::cerr << "verification: " << (run.verification.passed ? "passed" : run.verification.message) << " ("
-                << run.verification.posesChecked << " poses, " << run.verification.fclQueries << " FCL queries, "
-                << run.verification.wallTimeS << " s)\n";
+                << run.verification.posesChecked << " poses, " << run.verification.fclQueries
+                << " FCL queries, " << run.verification.wallTimeS << " s)\n";
     if (run.verification.passed) {
       rec.status = PlanStatus::Success;
       rec.message.clear();
@@ -180,7 +182,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     }
     rec.status = PlanStatus::VerificationFailed;
     rec.message = "verification failed: " + run.verification.message;
-    collided = run.verification.failedCheck == "collision" || run.verification.failedCheck == "payload_collision";
+    collided =
+        run.verification.failedCheck == "collision" || run.verification.failedCheck == "payload_collision";
   }
   if (rec.status == PlanStatus::Success) {
     const auto m0 = Clock::now();
@@ -198,7 +201,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
 PlanRunResult runPlanPipeline(ScenePtr scene, RobotModelPtr robot, const PipelineConfig& pipeline,
                               const PluginRegistry& registry, const QueryOverrides& overrides,
                               const PlanRunOptions& options) {
-  const PlanningProblem problem = makePlanningProblem(std::move(scene), std::move(robot), pipeline, overrides);
+  const PlanningProblem problem =
+      makePlanningProblem(std::move(scene), std::move(robot), pipeline, overrides);
   return runPlanPipeline(problem, pipeline, registry, options);
 }
 

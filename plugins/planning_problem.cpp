@@ -9,7 +9,8 @@ RadiusMode parseRadiusMode(const std::string& name, const std::string& where) {
   if (name == "max_size") return RadiusMode::MaxSize;
   if (name == "min_size") return RadiusMode::MinSize;
   if (name == "fixed") return RadiusMode::Fixed;
-  throw InputError(where, "unknown radius mode '" + name + "' (expected adaptive, max_size, min_size or fixed)");
+  throw InputError(where,
+                   "unknown radius mode '" + name + "' (expected adaptive, max_size, min_size or fixed)");
 }
 
 const char* toString(RadiusMode mode) {

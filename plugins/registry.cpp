@@ -25,17 +25,19 @@ template <class C, class Map>
 std::unique_ptr<C> make(const Map& map, const char* kind, const std::string& type, const Params& params) {
   const auto it = map.find(type);
   if (it == map.end())
-    throw InputError(params.context(), std::string("unknown ") + kind + " type '" + type + "' (known: " +
-                                           joined(map) + ")");
+    throw InputError(params.context(),
+                     std::string("unknown ") + kind + " type '" + type + "' (known: " + joined(map) + ")");
   std::unique_ptr<C> component = it->second.factory(params);
   params.finish();
   return component;
 }
 
 template <class Map, class Factory>
-void add(Map& map, const char* kind, const std::string& name, Factory factory, const std::string& description) {
+void add(Map& map, const char* kind, const std::string& name, Factory factory,
+         const std::string& description) {
   if (name.empty()) throw InputError("plugin registry", std::string("empty ") + kind + " name");
-  if (map.count(name)) throw InputError("plugin registry", std::string(kind) + " '" + name + "' is registered twice");
+  if (map.count(name))
+    throw InputError("plugin registry", std::string(kind) + " '" + name + "' is registered twice");
   map[name] = {std::move(factory), description};
 }
 
@@ -64,9 +66,15 @@ ControllerPtr PluginRegistry::makeController(const std::string& type, const Para
   return make<Controller>(controllers_, "controller", type, params);
 }
 
-std::vector<std::string> PluginRegistry::frontEndNames() const { return namesOf(frontEnds_); }
-std::vector<std::string> PluginRegistry::optimizerNames() const { return namesOf(optimizers_); }
-std::vector<std::string> PluginRegistry::controllerNames() const { return namesOf(controllers_); }
+std::vector<std::string> PluginRegistry::frontEndNames() const {
+  return namesOf(frontEnds_);
+}
+std::vector<std::string> PluginRegistry::optimizerNames() const {
+  return namesOf(optimizers_);
+}
+std::vector<std::string> PluginRegistry::controllerNames() const {
+  return namesOf(controllers_);
+}
 
 std::string PluginRegistry::describe(const std::string& name) const {
   if (auto it = frontEnds_.find(name); it != frontEnds_.end()) return it->second.description;

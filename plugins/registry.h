@@ -25,12 +25,14 @@ using PluginFactory = std::function<std::unique_ptr<Component>(const Params& par
 class PluginRegistry {
  public:
   /** Adds a front-end; InputError if the name is taken. */
-  void addFrontEnd(const std::string& name, PluginFactory<FrontEnd> factory, const std::string& description = "");
+  void addFrontEnd(const std::string& name, PluginFactory<FrontEnd> factory,
+                   const std::string& description = "");
   /** Adds a trajectory optimizer. */
   void addOptimizer(const std::string& name, PluginFactory<TrajectoryOptimizer> factory,
                     const std::string& description = "");
   /** Adds a controller. */
-  void addController(const std::string& name, PluginFactory<Controller> factory, const std::string& description = "");
+  void addController(const std::string& name, PluginFactory<Controller> factory,
+                     const std::string& description = "");
 
   /** Creates a front-end; InputError listing the known names for an unknown type, or naming
    *  unknown parameter keys. */

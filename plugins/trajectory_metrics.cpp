@@ -27,7 +27,8 @@ std::map<std::string, double> computeTrajectoryMetrics(const PlanningProblem& pr
   for (const auto& piece : trajectory.pieces()) {
     const double T = piece.duration, T2 = T * T, T3 = T2 * T, T4 = T2 * T2, T5 = T4 * T;
     for (int col = 0; col < 4; ++col) {
-      const double c3 = piece.coefficients(3, col), c4 = piece.coefficients(4, col), c5 = piece.coefficients(5, col);
+      const double c3 = piece.coefficients(3, col), c4 = piece.coefficients(4, col),
+                   c5 = piece.coefficients(5, col);
       const double e = 36 * c3 * c3 * T + 144 * c3 * c4 * T2 + 240 * c3 * c5 * T3 + 192 * c4 * c4 * T3 +
                        720 * c4 * c5 * T4 + 720 * c5 * c5 * T5;
       (col < 3 ? pce : rce) += e;
@@ -47,7 +48,8 @@ std::map<std::string, double> computeTrajectoryMetrics(const PlanningProblem& pr
   const Eigen::Vector3d g(0.0, 0.0, kGravity);
   for (int k = 0; k <= n; ++k) {
     const double t = k * h, w = (k == 0 || k == n) ? 0.5 * h : h;
-    const Eigen::Vector4d s = trajectory.evaluate(t), v = trajectory.evaluate(t, 1), a = trajectory.evaluate(t, 2);
+    const Eigen::Vector4d s = trajectory.evaluate(t), v = trajectory.evaluate(t, 1),
+                          a = trajectory.evaluate(t, 2);
     const double dev = (s(3) - rMaxRobot) / rMaxRobot;
     sorr += w * options.sorrWeight * dev * dev;
     // The mass does not depend on the radius (the same links move), so m is evaluated once.
@@ -63,7 +65,8 @@ std::map<std::string, double> computeTrajectoryMetrics(const PlanningProblem& pr
       const double t = T * k / nc;
       const Eigen::Vector4d s = trajectory.evaluate(t), a = trajectory.evaluate(t, 2);
       const Eigen::Matrix3d R = attitudeFromAcceleration(a.head<3>(), options.yaw);
-      minClearance = std::min(minClearance, problem.collision.clearance->evaluate(s.head<3>(), s(3), R).clearance);
+      minClearance =
+          std::min(minClearance, problem.collision.clearance->evaluate(s.head<3>(), s(3), R).clearance);
     }
   }
   m["pce"] = pce;

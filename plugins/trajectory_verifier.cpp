@@ -75,7 +75,8 @@ VerificationResult verifyTrajectory(const PlanningProblem& problem, const Piecew
   };
   double t = 0.0;
   while (true) {
-    const Eigen::Vector4d s = trajectory.evaluate(t), v = trajectory.evaluate(t, 1), a = trajectory.evaluate(t, 2);
+    const Eigen::Vector4d s = trajectory.evaluate(t), v = trajectory.evaluate(t, 1),
+                          a = trajectory.evaluate(t, 2);
     const Eigen::Vector3d p = s.head<3>();
     const double speed = v.head<3>().norm(), acc = a.head<3>().norm();
     if (speed > L.maxVel * tol) {
@@ -204,7 +205,8 @@ VerificationResult verifyTrajectory(const PlanningProblem& problem, const Piecew
     if (hit >= 0) {
       const Pose& pose = poses[static_cast<std::size_t>(hit)];
       const bool payload = checker->payloadInCollision(pose.body);
-      fail(payload ? "payload_collision" : "collision", pose.t, pose.body.position, payload ? "payload" : "body");
+      fail(payload ? "payload_collision" : "collision", pose.t, pose.body.position,
+           payload ? "payload" : "body");
       return finish();
     }
   }

@@ -25,7 +25,7 @@ DisturbanceSettings disturbancesFromParams(const Params& p) {
   if (p.has("morphing")) {
     const Params c = p.child("morphing");
     const std::string k = c.getChoice("controller_model", "actual", {"actual", "lagged", "nominal"});
-    d.radiusKnowledge = k == "lagged" ? RadiusKnowledge::Lagged
+    d.radiusKnowledge = k == "lagged"    ? RadiusKnowledge::Lagged
                         : k == "nominal" ? RadiusKnowledge::Nominal
                                          : RadiusKnowledge::Actual;
     d.modelLagSeconds = c.getPositive("model_lag_s", 0.0, true);
@@ -86,7 +86,8 @@ DisturbanceSettings disturbancesFromParams(const Params& p) {
 
 DisturbanceSettings loadDisturbances(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
-  if (root && !root.IsNull() && !root.IsMap()) throw InputError(path, "expected a mapping of disturbance sections");
+  if (root && !root.IsNull() && !root.IsMap())
+    throw InputError(path, "expected a mapping of disturbance sections");
   return disturbancesFromParams(Params(root, path));
 }
 

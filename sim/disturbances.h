@@ -60,12 +60,12 @@ struct DisturbanceSettings {
 
   // Sensor noise (white, seeded) on what the controller sees.
   bool imuNoiseEnabled = false;
-  double positionNoise = 0.0;              ///< m
-  double velocityNoise = 0.0;              ///< m/s
-  double attitudeNoise = 0.0;              ///< rad
-  double gyroNoise = 0.0;                  ///< rad/s
-  double accelerometerNoise = 0.0;         ///< m/s^2
-  double angularAccelerationNoise = 0.0;   ///< rad/s^2
+  double positionNoise = 0.0;             ///< m
+  double velocityNoise = 0.0;             ///< m/s
+  double attitudeNoise = 0.0;             ///< rad
+  double gyroNoise = 0.0;                 ///< rad/s
+  double accelerometerNoise = 0.0;        ///< m/s^2
+  double angularAccelerationNoise = 0.0;  ///< rad/s^2
 };
 
 /** Reads the settings from a Params mapping (unknown keys are errors via finish()). */

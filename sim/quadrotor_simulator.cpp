@@ -42,7 +42,8 @@ double QuadrotorSimulator::gaussian(std::mt19937_64& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
-void QuadrotorSimulator::reset(const VehicleState& state, double radius, const Eigen::Vector4d& rotorThrusts) {
+void QuadrotorSimulator::reset(const VehicleState& state, double radius,
+                               const Eigen::Vector4d& rotorThrusts) {
   t_ = 0.0;
   state_ = state;
   state_.q.normalize();
@@ -60,16 +61,22 @@ void QuadrotorSimulator::reset(const VehicleState& state, double radius, const E
   }
 }
 
-void QuadrotorSimulator::setRotorCommand(const Eigen::Vector4d& thrusts) { command_ = rotorModel_.clampCommand(thrusts); }
+void QuadrotorSimulator::setRotorCommand(const Eigen::Vector4d& thrusts) {
+  command_ = rotorModel_.clampCommand(thrusts);
+}
 
 void QuadrotorSimulator::setRadiusReference(double radius) {
   if (!std::isfinite(radius)) radius = robot_->maxRadius();
   servoTarget_ = robot_->servoAngle(robot_->clampRadius(radius));
 }
 
-double QuadrotorSimulator::radius() const { return robot_->radiusFromServoAngle(servoAngle_); }
+double QuadrotorSimulator::radius() const {
+  return robot_->radiusFromServoAngle(servoAngle_);
+}
 
-bool QuadrotorSimulator::payloadAttached() const { return dist_.payloadEnabled && t_ >= dist_.graspTime; }
+bool QuadrotorSimulator::payloadAttached() const {
+  return dist_.payloadEnabled && t_ >= dist_.graspTime;
+}
 
 std::optional<Payload> QuadrotorSimulator::controllerPayload() const {
   if (dist_.payloadEnabled && dist_.payloadKnownToController && dist_.graspTime <= 0.0) return dist_.payload;
@@ -88,17 +95,20 @@ QuadrotorSimulator::Frozen QuadrotorSimulator::freeze(double r) const {
   f.Jinv = mp.inertia.inverse();
   f.Jdot = dist_.inertiaRateTorque ? jdot_ : Eigen::Matrix3d::Zero();
   f.H = robot_->allocation(r, mp.com);
-  f.thrustFactor = dist_.thrustScale *
-                   (1.0 - RotorModel::overlapLoss(r, robot_->minRadius(), dist_.overlapOnsetRadius, dist_.overlapThrustLoss));
+  f.thrustFactor =
+      dist_.thrustScale * (1.0 - RotorModel::overlapLoss(r, robot_->minRadius(), dist_.overlapOnsetRadius,
+                                                         dist_.overlapThrustLoss));
   f.windForce = dist_.windEnabled ? Eigen::Vector3d(dist_.windMeanForce + gust_) : Eigen::Vector3d::Zero();
-  f.torque = (dist_.torqueEnabled && t_ >= dist_.torqueStart && t_ < dist_.torqueEnd) ? dist_.externalTorque
-                                                                                      : Eigen::Vector3d::Zero();
+  f.torque = (dist_.torqueEnabled && t_ >= dist_.torqueStart && t_ < dist_.torqueEnd)
+                 ? dist_.externalTorque
+                 : Eigen::Vector3d::Zero();
   return f;
 }
 
 QuadrotorSimulator::Full QuadrotorSimulator::pack() const {
   Full x;
-  x << state_.p, state_.v, state_.q.w(), state_.q.x(), state_.q.y(), state_.q.z(), state_.omega, rotors_, servoAngle_;
+  x << state_.p, state_.v, state_.q.w(), state_.q.x(), state_.q.y(), state_.q.z(), state_.omega, rotors_,
+      servoAngle_;
   return x;
 }
 
@@ -146,8 +156,10 @@ Eigen::Vector3d QuadrotorSimulator::disturbanceForce() const {
 void QuadrotorSimulator::step() {
   const double r = radius();
   const Frozen f = freeze(r);
-  if (lastJRadius_ >= 0.0 && lastJAttached_ == payloadAttached()) jdot_ = (f.J - lastJ_) / dt_;
-  else jdot_.setZero();
+  if (lastJRadius_ >= 0.0 && lastJAttached_ == payloadAttached())
+    jdot_ = (f.J - lastJ_) / dt_;
+  else
+    jdot_.setZero();
   lastJ_ = f.J;
   lastJRadius_ = r;
   lastJAttached_ = payloadAttached();
@@ -161,8 +173,10 @@ void QuadrotorSimulator::step() {
   const Full k4 = derivative(x + dt_ * k3, fj);
   unpack(x + (dt_ / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
   t_ += dt_;
-  const double lo = std::min(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
-  const double hi = std::max(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
+  const double lo =
+      std::min(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
+  const double hi =
+      std::max(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
   servoAngle_ = std::clamp(servoAngle_, lo, hi);
 
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
@@ -172,10 +186,12 @@ void QuadrotorSimulator::step() {
   }
   radiusHistory_.emplace_back(t_, radius());
   // Keep only what the lag needs.
-  const double keep = dist_.radiusKnowledge == RadiusKnowledge::Lagged ? dist_.modelLagSeconds + 2.0 * dt_ : 0.0;
+  const double keep =
+      dist_.radiusKnowledge == RadiusKnowledge::Lagged ? dist_.modelLagSeconds + 2.0 * dt_ : 0.0;
   std::size_t drop = 0;
   while (drop + 1 < radiusHistory_.size() && radiusHistory_[drop + 1].first <= t_ - keep) ++drop;
-  if (drop > 256) radiusHistory_.erase(radiusHistory_.begin(), radiusHistory_.begin() + static_cast<long>(drop));
+  if (drop > 256)
+    radiusHistory_.erase(radiusHistory_.begin(), radiusHistory_.begin() + static_cast<long>(drop));
 }
 
 ControllerInput QuadrotorSimulator::measure() {
@@ -200,13 +216,16 @@ ControllerInput QuadrotorSimulator::measure() {
   }
   if (dist_.imuNoiseEnabled) {
     auto noise3 = [&](double s) {
-      return s > 0.0 ? Eigen::Vector3d(s * gaussian(noiseRng_), s * gaussian(noiseRng_), s * gaussian(noiseRng_))
-                     : Eigen::Vector3d::Zero();
+      return s > 0.0
+                 ? Eigen::Vector3d(s * gaussian(noiseRng_), s * gaussian(noiseRng_), s * gaussian(noiseRng_))
+                 : Eigen::Vector3d::Zero();
     };
     in.state.p += noise3(dist_.positionNoise);
     in.state.v += noise3(dist_.velocityNoise);
     const Eigen::Vector3d dth = noise3(dist_.attitudeNoise);
-    if (dth.norm() > 0.0) in.state.q = (in.state.q * Eigen::Quaterniond(Eigen::AngleAxisd(dth.norm(), dth.normalized()))).normalized();
+    if (dth.norm() > 0.0)
+      in.state.q =
+          (in.state.q * Eigen::Quaterniond(Eigen::AngleAxisd(dth.norm(), dth.normalized()))).normalized();
     in.state.omega += noise3(dist_.gyroNoise);
     in.measuredAcceleration += noise3(dist_.accelerometerNoise);
     in.measuredAngularAcceleration += noise3(dist_.angularAccelerationNoise);

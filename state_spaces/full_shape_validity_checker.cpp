@@ -1,8 +1,8 @@
 #include "state_spaces/full_shape_validity_checker.h"
 
-#include <algorithm>
-
 #include <ompl/base/SpaceInformation.h>
+
+#include <algorithm>
 
 #include "state_spaces/position_radius_state_space.h"
 
@@ -30,12 +30,13 @@ BodyExtent BodyExtent::of(const ShapeClearance& clearance) {
 
 double BodyExtent::slack(const Bounds& b, const Eigen::Vector3d& p, double r) const {
   const double hz = horizontal(r);
-  return std::min({p.x() - hz - b.min.x(), b.max.x() - p.x() - hz, p.y() - hz - b.min.y(), b.max.y() - p.y() - hz,
-                   p.z() + zLow - b.min.z(), b.max.z() - p.z() - zHigh});
+  return std::min({p.x() - hz - b.min.x(), b.max.x() - p.x() - hz, p.y() - hz - b.min.y(),
+                   b.max.y() - p.y() - hz, p.z() + zLow - b.min.z(), b.max.z() - p.z() - zHigh});
 }
 
-FullShapeValidityChecker::FullShapeValidityChecker(const ob::SpaceInformationPtr& si, ShapeClearancePtr clearance,
-                                                   const Bounds& bounds, double margin)
+FullShapeValidityChecker::FullShapeValidityChecker(const ob::SpaceInformationPtr& si,
+                                                   ShapeClearancePtr clearance, const Bounds& bounds,
+                                                   double margin)
     : ob::StateValidityChecker(si), clearance_(std::move(clearance)), bounds_(bounds), margin_(margin) {
   extent_ = BodyExtent::of(*clearance_);
   const auto* space = si->getStateSpace()->as<PositionRadiusStateSpace>();

@@ -22,7 +22,9 @@ struct BodyExtent {
   /** Computes the extent of a sampled shape. */
   static BodyExtent of(const ShapeClearance& clearance);
   /** True when the body at (p, r) lies inside `bounds`. */
-  bool inside(const Bounds& bounds, const Eigen::Vector3d& p, double r) const { return slack(bounds, p, r) >= 0.0; }
+  bool inside(const Bounds& bounds, const Eigen::Vector3d& p, double r) const {
+    return slack(bounds, p, r) >= 0.0;
+  }
   /** Distance the body at (p, r) may move before leaving `bounds` (negative when outside), m. */
   double slack(const Bounds& bounds, const Eigen::Vector3d& p, double r) const;
 };

@@ -10,7 +10,8 @@ namespace ob = ompl::base;
 
 PositionRadiusStateSpace::PositionRadiusStateSpace(double rMin, double rMax, double radiusWeight)
     : rMin_(rMin), rMax_(rMax) {
-  if (!(rMin > 0.0) || !(rMax >= rMin)) throw InputError("PositionRadiusStateSpace", "need 0 < r_min <= r_max");
+  if (!(rMin > 0.0) || !(rMax >= rMin))
+    throw InputError("PositionRadiusStateSpace", "need 0 < r_min <= r_max");
   if (!(radiusWeight > 0.0)) throw InputError("PositionRadiusStateSpace", "radius weight must be positive");
   setName("PositionRadius" + getName());
   type_ = ob::STATE_SPACE_TYPE_COUNT + 17;
@@ -53,7 +54,9 @@ ob::State* PositionRadiusStateSpace::allocState() const {
   return state;
 }
 
-void PositionRadiusStateSpace::freeState(ob::State* state) const { CompoundStateSpace::freeState(state); }
+void PositionRadiusStateSpace::freeState(ob::State* state) const {
+  CompoundStateSpace::freeState(state);
+}
 
 PositionProjection::PositionProjection(const ob::StateSpace* space) : ob::ProjectionEvaluator(space) {}
 

@@ -2,8 +2,8 @@
 // OMPL state space of the morphing ring: position in R^3 times the cylinder radius in
 // [r_min, r_max]. The metric is the position distance plus a weighted radius distance, so a
 // planner can trade a shrink against a detour.
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <Eigen/Core>
 #include <memory>

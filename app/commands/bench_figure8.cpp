@@ -14,7 +14,8 @@ namespace morphplan::app {
 namespace {
 
 struct Figure8Args {
-  std::string speeds = "1.5,2.0,2.5", disturbances, controllers = "nmpc,nmpc_enhanced,geometric", seed = "1", out;
+  std::string speeds = "1.5,2.0,2.5", disturbances, controllers = "nmpc,nmpc_enhanced,geometric", seed = "1",
+              out;
   int laps = 3;
 };
 
@@ -53,7 +54,8 @@ int runFigure8(const Figure8Args& a) {
   }
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
-  if (ec || !std::filesystem::is_directory(a.out)) throw InputError("--out", "cannot create directory '" + a.out + "'");
+  if (ec || !std::filesystem::is_directory(a.out))
+    throw InputError("--out", "cannot create directory '" + a.out + "'");
   const std::vector<Figure8Result> results = runFigure8Bench(o, std::cerr);
   const std::string md = figure8Markdown(results, o);
   writeFileAtomically((std::filesystem::path(a.out) / "figure8.csv").string(), figure8Csv(results));
@@ -62,13 +64,15 @@ int runFigure8(const Figure8Args& a) {
   return 0;
 }
 
-static CommandRegistrar reg({"bench", "figure8", "Figure-eight tracking with morphing: every controller, same disturbances",
+static CommandRegistrar reg({"bench", "figure8",
+                             "Figure-eight tracking with morphing: every controller, same disturbances",
                              [](CLI::App& cmd) {
                                auto a = std::make_shared<Figure8Args>();
                                cmd.add_option("--speeds", a->speeds, "Peak speeds, m/s (comma-separated)");
                                cmd.add_option("--laps", a->laps, "Laps per run");
                                cmd.add_option("--disturbances", a->disturbances, "Disturbance YAML");
-                               cmd.add_option("--controllers", a->controllers, "Controllers (comma-separated)");
+                               cmd.add_option("--controllers", a->controllers,
+                                              "Controllers (comma-separated)");
                                cmd.add_option("--seed", a->seed, "Seed for gusts and sensor noise");
                                cmd.add_option("--out", a->out, "Output directory")->required();
                                return std::function<int()>([a] { return runFigure8(*a); });

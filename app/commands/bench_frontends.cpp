@@ -41,7 +41,8 @@ int run(const BenchArgs& args) {
   fs::create_directories(args.out, ec);
   if (!fs::is_directory(args.out, ec)) throw InputError(args.out, "cannot create output directory");
   const FrontendsBenchResult result = runFrontendsBench(options, std::cerr);
-  writeFileAtomically((fs::path(args.out) / "frontends.log").string(), frontendsBenchOmplLog(result, options));
+  writeFileAtomically((fs::path(args.out) / "frontends.log").string(),
+                      frontendsBenchOmplLog(result, options));
   writeFileAtomically((fs::path(args.out) / "frontends.csv").string(), frontendsBenchCsv(result));
   const std::string md = frontendsBenchMarkdown(result, options);
   writeFileAtomically((fs::path(args.out) / "frontends.md").string(), md);
@@ -49,22 +50,24 @@ int run(const BenchArgs& args) {
   return 0;
 }
 
-CommandRegistrar reg({"bench", "frontends", "Every front-end on seeded scenes (OMPL benchmark log + CSV + markdown)",
-                      [](CLI::App& cmd) {
-                        auto args = std::make_shared<BenchArgs>();
-                        cmd.add_option("--runs", args->runs, "Scenes (seeds) per front-end")->capture_default_str();
-                        cmd.add_option("--seed", args->seed, "First scene and planning seed")->capture_default_str();
-                        cmd.add_option("--frontends", args->frontends, "Comma-separated front-end types (default: all)");
-                        cmd.add_option("--budget-s", args->budget, "Front-end time budget per run (s)")->capture_default_str();
-                        cmd.add_option("--preset", args->preset, "Scene preset: narrow_gaps, pillars, grasp_transport")
-                            ->capture_default_str();
-                        cmd.add_option("--length", args->length, "Field length of the generated scenes (m)")
-                            ->capture_default_str();
-                        cmd.add_option("--mode", args->mode, "Radius mode: adaptive, max_size, min_size")->capture_default_str();
-                        cmd.add_option("--out", args->out, "Output directory (frontends.log, frontends.csv, frontends.md)")
-                            ->required();
-                        return std::function<int()>([args] { return run(*args); });
-                      }});
+CommandRegistrar reg(
+    {"bench", "frontends", "Every front-end on seeded scenes (OMPL benchmark log + CSV + markdown)",
+     [](CLI::App& cmd) {
+       auto args = std::make_shared<BenchArgs>();
+       cmd.add_option("--runs", args->runs, "Scenes (seeds) per front-end")->capture_default_str();
+       cmd.add_option("--seed", args->seed, "First scene and planning seed")->capture_default_str();
+       cmd.add_option("--frontends", args->frontends, "Comma-separated front-end types (default: all)");
+       cmd.add_option("--budget-s", args->budget, "Front-end time budget per run (s)")->capture_default_str();
+       cmd.add_option("--preset", args->preset, "Scene preset: narrow_gaps, pillars, grasp_transport")
+           ->capture_default_str();
+       cmd.add_option("--length", args->length, "Field length of the generated scenes (m)")
+           ->capture_default_str();
+       cmd.add_option("--mode", args->mode, "Radius mode: adaptive, max_size, min_size")
+           ->capture_default_str();
+       cmd.add_option("--out", args->out, "Output directory (frontends.log, frontends.csv, frontends.md)")
+           ->required();
+       return std::function<int()>([args] { return run(*args); });
+     }});
 
 }  // namespace
 }  // namespace morphplan::app

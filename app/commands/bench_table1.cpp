@@ -34,17 +34,17 @@ int runTable1Command(const Table1Args& a) {
   return 0;
 }
 
-static CommandRegistrar reg({"bench", "table1", "Table I: adaptive vs max-size vs min-size on narrow-gap scenes",
-                             [](CLI::App& cmd) {
-                               auto a = std::make_shared<Table1Args>();
-                               cmd.add_option("--runs", a->runs, "Number of seeded scenes (default 100)");
-                               cmd.add_option("--seed", a->seed, "First scene seed (default 1)");
-                               cmd.add_option("--out", a->out, "Output directory")->required();
-                               cmd.add_option("--frontend", a->frontend, "Front-end type for all modes");
-                               cmd.add_option("--pipelines", a->pipelines,
-                                              "Directory with shape_adaptive.yaml, max_size.yaml, min_size.yaml");
-                               return std::function<int()>([a] { return runTable1Command(*a); });
-                             }});
+static CommandRegistrar reg(
+    {"bench", "table1", "Table I: adaptive vs max-size vs min-size on narrow-gap scenes", [](CLI::App& cmd) {
+       auto a = std::make_shared<Table1Args>();
+       cmd.add_option("--runs", a->runs, "Number of seeded scenes (default 100)");
+       cmd.add_option("--seed", a->seed, "First scene seed (default 1)");
+       cmd.add_option("--out", a->out, "Output directory")->required();
+       cmd.add_option("--frontend", a->frontend, "Front-end type for all modes");
+       cmd.add_option("--pipelines", a->pipelines,
+                      "Directory with shape_adaptive.yaml, max_size.yaml, min_size.yaml");
+       return std::function<int()>([a] { return runTable1Command(*a); });
+     }});
 
 }  // namespace
 }  // namespace morphplan::app

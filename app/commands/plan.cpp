@@ -23,7 +23,6 @@ struct PlanArgs {
   bool frontendOnly = false;
 };
 
-
 std::string samplesCsv(const PlanRecord& rec) {
   std::ostringstream out;
   out.precision(9);
@@ -31,7 +30,8 @@ std::string samplesCsv(const PlanRecord& rec) {
   if (rec.trajectory.empty()) return out.str();
   for (const FlatSample& s : sampleTrajectory(rec.trajectory, 0.01, rec.yaw)) {
     out << s.t;
-    for (const Eigen::Vector3d* v : {&s.p, &s.v, &s.a, &s.jerk}) out << ',' << v->x() << ',' << v->y() << ',' << v->z();
+    for (const Eigen::Vector3d* v : {&s.p, &s.v, &s.a, &s.jerk})
+      out << ',' << v->x() << ',' << v->y() << ',' << v->z();
     out << ',' << s.r << ',' << s.rDot << ',' << s.rDdot;
     for (int i = 0; i < 4; ++i) out << ',' << s.q(i);
     out << ',' << s.omega.x() << ',' << s.omega.y() << ',' << s.omega.z() << '\n';
@@ -52,7 +52,8 @@ int runPlan(const PlanArgs& a) {
   checkOutputPath(a.out, "--out");
   if (!a.csv.empty()) checkOutputPath(a.csv, "--csv");
   if (a.robot.empty() != a.robotConfig.empty())
-    throw InputError(a.robot.empty() ? "--robot" : "--robot-config", "--robot and --robot-config go together");
+    throw InputError(a.robot.empty() ? "--robot" : "--robot-config",
+                     "--robot and --robot-config go together");
   QueryOverrides overrides;
   if (!a.start.empty()) overrides.start = parseVector3(a.start, "--start");
   if (!a.goal.empty()) overrides.goal = parseVector3(a.goal, "--goal");
@@ -60,7 +61,8 @@ int runPlan(const PlanArgs& a) {
 
   const ScenePtr scene = loadScene(a.scene);
   const PipelineConfig pipeline = loadPipeline(a.pipeline);
-  const RobotModelPtr robot = a.robot.empty() ? RobotModel::loadDefault() : RobotModel::load(a.robot, a.robotConfig);
+  const RobotModelPtr robot =
+      a.robot.empty() ? RobotModel::loadDefault() : RobotModel::load(a.robot, a.robotConfig);
   PluginRegistry registry = makeBuiltinRegistry();
   loadPipelinePlugins(pipeline, registry);
   PlanRunOptions options;
@@ -89,9 +91,9 @@ int runPlan(const PlanArgs& a) {
             << run.wallTimeS << " s)\n";
   if (rec.status == PlanStatus::Success && !a.frontendOnly) {
     std::cout << "status success\n";
-    for (const char* key : {"total_cost", "pce", "rce", "sorr", "time_cost", "energy_kj", "duration_s",
-                            "min_clearance_m", "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s",
-                            "verify_time_s"}) {
+    for (const char* key :
+         {"total_cost", "pce", "rce", "sorr", "time_cost", "energy_kj", "duration_s", "min_clearance_m",
+          "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s", "verify_time_s"}) {
       const auto it = rec.metrics.find(key);
       if (it != rec.metrics.end()) std::cout << key << ' ' << it->second << '\n';
     }

@@ -1,4 +1,6 @@
 // `morphplan scene generate` and `morphplan scene info`.
+#include "core/scene.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +12,6 @@
 
 #include "app/command.h"
 #include "core/errors.h"
-#include "core/scene.h"
 #include "core/scene_generator.h"
 
 namespace morphplan::app {
@@ -18,10 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double x) { return shortestDecimal(x); }
+std::string num(double x) {
+  return shortestDecimal(x);
+}
 
-std::string csv(const Eigen::Vector3d& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); }
-
+std::string csv(const Eigen::Vector3d& v) {
+  return num(v.x()) + "," + num(v.y()) + "," + num(v.z());
+}
 
 int runGenerate(const std::string& preset, const std::string& seedText, const std::string& out, double length,
                 bool haveLength) {
@@ -42,7 +46,8 @@ int runGenerate(const std::string& preset, const std::string& seedText, const st
   try {
     scene = generateScene(preset, seed, options);
   } catch (const InputError& e) {
-    if (e.where() == "length") throw InputError("--length", std::string(e.what()).substr(e.where().size() + 2));
+    if (e.where() == "length")
+      throw InputError("--length", std::string(e.what()).substr(e.where().size() + 2));
     throw;
   }
   std::error_code ec;
@@ -108,22 +113,19 @@ int runInfo(const std::string& file, const std::string& field) {
   return 0;
 }
 
-CommandRegistrar generateReg({"scene", "generate", "Generate a preset scene (YAML + .bt) into a directory",
-                              [](CLI::App& cmd) {
-                                auto preset = std::make_shared<std::string>();
-                                auto seed = std::make_shared<std::string>("1");
-                                auto out = std::make_shared<std::string>();
-                                auto length = std::make_shared<double>(40.0);
-                                cmd.add_option("--preset", *preset, "narrow_gaps, grasp_transport or pillars")
-                                    ->required();
-                                cmd.add_option("--seed", *seed, "Random seed (default 1)");
-                                cmd.add_option("--out", *out, "Output directory (created if missing)")->required();
-                                CLI::Option* len =
-                                    cmd.add_option("--length", *length, "Field length along x, m (default 40)");
-                                return std::function<int()>([=] {
-                                  return runGenerate(*preset, *seed, *out, *length, len->count() > 0);
-                                });
-                              }});
+CommandRegistrar generateReg(
+    {"scene", "generate", "Generate a preset scene (YAML + .bt) into a directory", [](CLI::App& cmd) {
+       auto preset = std::make_shared<std::string>();
+       auto seed = std::make_shared<std::string>("1");
+       auto out = std::make_shared<std::string>();
+       auto length = std::make_shared<double>(40.0);
+       cmd.add_option("--preset", *preset, "narrow_gaps, grasp_transport or pillars")->required();
+       cmd.add_option("--seed", *seed, "Random seed (default 1)");
+       cmd.add_option("--out", *out, "Output directory (created if missing)")->required();
+       CLI::Option* len = cmd.add_option("--length", *length, "Field length along x, m (default 40)");
+       return std::function<int()>(
+           [=] { return runGenerate(*preset, *seed, *out, *length, len->count() > 0); });
+     }});
 
 CommandRegistrar infoReg({"scene", "info", "Summarise a scene YAML or a .bt/.ot map", [](CLI::App& cmd) {
                             auto file = std::make_shared<std::string>();

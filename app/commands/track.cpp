@@ -16,7 +16,6 @@
 namespace morphplan::app {
 namespace {
 
-
 struct TrackArgs {
   std::string trajectory, controller, disturbances, params, seed = "1", out;
   double bound = 1.0;
@@ -29,7 +28,8 @@ int runTrack(const TrackArgs& a) {
   if (outPath.has_parent_path() && !std::filesystem::is_directory(outPath.parent_path()))
     throw InputError(a.out, "directory does not exist");  // before a long simulation, not after
   const PlanRecord plan = readPlanFile(a.trajectory);
-  if (plan.trajectory.empty()) throw InputError(a.trajectory, "plan has no trajectory (status or --frontend-only)");
+  if (plan.trajectory.empty())
+    throw InputError(a.trajectory, "plan has no trajectory (status or --frontend-only)");
   DisturbanceSettings dist;
   bool payloadFromFile = false;
   if (!a.disturbances.empty()) {
@@ -55,12 +55,13 @@ int runTrack(const TrackArgs& a) {
   options.seed = seed;
   options.yaw = plan.yaw;
   options.divergenceBound = a.bound;
-  const ClosedLoopResult result = runClosedLoop(RobotModel::loadDefault(), *controller, plan.trajectory, dist, options);
+  const ClosedLoopResult result =
+      runClosedLoop(RobotModel::loadDefault(), *controller, plan.trajectory, dist, options);
   writeFileAtomically(a.out, trackCsv(result, a.controller));
   std::cout << "rmse_m " << result.rmse << "\n";
   std::cout << "max_error_m " << result.maxError << "\n";
-  std::cerr << "track: " << a.controller << ", " << result.rows.size() << " control steps, " << result.simulatedSeconds
-            << " s simulated in " << result.wallSeconds << " s\n";
+  std::cerr << "track: " << a.controller << ", " << result.rows.size() << " control steps, "
+            << result.simulatedSeconds << " s simulated in " << result.wallSeconds << " s\n";
   if (result.diverged) {
     std::cerr << "error: diverged: " << result.divergence << "\n";
     return 1;
@@ -68,19 +69,19 @@ int runTrack(const TrackArgs& a) {
   return 0;
 }
 
-static CommandRegistrar reg({"", "track", "Closed-loop simulation of a controller along a plan's trajectory",
-                             [](CLI::App& cmd) {
-                               auto a = std::make_shared<TrackArgs>();
-                               cmd.add_option("--trajectory", a->trajectory, "Plan JSON with the trajectory")->required();
-                               cmd.add_option("--controller", a->controller, "Controller name (nmpc, nmpc_enhanced, geometric)")
-                                   ->required();
-                               cmd.add_option("--disturbances", a->disturbances, "Disturbance YAML (configs/disturbances/)");
-                               cmd.add_option("--params", a->params, "Controller parameter YAML");
-                               cmd.add_option("--seed", a->seed, "Seed for gusts and sensor noise");
-                               cmd.add_option("--divergence-bound", a->bound, "Position error counted as divergence, m");
-                               cmd.add_option("--out", a->out, "Output CSV (one row per control step)")->required();
-                               return std::function<int()>([a] { return runTrack(*a); });
-                             }});
+static CommandRegistrar reg(
+    {"", "track", "Closed-loop simulation of a controller along a plan's trajectory", [](CLI::App& cmd) {
+       auto a = std::make_shared<TrackArgs>();
+       cmd.add_option("--trajectory", a->trajectory, "Plan JSON with the trajectory")->required();
+       cmd.add_option("--controller", a->controller, "Controller name (nmpc, nmpc_enhanced, geometric)")
+           ->required();
+       cmd.add_option("--disturbances", a->disturbances, "Disturbance YAML (configs/disturbances/)");
+       cmd.add_option("--params", a->params, "Controller parameter YAML");
+       cmd.add_option("--seed", a->seed, "Seed for gusts and sensor noise");
+       cmd.add_option("--divergence-bound", a->bound, "Position error counted as divergence, m");
+       cmd.add_option("--out", a->out, "Output CSV (one row per control step)")->required();
+       return std::function<int()>([a] { return runTrack(*a); });
+     }});
 
 }  // namespace
 }  // namespace morphplan::app

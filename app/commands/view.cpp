@@ -34,7 +34,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 /** Rounds to `digits` decimals so the page carries no meaningless noise (and stays small). */
-double rounded(double x, double scale = 1e4) { return std::round(x * scale) / scale; }
+double rounded(double x, double scale = 1e4) {
+  return std::round(x * scale) / scale;
+}
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -63,7 +65,8 @@ std::uint64_t packCell(long x, long y, long z) {
 
 /** Occupied cells of size `cell` (a power-of-two multiple of the resolution); false when more
  *  than `maxCells` would be needed (large pruned leaves expand into many cells). */
-bool occupiedCells(const octomap::OcTree& tree, double cell, std::size_t maxCells, std::vector<std::uint64_t>& cells) {
+bool occupiedCells(const octomap::OcTree& tree, double cell, std::size_t maxCells,
+                   std::vector<std::uint64_t>& cells) {
   cells.clear();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
@@ -112,7 +115,8 @@ std::vector<CellBox> mergeCells(const std::vector<std::uint64_t>& cells) {
       currentZ = run.z0;
       first = false;
     }
-    const std::uint64_t key = (static_cast<std::uint64_t>(run.x0 + kOffset) << 32) | static_cast<std::uint64_t>(run.x1 + kOffset);
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(run.x0 + kOffset) << 32) | static_cast<std::uint64_t>(run.x1 + kOffset);
     auto found = open.find(key);
     if (found != open.end() && slabs[found->second].y1 == run.y0 - 1) {
       slabs[found->second].y1 = run.y0;
@@ -157,7 +161,10 @@ json exportMap(const Scene& scene, std::size_t maxBoxes) {
   for (const CellBox& b : boxes) {
     for (int v : {b.x0, b.y0, b.z0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1, b.z1 - b.z0 + 1}) flat.push_back(v);
   }
-  return {{"resolution", resolution}, {"cell", cell}, {"occupied_leaves", leaves}, {"box_count", boxes.size()},
+  return {{"resolution", resolution},
+          {"cell", cell},
+          {"occupied_leaves", leaves},
+          {"box_count", boxes.size()},
           {"boxes", std::move(flat)}};
 }
 
@@ -179,15 +186,20 @@ json sceneJson(const Scene& scene, std::size_t maxBoxes) {
 // Plans.
 
 /** True when a and b agree to within a millimetre (bounds printed with a few decimals). */
-bool sameBounds(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).cwiseAbs().maxCoeff() < 1e-3; }
+bool sameBounds(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a - b).cwiseAbs().maxCoeff() < 1e-3;
+}
 
 /** The plan must come from the scene shown: name and bounds recorded in it must match. */
-void checkSameScene(const PlanRecord& plan, const std::string& planPath, const Scene& scene, const std::string& scenePath) {
+void checkSameScene(const PlanRecord& plan, const std::string& planPath, const Scene& scene,
+                    const std::string& scenePath) {
   if (!plan.sceneName.empty() && !scene.name.empty() && plan.sceneName != scene.name)
-    throw InputError(planPath, "planned in scene '" + plan.sceneName + "', not in the map shown ('" + scene.name +
-                                   "', " + scenePath + ")");
-  const bool recorded = plan.boundsMin != Eigen::Vector3d::Zero() || plan.boundsMax != Eigen::Vector3d::Zero();
-  if (recorded && (!sameBounds(plan.boundsMin, scene.bounds.min) || !sameBounds(plan.boundsMax, scene.bounds.max)))
+    throw InputError(planPath, "planned in scene '" + plan.sceneName + "', not in the map shown ('" +
+                                   scene.name + "', " + scenePath + ")");
+  const bool recorded =
+      plan.boundsMin != Eigen::Vector3d::Zero() || plan.boundsMax != Eigen::Vector3d::Zero();
+  if (recorded &&
+      (!sameBounds(plan.boundsMin, scene.bounds.min) || !sameBounds(plan.boundsMax, scene.bounds.max)))
     throw InputError(planPath, "planned in other scene bounds than the map shown (" + scenePath + ")");
 }
 
@@ -206,7 +218,8 @@ json samplesJson(const PlanRecord& plan) {
       speed.push_back(rounded(s.v.norm()));
       acc.push_back(rounded(s.a.norm()));
     }
-    return {{"source", "trajectory"}, {"t", t}, {"p", p}, {"q", q}, {"r", r}, {"r_dot", rdot}, {"speed", speed}, {"acc", acc}};
+    return {{"source", "trajectory"}, {"t", t},         {"p", p},    {"q", q}, {"r", r},
+            {"r_dot", rdot},          {"speed", speed}, {"acc", acc}};
   }
   const auto& w = plan.frontend.waypoints;
   if (w.size() < 2) return nullptr;
@@ -227,7 +240,8 @@ json samplesJson(const PlanRecord& plan) {
     speed.push_back(span > 0 ? rounded((w[seg + 1].p - w[seg].p).norm() / span) : 0.0);
     acc.push_back(nullptr);
   }
-  return {{"source", "frontend"}, {"t", t}, {"p", p}, {"q", q}, {"r", r}, {"r_dot", rdot}, {"speed", speed}, {"acc", acc}};
+  return {{"source", "frontend"}, {"t", t},         {"p", p},    {"q", q}, {"r", r},
+          {"r_dot", rdot},        {"speed", speed}, {"acc", acc}};
 }
 
 std::string planLabel(const PlanRecord& plan, const std::string& path) {
@@ -242,26 +256,29 @@ std::string planLabel(const PlanRecord& plan, const std::string& path) {
 json planJson(const PlanRecord& plan, const std::string& path) {
   json waypoints = json::array();
   for (const Waypoint& w : plan.frontend.waypoints)
-    waypoints.push_back({rounded(w.t), rounded(w.p.x()), rounded(w.p.y()), rounded(w.p.z()), rounded(w.r, 1e5)});
+    waypoints.push_back(
+        {rounded(w.t), rounded(w.p.x()), rounded(w.p.y()), rounded(w.p.z()), rounded(w.r, 1e5)});
   json metrics = json::object();
-  for (const auto& [key, value] : plan.metrics) metrics[key] = std::isfinite(value) ? json(value) : json(nullptr);
-  json out = {{"label", planLabel(plan, path)},
-              {"file", fs::path(path).filename().string()},
-              {"status", toString(plan.status)},
-              {"message", plan.message},
-              {"radius_mode", plan.radiusMode},
-              {"pipeline", plan.pipeline},
-              {"seed", plan.seed},
-              {"metrics", metrics},
-              {"frontend",
-               {{"name", plan.frontend.frontend},
-                {"waypoints", waypoints},
-                {"expanded_nodes", plan.frontend.stats.expandedNodes},
-                {"wall_time_s", plan.frontend.stats.wallTimeS},
-                {"cost", plan.frontend.stats.cost}}},
-              {"duration", plan.trajectory.empty() ? (waypoints.empty() ? 0.0 : plan.frontend.waypoints.back().t)
-                                                   : plan.trajectory.duration()},
-              {"samples", samplesJson(plan)}};
+  for (const auto& [key, value] : plan.metrics)
+    metrics[key] = std::isfinite(value) ? json(value) : json(nullptr);
+  json out = {
+      {"label", planLabel(plan, path)},
+      {"file", fs::path(path).filename().string()},
+      {"status", toString(plan.status)},
+      {"message", plan.message},
+      {"radius_mode", plan.radiusMode},
+      {"pipeline", plan.pipeline},
+      {"seed", plan.seed},
+      {"metrics", metrics},
+      {"frontend",
+       {{"name", plan.frontend.frontend},
+        {"waypoints", waypoints},
+        {"expanded_nodes", plan.frontend.stats.expandedNodes},
+        {"wall_time_s", plan.frontend.stats.wallTimeS},
+        {"cost", plan.frontend.stats.cost}}},
+      {"duration", plan.trajectory.empty() ? (waypoints.empty() ? 0.0 : plan.frontend.waypoints.back().t)
+                                           : plan.trajectory.duration()},
+      {"samples", samplesJson(plan)}};
   if (plan.payload) {
     out["payload"] = {{"shape", plan.payload->shape == Payload::Shape::Box ? "box" : "cylinder"},
                       {"size", vec(plan.payload->size)},
@@ -279,11 +296,13 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   std::string cell;
   bool quoted = false;
   for (char c : line) {
-    if (c == '"') quoted = !quoted;
+    if (c == '"')
+      quoted = !quoted;
     else if (c == ',' && !quoted) {
       cells.push_back(cell);
       cell.clear();
-    } else if (c != '\r') cell += c;
+    } else if (c != '\r')
+      cell += c;
   }
   cells.push_back(cell);
   for (auto& s : cells) {
@@ -301,24 +320,31 @@ void classifyColumn(const std::string& name, char& which, std::string& quantity)
   std::vector<std::string> tokens;
   std::string token;
   for (char c : lower + "_") {
-    if (std::isalnum(static_cast<unsigned char>(c))) token += c;
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      token += c;
     else if (!token.empty()) {
       tokens.push_back(token);
       token.clear();
     }
   }
-  static const std::set<std::string> refWords{"ref", "reference", "des", "desired", "target", "sp", "setpoint"};
+  static const std::set<std::string> refWords{"ref",    "reference", "des",     "desired",
+                                              "target", "sp",        "setpoint"};
   static const std::set<std::string> actWords{"act", "actual", "meas", "measured", "est", "state"};
   static const std::set<std::string> dropWords{"p", "pos", "position", "w", "world", "m"};
   which = 'a';
   quantity.clear();
   std::vector<std::string> rest;
   for (const auto& t : tokens) {
-    if (refWords.count(t)) which = 'r';
-    else if (actWords.count(t)) continue;
-    else if (t == "px" || t == "py" || t == "pz") rest.push_back(t.substr(1));
-    else if (t == "radius") rest.push_back("r");
-    else if (!dropWords.count(t)) rest.push_back(t);
+    if (refWords.count(t))
+      which = 'r';
+    else if (actWords.count(t))
+      continue;
+    else if (t == "px" || t == "py" || t == "pz")
+      rest.push_back(t.substr(1));
+    else if (t == "radius")
+      rest.push_back("r");
+    else if (!dropWords.count(t))
+      rest.push_back(t);
   }
   if (rest.size() == 1) quantity = rest.front();
 }
@@ -380,13 +406,14 @@ json logJson(const std::string& path) {
         return v;
       } catch (const std::exception&) {
         if (cells[col] == "nan" || cells[col] == "NaN") return std::nan("");
-        throw InputError(path, "line " + std::to_string(lineNo) + ": '" + cells[col] + "' in column '" + header[col] +
-                                   "' is not a number");
+        throw InputError(path, "line " + std::to_string(lineNo) + ": '" + cells[col] + "' in column '" +
+                                   header[col] + "' is not a number");
       }
     };
-    const std::string name = controllerCol >= 0 && controllerCol < static_cast<int>(cells.size()) && !cells[controllerCol].empty()
-                                 ? cells[controllerCol]
-                                 : fallbackName;
+    const std::string name =
+        controllerCol >= 0 && controllerCol < static_cast<int>(cells.size()) && !cells[controllerCol].empty()
+            ? cells[controllerCol]
+            : fallbackName;
     if (!byController.count(name)) order.push_back(name);
     Series& s = byController[name];
     s.t.push_back(number(tCol));
@@ -408,8 +435,8 @@ json logJson(const std::string& path) {
     const Series& s = byController[name];
     // Keep at most ~4000 points per controller: the charts cannot show more at page width.
     const std::size_t stride = std::max<std::size_t>(1, (s.t.size() + 3999) / 4000);
-    json t = json::array(), ref = json::array(), act = json::array(), err = json::array(), rRef = json::array(),
-         rAct = json::array();
+    json t = json::array(), ref = json::array(), act = json::array(), err = json::array(),
+         rRef = json::array(), rAct = json::array();
     double sq = 0.0;
     for (double e : s.err) sq += e * e;
     for (std::size_t i = 0; i < s.t.size(); i += stride) {
@@ -447,7 +474,10 @@ json robotJson() {
       for (const auto& l : robot->rotorPositions(r)) at.push_back(vec(l, 1e5));
       rotors.push_back({{"r", r}, {"positions", at}});
     }
-    return {{"r_min", robot->minRadius()}, {"r_max", robot->maxRadius()}, {"height", robot->height()}, {"rotors", rotors}};
+    return {{"r_min", robot->minRadius()},
+            {"r_max", robot->maxRadius()},
+            {"height", robot->height()},
+            {"rotors", rotors}};
   } catch (const std::exception& e) {
     // The page still shows the ring at its radius; only the rotor placement is schematic.
     std::cerr << "warning: robot model not loaded (" << e.what() << "): rotors drawn schematically\n";
@@ -476,8 +506,10 @@ fs::path findBundle() {
 
 /** JSON inside <script>: "</" must not appear (it could close the element). */
 std::string scriptSafe(std::string text) {
-  for (std::size_t pos = 0; (pos = text.find("</", pos)) != std::string::npos; pos += 3) text.replace(pos, 2, "<\\/");
-  for (std::size_t pos = 0; (pos = text.find("<!--", pos)) != std::string::npos; pos += 5) text.replace(pos, 4, "<\\!--");
+  for (std::size_t pos = 0; (pos = text.find("</", pos)) != std::string::npos; pos += 3)
+    text.replace(pos, 2, "<\\/");
+  for (std::size_t pos = 0; (pos = text.find("<!--", pos)) != std::string::npos; pos += 5)
+    text.replace(pos, 4, "<\\!--");
   return text;
 }
 
@@ -512,13 +544,15 @@ std::string resolveRecordedScene(const std::string& recorded, const std::string&
 }
 
 int runView(const ViewOptions& opt) {
-  if (opt.plans.empty() && opt.scene.empty()) throw InputError("view", "give plan JSON files and/or --scene FILE");
+  if (opt.plans.empty() && opt.scene.empty())
+    throw InputError("view", "give plan JSON files and/or --scene FILE");
   std::vector<PlanRecord> plans;
   for (const auto& path : opt.plans) {
     if (!fs::is_regular_file(path)) throw InputError(path, "no such file");
     plans.push_back(readPlanFile(path));
   }
-  const std::string scenePath = opt.scene.empty() ? resolveRecordedScene(plans.front().scenePath, opt.plans.front()) : opt.scene;
+  const std::string scenePath =
+      opt.scene.empty() ? resolveRecordedScene(plans.front().scenePath, opt.plans.front()) : opt.scene;
   if (!fs::is_regular_file(scenePath)) throw InputError(scenePath, "no such file");
   const ScenePtr scene = loadScene(scenePath);
   for (std::size_t i = 0; i < plans.size(); ++i) checkSameScene(plans[i], opt.plans[i], *scene, scenePath);
@@ -542,7 +576,8 @@ int runView(const ViewOptions& opt) {
   const fs::path bundle = findBundle();
   std::string js = readText((bundle / "viewer.js").string());
   if (js.find("</script") != std::string::npos)
-    throw InputError((bundle / "viewer.js").string(), "contains '</script' and cannot be inlined; rebuild it");
+    throw InputError((bundle / "viewer.js").string(),
+                     "contains '</script' and cannot be inlined; rebuild it");
   const std::string css = fs::exists(bundle / "viewer.css") ? readText((bundle / "viewer.css").string()) : "";
 
   std::string html;
@@ -550,7 +585,8 @@ int runView(const ViewOptions& opt) {
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<title>" + htmlEscape(data["title"].get<std::string>()) + "</title>\n";
   html += "<style>\n" + scriptSafe(css) + "\n</style>\n</head>\n<body>\n<div id=\"app\"></div>\n";
-  html += "<script type=\"application/json\" id=\"morphplan-data\">" + scriptSafe(data.dump()) + "</script>\n";
+  html +=
+      "<script type=\"application/json\" id=\"morphplan-data\">" + scriptSafe(data.dump()) + "</script>\n";
   html += "<script>\n" + js + "\n</script>\n</body>\n</html>\n";
   writeFileAtomically(opt.out, html);
   std::cerr << "view: " << plans.size() << " plan(s), " << opt.logs.size() << " log(s), "
@@ -559,11 +595,13 @@ int runView(const ViewOptions& opt) {
   return 0;
 }
 
-CommandRegistrar reg({"", "view", "Write a self-contained HTML page showing plans, their scene and tracking logs",
+CommandRegistrar reg({"", "view",
+                      "Write a self-contained HTML page showing plans, their scene and tracking logs",
                       [](CLI::App& cmd) {
                         auto opt = std::make_shared<ViewOptions>();
                         cmd.add_option("plans", opt->plans, "Plan JSON files (from `morphplan plan`)");
-                        cmd.add_option("--scene", opt->scene, "Scene YAML or .bt/.ot map (default: the plans' scene)");
+                        cmd.add_option("--scene", opt->scene,
+                                       "Scene YAML or .bt/.ot map (default: the plans' scene)");
                         cmd.add_option("--log", opt->logs, "Tracking CSV from `morphplan track` (repeatable)")
                             ->allow_extra_args(false);
                         cmd.add_option("--out", opt->out, "Output HTML file")->required();

@@ -45,8 +45,8 @@ void BM_GuideBuildNarrowGaps(benchmark::State& state) {
   const PlanningProblem& pb = narrowGaps();
   GuideDistanceField guide;
   for (auto _ : state) {
-    guide.build(*pb.collision.field, pb.scene->bounds, pb.goalPosition, 0.2, pb.lowerRadius() + pb.safetyMargin, 0.05,
-                adaptiveCosts(pb));
+    guide.build(*pb.collision.field, pb.scene->bounds, pb.goalPosition, 0.2,
+                pb.lowerRadius() + pb.safetyMargin, 0.05, adaptiveCosts(pb));
     benchmark::DoNotOptimize(guide.distance(pb.startPosition));
   }
   state.counters["open_cells"] = static_cast<double>(guide.openCells());
@@ -56,8 +56,8 @@ BENCHMARK(BM_GuideBuildNarrowGaps)->Unit(benchmark::kMillisecond);
 void BM_FindPassagesNarrowGaps(benchmark::State& state) {
   const PlanningProblem& pb = narrowGaps();
   GuideDistanceField guide;
-  guide.build(*pb.collision.field, pb.scene->bounds, pb.goalPosition, 0.2, pb.lowerRadius() + pb.safetyMargin, 0.05,
-              adaptiveCosts(pb));
+  guide.build(*pb.collision.field, pb.scene->bounds, pb.goalPosition, 0.2, pb.lowerRadius() + pb.safetyMargin,
+              0.05, adaptiveCosts(pb));
   const ShapeClearance& clr = *pb.collision.clearance;
   const BodyExtent extent = BodyExtent::of(clr);
   const StateClearanceFn sc = [&](const Eigen::Vector3d& p, double r) {

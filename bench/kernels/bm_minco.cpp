@@ -41,8 +41,8 @@ void BM_MincoSetParameters(benchmark::State& state) {
     benchmark::DoNotOptimize(c.minco.coefficients().data());
   }
   state.counters["ns_per_piece"] =
-      benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate |
-                                                                   benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(state.range(0)),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MincoSetParameters)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 
@@ -63,9 +63,8 @@ void BM_MincoEnergyGradient(benchmark::State& state) {
     c.minco.propagateGradient(gc, gt, gq, gT);
     benchmark::DoNotOptimize(gT.data());
   }
-  state.counters["ns_per_piece"] =
-      benchmark::Counter(static_cast<double>(M), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["ns_per_piece"] = benchmark::Counter(
+      static_cast<double>(M), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MincoEnergyGradient)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 
@@ -107,12 +106,16 @@ void objectiveBench(benchmark::State& state, bool safety) {
   ObjectiveBreakdown b;
   objective.evaluate(x.data(), nullptr, &b);
   const double samples = M * (options.samplesPerPiece + 1.0);
-  state.counters["ns_per_sample"] =
-      benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_sample"] = benchmark::Counter(
+      samples, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["body_query_share"] = b.samples.bodyQueries / samples;
 }
-void BM_ObjectiveNoSafety(benchmark::State& state) { objectiveBench(state, false); }
-void BM_ObjectiveWithSafety(benchmark::State& state) { objectiveBench(state, true); }
+void BM_ObjectiveNoSafety(benchmark::State& state) {
+  objectiveBench(state, false);
+}
+void BM_ObjectiveWithSafety(benchmark::State& state) {
+  objectiveBench(state, true);
+}
 BENCHMARK(BM_ObjectiveNoSafety)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 BENCHMARK(BM_ObjectiveWithSafety)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 

@@ -28,7 +28,9 @@ NmpcProblem figureEightProblem(int horizon, double t, NmpcState& x0) {
     NmpcState x;
     x << p.p, p.v, p.q.w(), p.q.x(), p.q.y(), p.q.z(), p.omega;
     pr.stateReference.push_back(x);
-    if (i < horizon) pr.inputReference.push_back(NmpcInput(pr.model.mass * (p.a + Eigen::Vector3d(0, 0, 9.81)).norm(), 0, 0, 0));
+    if (i < horizon)
+      pr.inputReference.push_back(
+          NmpcInput(pr.model.mass * (p.a + Eigen::Vector3d(0, 0, 9.81)).norm(), 0, 0, 0));
   }
   x0 = pr.stateReference[0];
   x0.segment<3>(0) += Eigen::Vector3d(0.05, -0.03, 0.02);

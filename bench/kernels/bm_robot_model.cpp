@@ -32,7 +32,8 @@ BENCHMARK(BM_Allocation);
 
 void BM_LoadRobot(benchmark::State& state) {
   const std::string dir = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/robots/";
-  for (auto _ : state) benchmark::DoNotOptimize(morphplan::RobotModel::load(dir + "rr.urdf", dir + "rr.yaml"));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(morphplan::RobotModel::load(dir + "rr.urdf", dir + "rr.yaml"));
 }
 BENCHMARK(BM_LoadRobot)->Unit(benchmark::kMicrosecond);
 
@@ -67,4 +68,3 @@ void BM_PlanToJson20s(benchmark::State& state) {
 BENCHMARK(BM_PlanToJson20s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-

@@ -1,6 +1,5 @@
 // Scene kernels: generating and rasterising the default narrow_gaps world, loading the real map.
 #include <benchmark/benchmark.h>
-
 #include <octomap/OcTree.h>
 
 #include "core/scene.h"

@@ -13,8 +13,9 @@
 
 namespace morphplan {
 
-ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller, const PiecewiseTrajectory& reference,
-                               const DisturbanceSettings& disturbances, const ClosedLoopOptions& options) {
+ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller,
+                               const PiecewiseTrajectory& reference, const DisturbanceSettings& disturbances,
+                               const ClosedLoopOptions& options) {
   if (reference.empty()) throw InputError("trajectory", "empty reference trajectory");
   const auto wallStart = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
@@ -103,7 +104,9 @@ std::string trackCsv(const ClosedLoopResult& result, const std::string& controll
   for (const TrackRow& r : result.rows) {
     os << r.t << ',' << controllerName;
     auto v3 = [&](const Eigen::Vector3d& v) { os << ',' << v.x() << ',' << v.y() << ',' << v.z(); };
-    auto q4 = [&](const Eigen::Quaterniond& q) { os << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z(); };
+    auto q4 = [&](const Eigen::Quaterniond& q) {
+      os << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
+    };
     v3(r.pRef);
     v3(r.p);
     v3(r.vRef);

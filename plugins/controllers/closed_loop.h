@@ -51,8 +51,9 @@ struct ClosedLoopResult {
 };
 
 /** Runs `controller` (already built) from the reference's initial state to its end. */
-ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller, const PiecewiseTrajectory& reference,
-                               const DisturbanceSettings& disturbances, const ClosedLoopOptions& options);
+ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller,
+                               const PiecewiseTrajectory& reference, const DisturbanceSettings& disturbances,
+                               const ClosedLoopOptions& options);
 
 /** The track CSV (docs/CONTRACT.md "Track CSV"), header included. */
 std::string trackCsv(const ClosedLoopResult& result, const std::string& controllerName);

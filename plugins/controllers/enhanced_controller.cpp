@@ -13,8 +13,9 @@ EnhancedSettings readEnhancedSettings(const Params& p) {
   s.nmpc = readNmpcSettings(p);
   s.accelerationCutoffHz = p.getPositive("acceleration_cutoff_hz", s.accelerationCutoffHz);
   s.angularCutoffHz = p.getPositive("angular_cutoff_hz", s.angularCutoffHz);
-  for (const auto& [key, value] : {std::pair<const char*, double>{"acceleration_cutoff_hz", s.accelerationCutoffHz},
-                                   {"angular_cutoff_hz", s.angularCutoffHz}}) {
+  for (const auto& [key, value] :
+       {std::pair<const char*, double>{"acceleration_cutoff_hz", s.accelerationCutoffHz},
+        {"angular_cutoff_hz", s.angularCutoffHz}}) {
     if (value >= 0.5 * s.nmpc.rateHz)
       throw InputError(p.context() + "." + key, "must be below half the control rate (" +
                                                     std::to_string(0.5 * s.nmpc.rateHz) + " Hz)");
@@ -64,14 +65,16 @@ Eigen::Vector4d EnhancedController::computeThrusts(const ControllerInput& input)
   force_ = settings_.forceCompensation ? f : Eigen::Vector3d::Zero();
 
   const Eigen::Vector3d lateral = force_ - force_.dot(zB) * zB;
-  const NmpcInput u = core_.solve(input, plant, settings_.lateralForceInModel ? lateral : Eigen::Vector3d::Zero());
+  const NmpcInput u =
+      core_.solve(input, plant, settings_.lateralForceInModel ? lateral : Eigen::Vector3d::Zero());
 
   // Eq. 16; with the lateral part in the model only the part along z_B is left to compensate.
   // (|| F_u z_B - (F_ext . z_B) z_B || = F_u - z_B . F_ext while the thrust stays positive.)
   const double fDes = settings_.lateralForceInModel ? u(0) - force_.dot(zB) : (u(0) * zB - force_).norm();
 
   // Eq. 17: INDI about the filtered torque the rotors actually produce.
-  const Eigen::Vector3d tauF = plant.allocation.bottomRows<3>() * thrustTorqueFilter_.update(input.rotorThrusts);
+  const Eigen::Vector3d tauF =
+      plant.allocation.bottomRows<3>() * thrustTorqueFilter_.update(input.rotorThrusts);
   const Eigen::Vector3d wDotF = angAccelFilter_.update(input.measuredAngularAcceleration);
   const Eigen::Vector3d w = input.state.omega;
   const Eigen::Vector3d tauU = u.tail<3>();

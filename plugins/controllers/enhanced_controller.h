@@ -36,7 +36,8 @@ EnhancedSettings readEnhancedSettings(const Params& params);
 class EnhancedController : public Controller {
  public:
   explicit EnhancedController(EnhancedSettings settings);
-  void reset(RobotModelPtr robot, const std::optional<Payload>& payload, const PiecewiseTrajectory& reference) override;
+  void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
+             const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   double period() const override { return 1.0 / settings_.nmpc.rateHz; }
   Eigen::Vector3d externalForceEstimate() const override { return force_; }

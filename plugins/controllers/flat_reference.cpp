@@ -6,7 +6,8 @@
 
 namespace morphplan {
 
-FlatReference::FlatReference(PiecewiseTrajectory trajectory, double yaw) : trajectory_(std::move(trajectory)), yaw_(yaw) {}
+FlatReference::FlatReference(PiecewiseTrajectory trajectory, double yaw)
+    : trajectory_(std::move(trajectory)), yaw_(yaw) {}
 
 Eigen::Vector3d FlatReference::rates(double t) const {
   if (t > trajectory_.duration()) return Eigen::Vector3d::Zero();

@@ -12,7 +12,9 @@ namespace morphplan {
 
 namespace {
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& S) { return Eigen::Vector3d(S(2, 1), S(0, 2), S(1, 0)); }
+Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
+  return Eigen::Vector3d(S(2, 1), S(0, 2), S(1, 0));
+}
 
 Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
   Eigen::Matrix3d S;
@@ -29,7 +31,8 @@ GeometricSettings readGeometricSettings(const Params& p) {
   s.attitudeGain = p.getPositive("attitude_gain", s.attitudeGain);
   s.rateGain = p.getPositive("rate_gain", s.rateGain);
   s.rateHz = p.getPositive("rate_hz", s.rateHz);
-  if (s.rateHz > 1000.0) throw InputError(p.context() + ".rate_hz", "must not exceed the 1 kHz simulation rate");
+  if (s.rateHz > 1000.0)
+    throw InputError(p.context() + ".rate_hz", "must not exceed the 1 kHz simulation rate");
   return s;
 }
 
@@ -73,7 +76,8 @@ Eigen::Vector4d GeometricController::computeThrusts(const ControllerInput& input
   const Eigen::Vector3d w = input.state.omega;
   const Eigen::Vector3d eR = 0.5 * vee(Rd.transpose() * R - R.transpose() * Rd);
   const Eigen::Vector3d eW = w - R.transpose() * Rd * wd;
-  const Eigen::Vector3d M = -settings_.attitudeGain * (J * eR) - settings_.rateGain * (J * eW) + w.cross(J * w) -
+  const Eigen::Vector3d M = -settings_.attitudeGain * (J * eR) - settings_.rateGain * (J * eW) +
+                            w.cross(J * w) -
                             J * (hat(w) * R.transpose() * Rd * wd - R.transpose() * Rd * wdDot);
   Eigen::Vector4d wrench;
   wrench << f, M;

@@ -27,7 +27,8 @@ GeometricSettings readGeometricSettings(const Params& params);
 class GeometricController : public Controller {
  public:
   explicit GeometricController(GeometricSettings settings) : settings_(settings) {}
-  void reset(RobotModelPtr robot, const std::optional<Payload>& payload, const PiecewiseTrajectory& reference) override;
+  void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
+             const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   double period() const override { return 1.0 / settings_.rateHz; }
 

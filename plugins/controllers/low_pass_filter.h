@@ -46,7 +46,8 @@ class LowPassFilter {
  private:
   BiquadCoefficients c_;
   bool started_ = false;
-  Vector x1_ = Vector::Zero(), x2_ = Vector::Zero(), y1_ = Vector::Zero(), y2_ = Vector::Zero(), y_ = Vector::Zero();
+  Vector x1_ = Vector::Zero(), x2_ = Vector::Zero(), y1_ = Vector::Zero(), y2_ = Vector::Zero(),
+         y_ = Vector::Zero();
 };
 
 }  // namespace morphplan

@@ -22,7 +22,8 @@ NmpcSettings readNmpcSettings(const Params& p) {
   s.weights.input.setConstant(p.getPositive("r", 1.0));
   s.weights.terminalScale = p.getPositive("terminal_scale", 1.0, true);
   s.rateHz = p.getPositive("rate_hz", s.rateHz);
-  if (s.rateHz > 1000.0) throw InputError(p.context() + ".rate_hz", "must not exceed the 1 kHz simulation rate");
+  if (s.rateHz > 1000.0)
+    throw InputError(p.context() + ".rate_hz", "must not exceed the 1 kHz simulation rate");
   s.iterationsPerStep = p.getInt("iterations_per_step", s.iterationsPerStep, 1, 100);
   s.initialIterations = p.getInt("initial_iterations", s.initialIterations, 1, 1000);
   s.timeBudgetS = p.getPositive("time_budget_s", s.timeBudgetS, true);
@@ -31,7 +32,8 @@ NmpcSettings readNmpcSettings(const Params& p) {
 
 Eigen::Vector4d ControllerPlant::thrustsFor(const NmpcInput& wrench) const {
   Eigen::Vector4d t = allocationInverse * wrench;
-  for (int i = 0; i < 4; ++i) t(i) = std::isfinite(t(i)) ? std::clamp(t(i), minRotorThrust, maxRotorThrust) : minRotorThrust;
+  for (int i = 0; i < 4; ++i)
+    t(i) = std::isfinite(t(i)) ? std::clamp(t(i), minRotorThrust, maxRotorThrust) : minRotorThrust;
   return t;
 }
 
@@ -43,7 +45,8 @@ NmpcCore::NmpcCore(NmpcSettings settings) : settings_(std::move(settings)) {
   problem_.inputReference.assign(settings_.horizon, NmpcInput::Zero());
 }
 
-void NmpcCore::reset(RobotModelPtr robot, const std::optional<Payload>& payload, const PiecewiseTrajectory& reference) {
+void NmpcCore::reset(RobotModelPtr robot, const std::optional<Payload>& payload,
+                     const PiecewiseTrajectory& reference) {
   if (!robot) throw InputError("nmpc", "no robot model");
   robot_ = std::move(robot);
   payload_ = payload;
@@ -73,7 +76,8 @@ ControllerPlant NmpcCore::plantAt(double r) const {
   return plant;
 }
 
-NmpcInput NmpcCore::solve(const ControllerInput& input, const ControllerPlant& plant, const Eigen::Vector3d& modelForce) {
+NmpcInput NmpcCore::solve(const ControllerInput& input, const ControllerPlant& plant,
+                          const Eigen::Vector3d& modelForce) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   if (!robot_) throw InputError("nmpc", "computeThrusts before reset");

@@ -47,7 +47,8 @@ class NmpcCore {
  public:
   explicit NmpcCore(NmpcSettings settings);
   /** Stores the robot, payload and reference; drops the warm start. */
-  void reset(RobotModelPtr robot, const std::optional<Payload>& payload, const PiecewiseTrajectory& reference);
+  void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
+             const PiecewiseTrajectory& reference);
   /** Model of the robot at radius r (mass properties with the known payload, H_k, input bounds). */
   ControllerPlant plantAt(double r) const;
   /** One NMPC step from the measured state; `modelForce` is a known external force (world) held
@@ -74,7 +75,8 @@ class NmpcCore {
 class NmpcController : public Controller {
  public:
   explicit NmpcController(NmpcSettings settings) : core_(std::move(settings)) {}
-  void reset(RobotModelPtr robot, const std::optional<Payload>& payload, const PiecewiseTrajectory& reference) override;
+  void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
+             const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   double period() const override { return 1.0 / core_.settings().rateHz; }
   const NmpcCore& core() const { return core_; }

@@ -15,12 +15,15 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
 
 }  // namespace
 
-void NmpcModel::update() { inertiaInverse_ = inertia.inverse(); }
+void NmpcModel::update() {
+  inertiaInverse_ = inertia.inverse();
+}
 
 NmpcState NmpcModel::derivative(const NmpcState& x, const NmpcInput& u) const {
   const double qw = x(6), qx = x(7), qy = x(8), qz = x(9);
   const Eigen::Vector3d w = x.segment<3>(10);
-  const Eigen::Vector3d zB(2.0 * (qw * qy + qx * qz), 2.0 * (qy * qz - qw * qx), qw * qw - qx * qx - qy * qy + qz * qz);
+  const Eigen::Vector3d zB(2.0 * (qw * qy + qx * qz), 2.0 * (qy * qz - qw * qx),
+                           qw * qw - qx * qx - qy * qy + qz * qz);
   NmpcState d;
   d.segment<3>(0) = x.segment<3>(3);
   d.segment<3>(3) = (u(0) * zB + externalForce) / mass;
@@ -33,7 +36,8 @@ NmpcState NmpcModel::derivative(const NmpcState& x, const NmpcInput& u) const {
   return d;
 }
 
-void NmpcModel::jacobians(const NmpcState& x, const NmpcInput& u, NmpcStateMatrix& A, NmpcInputMatrix& B) const {
+void NmpcModel::jacobians(const NmpcState& x, const NmpcInput& u, NmpcStateMatrix& A,
+                          NmpcInputMatrix& B) const {
   const double qw = x(6), qx = x(7), qy = x(8), qz = x(9);
   const Eigen::Vector3d w = x.segment<3>(10);
   A.setZero();
@@ -53,7 +57,8 @@ void NmpcModel::jacobians(const NmpcState& x, const NmpcInput& u, NmpcStateMatri
   A.block<4, 3>(6, 10) = 0.5 * Xi;
   A.block<3, 3>(10, 10) = -inertiaInverse_ * (skew(w) * inertia - skew(inertia * w));
   B.block<3, 1>(3, 0) = Eigen::Vector3d(2.0 * (qw * qy + qx * qz), 2.0 * (qy * qz - qw * qx),
-                                        qw * qw - qx * qx - qy * qy + qz * qz) / mass;
+                                        qw * qw - qx * qx - qy * qy + qz * qz) /
+                        mass;
   B.block<3, 3>(10, 1) = inertiaInverse_;
 }
 

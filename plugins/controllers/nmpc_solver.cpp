@@ -106,7 +106,8 @@ bool solveBoxQp(const Eigen::Matrix4d& H, const Eigen::Vector4d& g, const Eigen:
 void NmpcSolver::initialize(const NmpcProblem& problem, const NmpcState& x0) {
   const int N = problem.horizon;
   u_.assign(N, NmpcInput::Zero());
-  for (int i = 0; i < N; ++i) u_[i] = clampInput(problem.inputReference[i], problem.inputMin, problem.inputMax);
+  for (int i = 0; i < N; ++i)
+    u_[i] = clampInput(problem.inputReference[i], problem.inputMin, problem.inputMax);
   x_.assign(N + 1, x0);
   A_.resize(N);
   B_.resize(N);
@@ -136,7 +137,8 @@ double NmpcSolver::rollout(const NmpcProblem& problem, const NmpcState& x0) {
   x_[0] = x0;
   double J = 0.0;
   for (int i = 0; i < problem.horizon; ++i) {
-    J += stageCost(x_[i] - problem.stateReference[i], u_[i] - problem.inputReference[i], q, problem.weights.input);
+    J += stageCost(x_[i] - problem.stateReference[i], u_[i] - problem.inputReference[i], q,
+                   problem.weights.input);
     x_[i + 1] = problem.model.stepWithJacobians(x_[i], u_[i], problem.stepSeconds, A_[i], B_[i]);
   }
   const NmpcState dx = x_[problem.horizon] - problem.stateReference[problem.horizon];
@@ -167,7 +169,8 @@ bool NmpcSolver::backwardPass(const NmpcProblem& problem, double regularisation,
     Eigen::Vector4d k = k_[i];
     Eigen::Matrix<bool, 4, 1> free;
     if (!solveBoxQp(Quu, Qu, problem.inputMin - u_[i], problem.inputMax - u_[i], k, free)) return false;
-    Eigen::Matrix<double, kNmpcInputs, kNmpcStates> K = Eigen::Matrix<double, kNmpcInputs, kNmpcStates>::Zero();
+    Eigen::Matrix<double, kNmpcInputs, kNmpcStates> K =
+        Eigen::Matrix<double, kNmpcInputs, kNmpcStates>::Zero();
     const int nf = static_cast<int>(free.count());
     if (nf > 0) {
       int idx[4];
@@ -204,7 +207,8 @@ NmpcSolveStats NmpcSolver::solve(const NmpcProblem& problem, const NmpcState& x0
   const auto t0 = Clock::now();
   const bool timed = timeBudgetS > 0.0;
   const auto deadline =
-      timed ? t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeBudgetS)) : t0;
+      timed ? t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeBudgetS))
+            : t0;
   auto outOfTime = [&] { return timed && Clock::now() >= deadline; };
   NmpcSolveStats stats;
   auto done = [&](NmpcSolveStatus status, double cost) {
@@ -225,7 +229,8 @@ NmpcSolveStats NmpcSolver::solve(const NmpcProblem& problem, const NmpcState& x0
     bool ok = backwardPass(problem, regularisation, dV1, dV2);
     stats.iterations = it + 1;
     stats.expectedDecrease = -(dV1 + dV2);
-    if (ok && stats.expectedDecrease < tolerance * (1.0 + std::abs(J))) return done(NmpcSolveStatus::Converged, J);
+    if (ok && stats.expectedDecrease < tolerance * (1.0 + std::abs(J)))
+      return done(NmpcSolveStatus::Converged, J);
     bool accepted = false;
     if (ok) {
       double alpha = 1.0;

@@ -12,10 +12,12 @@ void registerBuiltinControllers(PluginRegistry& registry) {
       "nmpc", [](const Params& p) { return std::make_unique<NmpcController>(readNmpcSettings(p)); },
       "Baseline NMPC (paper Eq. 14): 13-state model, inputs [F, tau], box-DDP real-time iteration at 100 Hz");
   registry.addController(
-      "nmpc_enhanced", [](const Params& p) { return std::make_unique<EnhancedController>(readEnhancedSettings(p)); },
+      "nmpc_enhanced",
+      [](const Params& p) { return std::make_unique<EnhancedController>(readEnhancedSettings(p)); },
       "NMPC + external-force estimate/compensation + INDI torque, J(r) and H_k(r) updated (paper Sec. IV-C)");
   registry.addController(
-      "geometric", [](const Params& p) { return std::make_unique<GeometricController>(readGeometricSettings(p)); },
+      "geometric",
+      [](const Params& p) { return std::make_unique<GeometricController>(readGeometricSettings(p)); },
       "Geometric SE(3) tracking controller (Lee, Leok, McClamroch 2010)");
 }
 

@@ -27,7 +27,9 @@ void AStarNodePool::forget(std::uint64_t key, int index) {
   if (it != index_.end() && it->second == index) index_.erase(it);
 }
 
-void AStarNodePool::pushOpen(int index) { open_.push({nodes_[static_cast<std::size_t>(index)].f, index}); }
+void AStarNodePool::pushOpen(int index) {
+  open_.push({nodes_[static_cast<std::size_t>(index)].f, index});
+}
 
 int AStarNodePool::popOpen() {
   while (!open_.empty()) {

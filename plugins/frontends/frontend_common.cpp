@@ -19,7 +19,8 @@ void seedOmpl(std::uint64_t seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 }
 
-std::optional<double> resolveGoalRadius(const PlanningProblem& problem, const std::function<bool(double)>& freeAt) {
+std::optional<double> resolveGoalRadius(const PlanningProblem& problem,
+                                        const std::function<bool(double)>& freeAt) {
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
   const double r0 = std::clamp(problem.goalRadius, lo, hi);
   if (freeAt(r0)) return r0;
@@ -42,9 +43,13 @@ double FrontEndRun::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-double FrontEndRun::remainingBudget() const { return std::max(1e-3, budgetS_ - elapsed()); }
+double FrontEndRun::remainingBudget() const {
+  return std::max(1e-3, budgetS_ - elapsed());
+}
 
-bool FrontEndRun::outOfTime() const { return elapsed() >= 0.95 * budgetS_; }
+bool FrontEndRun::outOfTime() const {
+  return elapsed() >= 0.95 * budgetS_;
+}
 
 FrontEndResult FrontEndRun::finish(PlanStatus status, const std::string& message) {
   result_.status = status;
@@ -58,11 +63,14 @@ ompl::base::PlannerTerminationCondition budgetTermination(double seconds, std::f
   ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(seconds);
   if (limit == 0 || !count) return ptc;
   return ompl::base::plannerOrTerminationCondition(
-      ptc, ompl::base::PlannerTerminationCondition([count = std::move(count), limit] { return count() >= limit; }));
+      ptc, ompl::base::PlannerTerminationCondition(
+               [count = std::move(count), limit] { return count() >= limit; }));
 }
 
-std::map<std::string, std::string> readOmplPlannerParams(const Params& params, const std::set<std::string>& ownKeys,
-                                                         ompl::base::ParamSet& probe, const std::string& plannerName) {
+std::map<std::string, std::string> readOmplPlannerParams(const Params& params,
+                                                         const std::set<std::string>& ownKeys,
+                                                         ompl::base::ParamSet& probe,
+                                                         const std::string& plannerName) {
   std::map<std::string, std::string> out;
   for (const std::string& key : params.keys()) {
     if (ownKeys.count(key)) continue;
@@ -84,7 +92,8 @@ std::map<std::string, std::string> readOmplPlannerParams(const Params& params, c
       accepted = false;
     }
     if (!accepted)
-      throw InputError(params.context() + "." + key, "OMPL's " + plannerName + " rejected the value '" + text + "'");
+      throw InputError(params.context() + "." + key,
+                       "OMPL's " + plannerName + " rejected the value '" + text + "'");
     out[key] = text;
   }
   return out;

@@ -65,8 +65,10 @@ ompl::base::PlannerTerminationCondition budgetTermination(double seconds, std::f
 /** The planner parameters among `params`: every key not in `ownKeys` must be a parameter of the
  *  OMPL planner whose ParamSet is `probe` (set on it to validate the value); InputError naming
  *  the key otherwise, with the valid names. Returns key -> value text. */
-std::map<std::string, std::string> readOmplPlannerParams(const Params& params, const std::set<std::string>& ownKeys,
-                                                         ompl::base::ParamSet& probe, const std::string& plannerName);
+std::map<std::string, std::string> readOmplPlannerParams(const Params& params,
+                                                         const std::set<std::string>& ownKeys,
+                                                         ompl::base::ParamSet& probe,
+                                                         const std::string& plannerName);
 
 /** A waypoint of a kinodynamic path: position p.head<3>(), radius p[3], and their rates v. */
 Waypoint kinodynamicWaypoint(double t, const Eigen::Vector4d& p, const Eigen::Vector4d& v);

@@ -53,7 +53,8 @@ const TouchTable& touchTable() {
 }  // namespace
 
 void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds, const Eigen::Vector3d& goal,
-                               double resolution, double minClearance, double tolerance, const GuideCostModel& costs) {
+                               double resolution, double minClearance, double tolerance,
+                               const GuideCostModel& costs) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(resolution > 0.0)) throw InputError("guide_resolution_m", "must be positive");
   const double cellRes = resolution;
@@ -128,9 +129,9 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
         unsigned char m = 0;
         for (int l = 0; l < 8; ++l) {
           if (!(exist >> l & 1)) continue;
-          const Eigen::Vector3d c = origin_ + cellRes * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5,
-                                                                        2 * by + ((l >> 1) & 1) + 0.5,
-                                                                        2 * bz + (l & 1) + 0.5);
+          const Eigen::Vector3d c =
+              origin_ + cellRes * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5, 2 * by + ((l >> 1) & 1) + 0.5,
+                                                  2 * bz + (l & 1) + 0.5);
           double est = field.distance(c);
           if (est < threshold && est + cellReach >= threshold) {
             int x0, x1, y0, y1, z0, z1;

@@ -89,7 +89,9 @@ class Search {
     for (int ir = 0; ir < nr; ++ir) radiusAccLevels_.push_back(level(ir, nr, L.maxRadiusAcc));
     for (int i = 0; i < cfg.tauLevels; ++i) {
       const double f = cfg.tauLevels == 1 ? 1.0 : static_cast<double>(i + 1) / cfg.tauLevels;
-      taus_.push_back(cfg.tauLevels == 1 ? cfg.maxTau : cfg.minTau + (cfg.maxTau - cfg.minTau) * (i) / (cfg.tauLevels - 1));
+      taus_.push_back(cfg.tauLevels == 1
+                          ? cfg.maxTau
+                          : cfg.minTau + (cfg.maxTau - cfg.minTau) * (i) / (cfg.tauLevels - 1));
       initTaus_.push_back(cfg.initMaxTau * f);
     }
   }
@@ -115,7 +117,8 @@ class Search {
     if (!(stateClearance(goal_) >= pb_.safetyMargin)) {
       // Adaptive mode: the goal may still be reachable at a smaller radius.
       bool found = false;
-      for (double r = goal_[3] - 0.005; r >= rLo_ - 1e-12 && pb_.radiusMode == RadiusMode::Adaptive; r -= 0.005) {
+      for (double r = goal_[3] - 0.005; r >= rLo_ - 1e-12 && pb_.radiusMode == RadiusMode::Adaptive;
+           r -= 0.005) {
         Vec4 g = goal_;
         g[3] = std::max(r, rLo_);
         if (stateClearance(g) >= pb_.safetyMargin) {
@@ -124,7 +127,8 @@ class Search {
           break;
         }
       }
-      if (!found) return finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
+      if (!found)
+        return finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
     }
 
     if (buildGuide_ && pb_.collision.field) {
@@ -136,8 +140,8 @@ class Search {
         costs.rMax = rMax_;
         costs.margin = pb_.safetyMargin;
       }
-      guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
-                   cfg_.guideTolerance, costs);
+      guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution,
+                   rLo_ + pb_.safetyMargin, cfg_.guideTolerance, costs);
       // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
       useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
       if (useGuide_ && cfg_.passages && cfg_.passageAttempts > 0) findPassages(start);
@@ -163,7 +167,8 @@ class Search {
         const AStarNode& n = pool_[cur];
         const AStarNode& parent = pool_[n.parent];
         double endClr = 0.0;
-        if (!primitiveFree(parent, clearance_[static_cast<std::size_t>(n.parent)], n.input, n.duration, n.v, endClr)) {
+        if (!primitiveFree(parent, clearance_[static_cast<std::size_t>(n.parent)], n.input, n.duration, n.v,
+                           endClr)) {
           pool_.forget(n.key, cur);
           continue;
         }
@@ -192,62 +197,67 @@ class Search {
       }
       if (!passages_.empty()) {
         if (tryPassages(cur) == PlanStatus::OutOfNodes)
-          return finish(PlanStatus::OutOfNodes, "node pool of " + std::to_string(cfg_.maxNodes) + " exhausted");
+          return finish(PlanStatus::OutOfNodes,
+                        "node pool of " + std::to_string(cfg_.maxNodes) + " exhausted");
       }
       const std::vector<double>& taus = node.parent < 0 ? initTaus_ : taus_;
       for (const double tau : taus) {
         radiusControls(node, tau, radiusCtl_);
         for (const double ur : radiusCtl_)
-        for (const Eigen::Vector3d& a : controls_) {
-          const Vec4 u(a.x(), a.y(), a.z(), ur);
-          const Vec4 p1 = node.p + node.v * tau + 0.5 * u * tau * tau;
-          const Vec4 v1 = node.v + u * tau;
-          if (v1.head<3>().norm() > pb_.limits.maxVel || std::abs(v1[3]) > pb_.limits.maxRadiusRate) continue;
-          if (!radiusInRange(node.p[3], node.v[3], u[3], tau)) continue;
-          const std::uint64_t key = keyOf(p1);
-          if (key == node.key) continue;
-          const int existing = pool_.find(key);
-          if (existing >= 0 && pool_[existing].closed) continue;
-          const double g = node.g + primitiveCost(u, node.p[3], node.v[3], tau, rMax_, cfg_.radiusWeight, cfg_.wTime);
-          if (existing >= 0 && g >= pool_[existing].g) continue;
-          double endClr = -1.0;
-          if (cfg_.lazyCollision) {
-            // Lazy: only the end state now (one clearance evaluation); the sweep on expansion.
-            if (!(stateClearance(p1) >= pb_.safetyMargin)) continue;
-          } else if (!primitiveFree(node, clearance_[static_cast<std::size_t>(cur)], u, tau, v1, endClr)) {
-            continue;
+          for (const Eigen::Vector3d& a : controls_) {
+            const Vec4 u(a.x(), a.y(), a.z(), ur);
+            const Vec4 p1 = node.p + node.v * tau + 0.5 * u * tau * tau;
+            const Vec4 v1 = node.v + u * tau;
+            if (v1.head<3>().norm() > pb_.limits.maxVel || std::abs(v1[3]) > pb_.limits.maxRadiusRate)
+              continue;
+            if (!radiusInRange(node.p[3], node.v[3], u[3], tau)) continue;
+            const std::uint64_t key = keyOf(p1);
+            if (key == node.key) continue;
+            const int existing = pool_.find(key);
+            if (existing >= 0 && pool_[existing].closed) continue;
+            const double g =
+                node.g + primitiveCost(u, node.p[3], node.v[3], tau, rMax_, cfg_.radiusWeight, cfg_.wTime);
+            if (existing >= 0 && g >= pool_[existing].g) continue;
+            double endClr = -1.0;
+            if (cfg_.lazyCollision) {
+              // Lazy: only the end state now (one clearance evaluation); the sweep on expansion.
+              if (!(stateClearance(p1) >= pb_.safetyMargin)) continue;
+            } else if (!primitiveFree(node, clearance_[static_cast<std::size_t>(cur)], u, tau, v1, endClr)) {
+              continue;
+            }
+            const double f = g + cfg_.lambdaHeu * heuristic(p1, v1);
+            if (existing >= 0) {
+              AStarNode& e = pool_[existing];
+              e.p = p1;
+              e.v = v1;
+              e.input = u;
+              e.duration = tau;
+              e.g = g;
+              e.f = f;
+              e.parent = cur;
+              e.checked = !cfg_.lazyCollision;
+              e.macro = -1;
+              clearance_[static_cast<std::size_t>(existing)] = endClr;
+              pool_.pushOpen(existing);
+            } else {
+              AStarNode n;
+              n.p = p1;
+              n.v = v1;
+              n.input = u;
+              n.duration = tau;
+              n.g = g;
+              n.f = f;
+              n.parent = cur;
+              n.key = key;
+              n.checked = !cfg_.lazyCollision;
+              const int idx = pool_.add(n);
+              if (idx < 0)
+                return finish(PlanStatus::OutOfNodes,
+                              "node pool of " + std::to_string(cfg_.maxNodes) + " exhausted");
+              clearance_.push_back(endClr);
+              pool_.pushOpen(idx);
+            }
           }
-          const double f = g + cfg_.lambdaHeu * heuristic(p1, v1);
-          if (existing >= 0) {
-            AStarNode& e = pool_[existing];
-            e.p = p1;
-            e.v = v1;
-            e.input = u;
-            e.duration = tau;
-            e.g = g;
-            e.f = f;
-            e.parent = cur;
-            e.checked = !cfg_.lazyCollision;
-            e.macro = -1;
-            clearance_[static_cast<std::size_t>(existing)] = endClr;
-            pool_.pushOpen(existing);
-          } else {
-            AStarNode n;
-            n.p = p1;
-            n.v = v1;
-            n.input = u;
-            n.duration = tau;
-            n.g = g;
-            n.f = f;
-            n.parent = cur;
-            n.key = key;
-            n.checked = !cfg_.lazyCollision;
-            const int idx = pool_.add(n);
-            if (idx < 0) return finish(PlanStatus::OutOfNodes, "node pool of " + std::to_string(cfg_.maxNodes) + " exhausted");
-            clearance_.push_back(endClr);
-            pool_.pushOpen(idx);
-          }
-        }
       }
     }
   }
@@ -256,7 +266,6 @@ class Search {
   bool capped() const { return capped_; }
   /** Number of usable narrow passages found. */
   std::size_t passageCount() const { return passages_.size(); }
-
 
  private:
   bool buildGuide_ = false;
@@ -284,8 +293,10 @@ class Search {
     auto cell = [](double x, double lo, double res) {
       return static_cast<std::uint64_t>(std::clamp(std::floor((x - lo) / res), 0.0, 65535.0));
     };
-    return cell(p.x(), bounds_.min.x(), cfg_.resolution) | cell(p.y(), bounds_.min.y(), cfg_.resolution) << 16 |
-           cell(p.z(), bounds_.min.z(), cfg_.resolution) << 32 | cell(p[3], rLo_, cfg_.radiusResolution) << 48;
+    return cell(p.x(), bounds_.min.x(), cfg_.resolution) |
+           cell(p.y(), bounds_.min.y(), cfg_.resolution) << 16 |
+           cell(p.z(), bounds_.min.z(), cfg_.resolution) << 32 |
+           cell(p[3], rLo_, cfg_.radiusResolution) << 48;
   }
 
   double stateClearance(const Vec4& s) const {
@@ -330,9 +341,11 @@ class Search {
     return lo >= rLo_ - 1e-9 && hi <= rHi_ + 1e-9;
   }
 
-  bool primitiveFree(const AStarNode& n, double startClr, const Vec4& u, double tau, const Vec4& v1, double& endClr) {
+  bool primitiveFree(const AStarNode& n, double startClr, const Vec4& u, double tau, const Vec4& v1,
+                     double& endClr) {
     // Velocity is linear along a primitive, so its norm peaks at an end.
-    const double speed = std::max(n.v.head<3>().norm(), v1.head<3>().norm()) + std::max(std::abs(n.v[3]), std::abs(v1[3]));
+    const double speed =
+        std::max(n.v.head<3>().norm(), v1.head<3>().norm()) + std::max(std::abs(n.v[3]), std::abs(v1[3]));
     const SweepResult sw = sweepClearance(
         sweepClr_, pb_.safetyMargin, speed * tau, cfg_.checkNum, startClr,
         [&](double s, Eigen::Vector3d& p, double& r) {
@@ -473,7 +486,8 @@ class Search {
   bool passageShot(const AStarNode& n, double startClr, MacroEdge& mc) {
     const Vec4& pe = mc.entry;
     const Vec4& ve = mc.entryVel;
-    const double tMin = std::max({minimumDuration(n.p, pe, pb_.limits.maxVel, pb_.limits.maxRadiusRate), 1e-3});
+    const double tMin =
+        std::max({minimumDuration(n.p, pe, pb_.limits.maxVel, pb_.limits.maxRadiusRate), 1e-3});
     static const double kScales[] = {1.0, 1.25, 1.5, 1.8, 2.2, 2.7, 3.3};
     std::pair<double, double> cand[7];
     for (int i = 0; i < 7; ++i) {
@@ -492,7 +506,8 @@ class Search {
       mc.shot.T = T;
       mc.shot.c2 = c2;
       mc.shot.c3 = c3;
-      mc.shot.cost = c.first + cfg_.radiusWeight * cubicRadiusIntegral(n.p[3], n.v[3], c2[3], c3[3], T, rMax_);
+      mc.shot.cost =
+          c.first + cfg_.radiusWeight * cubicRadiusIntegral(n.p[3], n.v[3], c2[3], c3[3], T, rMax_);
       return true;
     }
     return false;
@@ -519,7 +534,8 @@ class Search {
           prev = x.head<3>();
           if (i % 8 != 0) continue;
           const Vec4 v = parent.v + 2.0 * mc.shot.c2 * s + 3.0 * mc.shot.c3 * s * s;
-          res.waypoints.push_back(i == pieces * 8 ? waypoint(t + mc.shot.T, mc.entry, mc.entryVel) : waypoint(t + s, x, v));
+          res.waypoints.push_back(i == pieces * 8 ? waypoint(t + mc.shot.T, mc.entry, mc.entryVel)
+                                                  : waypoint(t + s, x, v));
         }
         t += mc.shot.T;
         const int segPieces = std::max(1, static_cast<int>(std::ceil(mc.segmentT / cfg_.outputDt - 1e-9)));
@@ -555,7 +571,8 @@ class Search {
       prev = x.head<3>();
       if (i % 8 != 0) continue;
       const Vec4 v = n.v + 2.0 * shot.c2 * s + 3.0 * shot.c3 * s * s;
-      res.waypoints.push_back(i == pieces * 8 ? waypoint(t + shot.T, goal_, Vec4::Zero()) : waypoint(t + s, x, v));
+      res.waypoints.push_back(i == pieces * 8 ? waypoint(t + shot.T, goal_, Vec4::Zero())
+                                              : waypoint(t + s, x, v));
     }
     res.stats.cost = n.g + shot.cost;
     res.stats.pathLength = length;

@@ -33,7 +33,8 @@ KinodynamicAStarConfig KinodynamicAStarConfig::fromParams(const Params& params) 
   c.passages = params.getBool("passages", c.passages);
   c.passageShotDistance = params.getPositive("passage_shot_distance_m", c.passageShotDistance);
   c.passageSpeedFraction = params.getPositive("passage_speed_fraction", c.passageSpeedFraction);
-  if (c.passageSpeedFraction > 1.0) throw InputError(params.context() + ".passage_speed_fraction", "must not exceed 1");
+  if (c.passageSpeedFraction > 1.0)
+    throw InputError(params.context() + ".passage_speed_fraction", "must not exceed 1");
   c.passageAttempts = params.getInt("passage_attempts", c.passageAttempts, 0, 100000);
   if (c.minTau > c.maxTau) throw InputError(params.context() + ".min_tau", "must not exceed max_tau");
   return c;

@@ -65,14 +65,16 @@ double radiusRegularisationIntegral(double r0, double vr0, double ar, double dt,
   return sum * dt;
 }
 
-double primitiveCost(const Eigen::Vector4d& u, double r0, double vr0, double dt, double rMax, double radiusWeight,
-                     double wTime) {
-  return u.squaredNorm() * dt + radiusWeight * radiusRegularisationIntegral(r0, vr0, u[3], dt, rMax) + wTime * dt;
+double primitiveCost(const Eigen::Vector4d& u, double r0, double vr0, double dt, double rMax,
+                     double radiusWeight, double wTime) {
+  return u.squaredNorm() * dt + radiusWeight * radiusRegularisationIntegral(r0, vr0, u[3], dt, rMax) +
+         wTime * dt;
 }
 
 double obvpAxisEffort(double p0, double v0, double p1, double v1, double T) {
   const double d = p1 - p0;
-  return 12.0 * d * d / (T * T * T) - 12.0 * d * (v0 + v1) / (T * T) + 4.0 * (v0 * v0 + v0 * v1 + v1 * v1) / T;
+  return 12.0 * d * d / (T * T * T) - 12.0 * d * (v0 + v1) / (T * T) +
+         4.0 * (v0 * v0 + v0 * v1 + v1 * v1) / T;
 }
 
 void obvpCoefficients(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1,
@@ -119,7 +121,8 @@ int solveDepressedQuartic(double p, double q, double r, double roots[4]) {
   return n;
 }
 
-double minimumDuration(const Eigen::Vector4d& p0, const Eigen::Vector4d& p1, double maxVel, double maxRadiusRate) {
+double minimumDuration(const Eigen::Vector4d& p0, const Eigen::Vector4d& p1, double maxVel,
+                       double maxRadiusRate) {
   return std::max((p1 - p0).head<3>().norm() / maxVel, std::abs(p1[3] - p0[3]) / maxRadiusRate);
 }
 
@@ -156,13 +159,14 @@ ObvpSolution solveObvp(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, con
   return best;
 }
 
-bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal, double T, const DynamicLimits& limits,
-                      double rLo, double rHi) {
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal,
+                      double T, const DynamicLimits& limits, double rLo, double rHi) {
   return shotWithinLimits(p0, v0, goal, Eigen::Vector4d::Zero(), T, limits, rLo, rHi);
 }
 
-bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1, const Eigen::Vector4d& v1, double T,
-                      const DynamicLimits& limits, double rLo, double rHi) {
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1,
+                      const Eigen::Vector4d& v1, double T, const DynamicLimits& limits, double rLo,
+                      double rHi) {
   Eigen::Vector4d c2, c3;
   obvpCoefficients(p0, v0, p1, v1, T, c2, c3);
   // ||a|| of x, y, z is convex in t (a is linear), so its ends bound it; ||v|| and r are sampled
@@ -175,7 +179,8 @@ bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, cons
     const Eigen::Vector4d a = 2.0 * c2 + 6.0 * c3 * t;
     const double r = p0[3] + v0[3] * t + c2[3] * t * t + c3[3] * t * t * t;
     if (v.head<3>().norm() > tolV || a.head<3>().norm() > tolA) return false;
-    if (std::abs(v[3]) > limits.maxRadiusRate * (1.0 + 1e-9) || std::abs(a[3]) > limits.maxRadiusAcc * (1.0 + 1e-9))
+    if (std::abs(v[3]) > limits.maxRadiusRate * (1.0 + 1e-9) ||
+        std::abs(a[3]) > limits.maxRadiusAcc * (1.0 + 1e-9))
       return false;
     if (r < rLo - 1e-9 || r > rHi + 1e-9) return false;
   }

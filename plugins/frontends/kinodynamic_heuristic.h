@@ -15,8 +15,8 @@ double radiusRegularisationIntegral(double r0, double vr0, double ar, double dt,
 /** Edge cost of one primitive, g_c = ||u||^2 dT + a * integral(((r - r_max)/r_max)^2) + w_T dT.
  *  The radius term integrates r(t) along the primitive; for a primitive at constant radius it
  *  equals the paper's a ((r - r_max)/r_max)^2 dT. @param u the 4-D control (x, y, z, r). */
-double primitiveCost(const Eigen::Vector4d& u, double r0, double vr0, double dt, double rMax, double radiusWeight,
-                     double wTime);
+double primitiveCost(const Eigen::Vector4d& u, double r0, double vr0, double dt, double rMax,
+                     double radiusWeight, double wTime);
 
 /** Minimum control effort integral(u^2) of one double-integrator axis from (p0, v0) to (p1, v1)
  *  in time T (the cubic-in-time optimum). */
@@ -42,7 +42,8 @@ ObvpSolution solveObvp(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, con
 
 /** Shortest duration any motion from p0 to p1 can take within the speed bounds:
  *  max(|dp_xyz| / maxVel, |dr| / maxRadiusRate). */
-double minimumDuration(const Eigen::Vector4d& p0, const Eigen::Vector4d& p1, double maxVel, double maxRadiusRate);
+double minimumDuration(const Eigen::Vector4d& p0, const Eigen::Vector4d& p1, double maxVel,
+                       double maxRadiusRate);
 
 /** Real roots of x^4 + p x^2 + q x + r = 0; returns how many were written to roots. */
 int solveDepressedQuartic(double p, double q, double r, double roots[4]);
@@ -50,10 +51,11 @@ int solveDepressedQuartic(double p, double q, double r, double roots[4]);
 /** True when the cubic OBVP curve from (p0, v0) to goal (at rest) of duration T keeps
  *  ||v|| <= v_max, ||a|| <= a_max (x, y, z), |v_r| <= omega_max, |a_r| <= alpha_max and r in [rLo, rHi].
  *  (The commonly used open implementation skips this check.) */
-bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal, double T,
-                      const DynamicLimits& limits, double rLo, double rHi);
+bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& goal,
+                      double T, const DynamicLimits& limits, double rLo, double rHi);
 /** The same check for the cubic ending at (p1, v1) (a passage entry with its velocity). */
 bool shotWithinLimits(const Eigen::Vector4d& p0, const Eigen::Vector4d& v0, const Eigen::Vector4d& p1,
-                      const Eigen::Vector4d& v1, double T, const DynamicLimits& limits, double rLo, double rHi);
+                      const Eigen::Vector4d& v1, double T, const DynamicLimits& limits, double rLo,
+                      double rHi);
 
 }  // namespace morphplan

@@ -7,11 +7,14 @@ namespace morphplan {
 
 namespace {
 
-Eigen::Vector3d project(const Eigen::Vector3d& v, const Eigen::Vector3d& axis) { return v - axis * axis.dot(v); }
+Eigen::Vector3d project(const Eigen::Vector3d& v, const Eigen::Vector3d& axis) {
+  return v - axis * axis.dot(v);
+}
 
 // Best body-centre distance on a small grid across the axis around p: a start for the ascent
 // that is not stuck on the flat field inside a thin obstacle.
-void coarseCentre(const DistanceField& field, Eigen::Vector3d& p, const Eigen::Vector3d& axis, double halfWidth) {
+void coarseCentre(const DistanceField& field, Eigen::Vector3d& p, const Eigen::Vector3d& axis,
+                  double halfWidth) {
   Eigen::Vector3d u = axis.unitOrthogonal(), w = axis.cross(u);
   const int n = 8;
   Eigen::Vector3d best = p;
@@ -30,8 +33,8 @@ void coarseCentre(const DistanceField& field, Eigen::Vector3d& p, const Eigen::V
 
 }  // namespace
 
-double centreInPlane(const ShapeClearance& clearance, const StateClearanceFn& stateClearance, Eigen::Vector3d& p,
-                     const Eigen::Vector3d& axis, double r) {
+double centreInPlane(const ShapeClearance& clearance, const StateClearanceFn& stateClearance,
+                     Eigen::Vector3d& p, const Eigen::Vector3d& axis, double r) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   double c = stateClearance(p, r);
   double s = 0.02;
@@ -53,9 +56,11 @@ double centreInPlane(const ShapeClearance& clearance, const StateClearanceFn& st
   return c;
 }
 
-std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide, const ShapeClearance& clearance,
-                                              const StateClearanceFn& stateClearance, const Eigen::Vector3d& start,
-                                              const Eigen::Vector3d& goal, const NarrowPassageOptions& o) {
+std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide,
+                                              const ShapeClearance& clearance,
+                                              const StateClearanceFn& stateClearance,
+                                              const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                              const NarrowPassageOptions& o) {
   std::vector<NarrowPassage> out;
   if (!guide.valid() || o.rHi < o.rLo) return out;
   // A fixed radius cannot shrink: its passages are the places it fits only within a window of
@@ -83,7 +88,8 @@ std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide, c
   const int n = static_cast<int>(path.size());
   const double tight = o.rHi + o.margin + (fixed ? o.fixedSlack : 0.0);
   std::vector<double> dist(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) dist[static_cast<std::size_t>(k)] = field.distance(path[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < n; ++k)
+    dist[static_cast<std::size_t>(k)] = field.distance(path[static_cast<std::size_t>(k)]);
   int k = 0;
   while (k < n) {
     if (!(dist[static_cast<std::size_t>(k)] < tight)) {
@@ -175,7 +181,9 @@ std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide, c
       for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
         double s = 0.0;
-        while (s < o.maxHalfLength && stateClearance(first.c + sign * s * first.axis, o.rHi) < o.margin + endSlack) s += o.step;
+        while (s < o.maxHalfLength &&
+               stateClearance(first.c + sign * s * first.axis, o.rHi) < o.margin + endSlack)
+          s += o.step;
         (side == 0 ? sp : sm) = s;
       }
       const Eigen::Vector3d mid = first.c + 0.5 * (sp - sm) * first.axis;
@@ -184,7 +192,8 @@ std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide, c
       field.distance(mid + off * first.axis, gp);
       field.distance(mid - off * first.axis, gm);
       const Eigen::Vector3d d = gp - gm;
-      if (d.norm() > 1e-6 && d.normalized().dot(travel) >= 0.5 && (d.normalized() - first.axis).norm() > 1e-3) {
+      if (d.norm() > 1e-6 && d.normalized().dot(travel) >= 0.5 &&
+          (d.normalized() - first.axis).norm() > 1e-3) {
         const Candidate alt = attempt(mid, d.normalized());
         if (score(alt.radius) > score(best.radius)) best = alt;
       }

@@ -16,7 +16,8 @@ namespace morphplan {
 /** A straight passage traversed at constant radius. */
 struct NarrowPassage {
   /** Entry and exit body positions; the axis (unit, entry to exit). */
-  Eigen::Vector3d entry = Eigen::Vector3d::Zero(), exit = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d entry = Eigen::Vector3d::Zero(), exit = Eigen::Vector3d::Zero(),
+                  axis = Eigen::Vector3d::UnitX();
   /** The centred narrowest point. */
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   /** Radius held along the passage (largest keeping margin + slack at every sample), m. */
@@ -52,13 +53,15 @@ using StateClearanceFn = std::function<double(const Eigen::Vector3d&, double)>;
  *  the start or the goal, and stretches the straight centred line cannot traverse, are skipped.
  *  With a fixed radius (rLo == rHi) the passages are the stretches where that body fits with
  *  less than fixedSlack to spare. */
-std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide, const ShapeClearance& clearance,
-                                              const StateClearanceFn& stateClearance, const Eigen::Vector3d& start,
-                                              const Eigen::Vector3d& goal, const NarrowPassageOptions& options);
+std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide,
+                                              const ShapeClearance& clearance,
+                                              const StateClearanceFn& stateClearance,
+                                              const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                              const NarrowPassageOptions& options);
 
 /** Moves p in the plane through p orthogonal to `axis` to (locally) maximise the full-shape
  *  clearance at radius r: projected gradient ascent with step control. Returns the clearance. */
-double centreInPlane(const ShapeClearance& clearance, const StateClearanceFn& stateClearance, Eigen::Vector3d& p,
-                     const Eigen::Vector3d& axis, double r);
+double centreInPlane(const ShapeClearance& clearance, const StateClearanceFn& stateClearance,
+                     Eigen::Vector3d& p, const Eigen::Vector3d& axis, double r);
 
 }  // namespace morphplan

@@ -1,8 +1,8 @@
 #include "plugins/frontends/ompl_geometric_frontend.h"
 
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
@@ -109,15 +109,19 @@ const std::map<std::string, Allocator>& plannerTable() {
       {"RRTConnect", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); }},
       {"RRT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRT>(si); }},
       {"RRTstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTstar>(si); }},
-      {"InformedRRTstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::InformedRRTstar>(si); }},
+      {"InformedRRTstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::InformedRRTstar>(si); }},
       {"SORRTstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::SORRTstar>(si); }},
       {"BITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si); }},
       {"ABITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::ABITstar>(si); }},
       {"AITstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::AITstar>(si); }},
       {"PRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedPrm>(si, false); }},
-      {"PRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedPrm>(si, true); }},
-      {"LazyPRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, false); }},
-      {"LazyPRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, true); }},
+      {"PRMstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedPrm>(si, true); }},
+      {"LazyPRM",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, false); }},
+      {"LazyPRMstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<WorkLimitedLazyPrm>(si, true); }},
       {"FMT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::FMT>(si); }},
       {"BFMT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BFMT>(si); }},
       {"KPIECE1", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::KPIECE1>(si); }},
@@ -151,8 +155,8 @@ OmplGeometricConfig readOmplGeometricConfig(const std::string& planner, const Pa
   c.maxStateChecks = params.getInt("max_state_checks", c.maxStateChecks, 0);
   c.costThreshold = params.getPositive("cost_threshold", c.costThreshold, true);
   c.waypointSpacing = params.getPositive("waypoint_spacing_m", c.waypointSpacing);
-  std::set<std::string> own = {"metric_radius_weight", "radius_weight", "simplify",
-                               "max_state_checks", "cost_threshold", "waypoint_spacing_m"};
+  std::set<std::string> own = {"metric_radius_weight", "radius_weight",  "simplify",
+                               "max_state_checks",     "cost_threshold", "waypoint_spacing_m"};
   if (isOmplRoadmapPlanner(planner)) {
     c.roadmapSamples = params.getInt("roadmap_samples", c.roadmapSamples, 0);
     own.insert("roadmap_samples");
@@ -181,8 +185,8 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   auto space = std::make_shared<PositionRadiusStateSpace>(lo, hi, config_.metricRadiusWeight);
   space->setPositionBounds(problem.scene->bounds.min, problem.scene->bounds.max);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto checker = std::make_shared<FullShapeValidityChecker>(si, problem.collision.clearance, problem.scene->bounds,
-                                                            problem.safetyMargin);
+  auto checker = std::make_shared<FullShapeValidityChecker>(si, problem.collision.clearance,
+                                                            problem.scene->bounds, problem.safetyMargin);
   si->setStateValidityChecker(checker);
   si->setMotionValidator(std::make_shared<FullShapeMotionValidator>(si, checker));
   si->setup();
@@ -191,20 +195,23 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   start->setPosition(problem.startPosition);
   start->setRadius(std::clamp(problem.startRadius, lo, hi));
   if (!checker->isValid(start.get()))
-    return run.finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
+    return run.finish(PlanStatus::StartInCollision,
+                      "the start state violates the safety margin or the bounds");
   goal->setPosition(problem.goalPosition);
   const auto goalRadius = resolveGoalRadius(problem, [&](double r) {
     goal->setRadius(r);
     return checker->isValid(goal.get());
   });
-  if (!goalRadius) return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
+  if (!goalRadius)
+    return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
   goal->setRadius(*goalRadius);
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal, 1e-6);
-  auto objective = std::make_shared<RadiusRegularisedObjective>(si, config_.radiusWeight, problem.robot->maxRadius());
-  objective->setCostThreshold(ob::Cost(config_.costThreshold > 0.0 ? config_.costThreshold
-                                                                   : -std::numeric_limits<double>::infinity()));
+  auto objective =
+      std::make_shared<RadiusRegularisedObjective>(si, config_.radiusWeight, problem.robot->maxRadius());
+  objective->setCostThreshold(ob::Cost(
+      config_.costThreshold > 0.0 ? config_.costThreshold : -std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
 
   ob::PlannerPtr planner = makeOmplGeometricPlanner(config_.planner, si);
@@ -212,9 +219,9 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  const ob::PlannerTerminationCondition ptc =
-      budgetTermination(run.remainingBudget(), [checker] { return checker->evaluations(); },
-                        static_cast<std::size_t>(config_.maxStateChecks));
+  const ob::PlannerTerminationCondition ptc = budgetTermination(
+      run.remainingBudget(), [checker] { return checker->evaluations(); },
+      static_cast<std::size_t>(config_.maxStateChecks));
   auto roadmapSamples = [this](int fallback) {
     return static_cast<std::size_t>(config_.roadmapSamples > 0 ? config_.roadmapSamples : fallback);
   };

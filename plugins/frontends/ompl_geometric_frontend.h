@@ -2,13 +2,13 @@
 // Front-ends from OMPL's geometric planners over PositionRadiusStateSpace: the planner is
 // chosen by name, its parameters are OMPL's own (ParamSet), the objective is path length plus
 // the radius regularisation, the result is simplified and time-allocated.
+#include <ompl/base/Planner.h>
+
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <ompl/base/Planner.h>
 
 #include "core/params.h"
 #include "plugins/frontend.h"
@@ -55,7 +55,8 @@ bool isOmplRoadmapPlanner(const std::string& name);
 /** Creates an OMPL geometric planner by class name; nullptr for an unknown name. The PRM family
  *  comes as morphplan subclasses that add a single-threaded, work-limited solve and free their
  *  roadmap on destruction (OMPL 1.5.2's ~LazyPRM does not). */
-ompl::base::PlannerPtr makeOmplGeometricPlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+ompl::base::PlannerPtr makeOmplGeometricPlanner(const std::string& name,
+                                                const ompl::base::SpaceInformationPtr& si);
 /** The planner names makeOmplGeometricPlanner knows. */
 std::vector<std::string> omplGeometricPlannerNames();
 

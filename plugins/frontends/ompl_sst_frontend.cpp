@@ -1,7 +1,7 @@
 #include "plugins/frontends/ompl_sst_frontend.h"
 
-#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/PathControl.h>
@@ -76,8 +76,15 @@ class DoubleIntegratorPropagator : public oc::StatePropagator {
  public:
   DoubleIntegratorPropagator(const oc::SpaceInformationPtr& si, const ShapeClearance& clr, double margin,
                              const BodyExtent& extent, const Bounds& bounds, double rLo, double rHi)
-      : oc::StatePropagator(si), clr_(clr), margin_(margin), extent_(extent), bounds_(bounds), rLo_(rLo), rHi_(rHi) {}
-  void propagate(const ob::State* state, const oc::Control* c, double duration, ob::State* result) const override {
+      : oc::StatePropagator(si),
+        clr_(clr),
+        margin_(margin),
+        extent_(extent),
+        bounds_(bounds),
+        rLo_(rLo),
+        rHi_(rHi) {}
+  void propagate(const ob::State* state, const oc::Control* c, double duration,
+                 ob::State* result) const override {
     const X8 x = read(state);
     const Vec4 u = control(c);
     const Vec4 p1 = x.p + x.v * duration + 0.5 * u * duration * duration;
@@ -126,7 +133,8 @@ class StateRadiusObjective : public ob::OptimizationObjective {
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
     const X8 a = read(s1), b = read(s2);
     const double e0 = (a.p[3] - rMax_) / rMax_, e1 = (b.p[3] - rMax_) / rMax_;
-    return ob::Cost((a.p.head<3>() - b.p.head<3>()).norm() * (1.0 + weight_ * (e0 * e0 + e0 * e1 + e1 * e1) / 3.0));
+    return ob::Cost((a.p.head<3>() - b.p.head<3>()).norm() *
+                    (1.0 + weight_ * (e0 * e0 + e0 * e1 + e1 * e1) / 3.0));
   }
 
  private:
@@ -176,8 +184,9 @@ class LeakFreeSst : public oc::SST {
 };
 
 std::set<std::string> ownKeys() {
-  return {"propagation_step_s", "min_control_steps", "max_control_steps", "goal_tolerance_m",
-          "velocity_goal_weight", "max_state_checks", "output_dt", "w_time", "radius_weight"};
+  return {"propagation_step_s",   "min_control_steps", "max_control_steps", "goal_tolerance_m",
+          "velocity_goal_weight", "max_state_checks",  "output_dt",         "w_time",
+          "radius_weight"};
 }
 
 }  // namespace
@@ -217,17 +226,21 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
   const bool fixedRadius = hi - lo < 1e-9;
   auto freeAt = [&](const Vec4& p) {
-    return extent.inside(bounds, p.head<3>(), p[3]) && clr.clearance(p.head<3>(), p[3]) >= problem.safetyMargin;
+    return extent.inside(bounds, p.head<3>(), p[3]) &&
+           clr.clearance(p.head<3>(), p[3]) >= problem.safetyMargin;
   };
   const Vec4 startP(problem.startPosition.x(), problem.startPosition.y(), problem.startPosition.z(),
                     std::clamp(problem.startRadius, lo, hi));
-  if (!freeAt(startP)) return run.finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
+  if (!freeAt(startP))
+    return run.finish(PlanStatus::StartInCollision,
+                      "the start state violates the safety margin or the bounds");
   Vec4 goalP(problem.goalPosition.x(), problem.goalPosition.y(), problem.goalPosition.z(), hi);
   const auto goalRadius = resolveGoalRadius(problem, [&](double r) {
     goalP[3] = r;
     return freeAt(goalP);
   });
-  if (!goalRadius) return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
+  if (!goalRadius)
+    return run.finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
   goalP[3] = *goalRadius;
 
   seedOmpl(problem.seed);
@@ -268,14 +281,16 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
     if (x.p[3] < lo - 1e-9 || x.p[3] > hi + 1e-9) return false;
     return extent.inside(bounds, x.p.head<3>(), x.p[3]) && clr.clearance(x.p.head<3>(), x.p[3]) >= margin;
   });
-  si->setStatePropagator(std::make_shared<DoubleIntegratorPropagator>(si, clr, margin, extent, bounds, lo, hi));
+  si->setStatePropagator(
+      std::make_shared<DoubleIntegratorPropagator>(si, clr, margin, extent, bounds, lo, hi));
   si->setPropagationStepSize(config_.propagationStep);
   si->setMinMaxControlDuration(static_cast<unsigned>(config_.minControlSteps),
                                static_cast<unsigned>(config_.maxControlSteps));
   si->setup();
 
   ob::ScopedState<> start(space);
-  write(start.get(), startP, Vec4(problem.startVelocity.x(), problem.startVelocity.y(), problem.startVelocity.z(), 0.0));
+  write(start.get(), startP,
+        Vec4(problem.startVelocity.x(), problem.startVelocity.y(), problem.startVelocity.z(), 0.0));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<NearGoal>(si, goalP, config_.velocityGoalWeight, config_.goalTolerance));
@@ -286,9 +301,9 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   planner->params().setParams(config_.plannerParams);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status =
-      planner->solve(budgetTermination(run.remainingBudget(), [checks] { return checks->load(); },
-                                       static_cast<std::size_t>(config_.maxStateChecks)));
+  const ob::PlannerStatus status = planner->solve(budgetTermination(
+      run.remainingBudget(), [checks] { return checks->load(); },
+      static_cast<std::size_t>(config_.maxStateChecks)));
   // Validity evaluations, as for the geometric front-ends (PlannerData copies are costly).
   res.stats.expandedNodes = *checks;
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
@@ -319,7 +334,8 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   // when that fails (overshoot of the radius range, braking beyond a_max) from an earlier
   // waypoint of the path, which is then cut there.
   auto connect = [&](const Vec4& p0, const Vec4& v0, double& T, Vec4& c2, Vec4& c3) {
-    const ObvpSolution sol = solveObvp(p0, v0, goalP, config_.wTime, minimumDuration(p0, goalP, L.maxVel, L.maxRadiusRate));
+    const ObvpSolution sol =
+        solveObvp(p0, v0, goalP, config_.wTime, minimumDuration(p0, goalP, L.maxVel, L.maxRadiusRate));
     if (sol.duration <= 0.0) {
       T = 0.0;
       return true;
@@ -381,7 +397,8 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   }
   if (!connected) {
     res.waypoints.clear();
-    return run.finish(PlanStatus::NoPath, "OMPL SST reached the goal region but no feasible connection to the goal at rest");
+    return run.finish(PlanStatus::NoPath,
+                      "OMPL SST reached the goal region but no feasible connection to the goal at rest");
   }
   res.stats.cost = effort + config_.wTime * t;
   res.stats.pathLength = length;

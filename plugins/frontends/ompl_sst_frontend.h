@@ -13,7 +13,8 @@ namespace morphplan {
 
 /** Options (pipeline keys in brackets; other keys go to OMPL's SST ParamSet). */
 struct OmplSstConfig {
-  /** Propagation step, s [propagation_step_s]; control durations in steps [min_control_steps, max_control_steps]. */
+  /** Propagation step, s [propagation_step_s]; control durations in steps [min_control_steps,
+   * max_control_steps]. */
   double propagationStep = 0.1;
   int minControlSteps = 2, maxControlSteps = 10;
   /** Goal region: position + radius distance + velocityWeight * speed below tolerance
@@ -25,7 +26,8 @@ struct OmplSstConfig {
   double outputDt = 0.2;
   /** Time weight of the final OBVP connection [w_time]. */
   double wTime = 10.0;
-  /** Radius regularisation weight of SST's objective (length + a ((r - r_max)/r_max)^2 along it) [radius_weight]. */
+  /** Radius regularisation weight of SST's objective (length + a ((r - r_max)/r_max)^2 along it)
+   * [radius_weight]. */
   double radiusWeight = 20.0;
   std::map<std::string, std::string> plannerParams;
   /** Reads and validates the options. */

@@ -23,7 +23,9 @@ RadiusRegularisedObjective::RadiusRegularisedObjective(const ob::SpaceInformatio
   });
 }
 
-ob::Cost RadiusRegularisedObjective::stateCost(const ob::State*) const { return identityCost(); }
+ob::Cost RadiusRegularisedObjective::stateCost(const ob::State*) const {
+  return identityCost();
+}
 
 double RadiusRegularisedObjective::segmentCost(double length, double r0, double r1, double radiusWeight,
                                                double maxRadius) {

@@ -11,13 +11,15 @@ namespace morphplan {
 class RadiusRegularisedObjective : public ompl::base::OptimizationObjective {
  public:
   /** @param radiusWeight a; @param maxRadius r_max. */
-  RadiusRegularisedObjective(const ompl::base::SpaceInformationPtr& si, double radiusWeight, double maxRadius);
+  RadiusRegularisedObjective(const ompl::base::SpaceInformationPtr& si, double radiusWeight,
+                             double maxRadius);
   /** Zero: the cost lives on motions. */
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
   /** Length plus the integrated radius term. */
   ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /** Position distance (admissible: the radius term is non-negative). */
-  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
+                                       const ompl::base::State* s2) const override;
   /** Cost of a straight motion given its ends (for tests and the benchmark). */
   static double segmentCost(double length, double r0, double r1, double radiusWeight, double maxRadius);
 

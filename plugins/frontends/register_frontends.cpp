@@ -19,9 +19,11 @@ struct GeometricEntry {
 // One registered type per OMPL planner, so every one of them is covered by the shared
 // front-end tests.
 const GeometricEntry kGeometric[] = {
-    {"ompl_rrtconnect", "RRTConnect", "OMPL RRT-Connect on R^3 x [r_min, r_max], simplified and time-allocated"},
+    {"ompl_rrtconnect", "RRTConnect",
+     "OMPL RRT-Connect on R^3 x [r_min, r_max], simplified and time-allocated"},
     {"ompl_rrtstar", "RRTstar", "OMPL RRT* with the radius-regularised length objective"},
-    {"ompl_informed_rrtstar", "InformedRRTstar", "OMPL Informed RRT* with the radius-regularised length objective"},
+    {"ompl_informed_rrtstar", "InformedRRTstar",
+     "OMPL Informed RRT* with the radius-regularised length objective"},
     {"ompl_bitstar", "BITstar", "OMPL BIT* with the radius-regularised length objective"},
     {"ompl_prmstar", "PRMstar", "OMPL PRM* with the radius-regularised length objective"},
     {"ompl_lazyprmstar", "LazyPRMstar", "OMPL Lazy PRM* with the radius-regularised length objective"},

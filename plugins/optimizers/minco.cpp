@@ -12,7 +12,9 @@ void BandedSystem::create(int n, int lower, int upper) {
   data_.assign(static_cast<std::size_t>((lower + upper + 1) * n), 0.0);
 }
 
-void BandedSystem::reset() { std::fill(data_.begin(), data_.end(), 0.0); }
+void BandedSystem::reset() {
+  std::fill(data_.begin(), data_.end(), 0.0);
+}
 
 void BandedSystem::factorize() {
   for (int k = 0; k < n_; ++k) {
@@ -163,7 +165,9 @@ Eigen::Vector4d Minco4::energyPerColumn() const {
   return e;
 }
 
-double Minco4::energy(const Eigen::Vector4d& columnWeights) const { return columnWeights.dot(energyPerColumn()); }
+double Minco4::energy(const Eigen::Vector4d& columnWeights) const {
+  return columnWeights.dot(energyPerColumn());
+}
 
 void Minco4::addEnergyGradByCoeffs(const Eigen::Vector4d& w, Eigen::MatrixX4d& grad) const {
   const Eigen::Array4d wa = w.array();
@@ -199,9 +203,10 @@ void Minco4::propagateGradient(const Eigen::MatrixX4d& partialByCoeffs, const Ei
     const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2;
     const int b = 6 * i;
     const auto c = coeffs_.middleRows<6>(b);
-    const Eigen::RowVector4d d1 = c.row(1) + 2.0 * t1 * c.row(2) + 3.0 * t2 * c.row(3) + 4.0 * t3 * c.row(4) +
-                                  5.0 * t4 * c.row(5);
-    const Eigen::RowVector4d d2 = 2.0 * c.row(2) + 6.0 * t1 * c.row(3) + 12.0 * t2 * c.row(4) + 20.0 * t3 * c.row(5);
+    const Eigen::RowVector4d d1 =
+        c.row(1) + 2.0 * t1 * c.row(2) + 3.0 * t2 * c.row(3) + 4.0 * t3 * c.row(4) + 5.0 * t4 * c.row(5);
+    const Eigen::RowVector4d d2 =
+        2.0 * c.row(2) + 6.0 * t1 * c.row(3) + 12.0 * t2 * c.row(4) + 20.0 * t3 * c.row(5);
     const Eigen::RowVector4d d3 = 6.0 * c.row(3) + 24.0 * t1 * c.row(4) + 60.0 * t2 * c.row(5);
     if (i < pieces_ - 1) {
       const Eigen::RowVector4d d4 = 24.0 * c.row(4) + 120.0 * t1 * c.row(5);
@@ -211,7 +216,8 @@ void Minco4::propagateGradient(const Eigen::MatrixX4d& partialByCoeffs, const Ei
                         adjoint_.row(b + 5).dot(d1) + adjoint_.row(b + 6).dot(d1) +
                         adjoint_.row(b + 7).dot(d2) + adjoint_.row(b + 8).dot(d3);
     } else {
-      gradByTimes(i) -= adjoint_.row(b + 3).dot(d1) + adjoint_.row(b + 4).dot(d2) + adjoint_.row(b + 5).dot(d3);
+      gradByTimes(i) -=
+          adjoint_.row(b + 3).dot(d1) + adjoint_.row(b + 4).dot(d2) + adjoint_.row(b + 5).dot(d3);
     }
   }
 }

@@ -21,9 +21,12 @@ MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::Boundar
   durations_.setOnes(pieces_);
 }
 
-int MincoObjective::dimension() const { return pieces_ + (radiusFree_ ? 4 : 3) * (pieces_ - 1); }
+int MincoObjective::dimension() const {
+  return pieces_ + (radiusFree_ ? 4 : 3) * (pieces_ - 1);
+}
 
-Eigen::VectorXd MincoObjective::pack(const Eigen::Matrix4Xd& waypoints, const Eigen::VectorXd& durations) const {
+Eigen::VectorXd MincoObjective::pack(const Eigen::Matrix4Xd& waypoints,
+                                     const Eigen::VectorXd& durations) const {
   Eigen::VectorXd x(dimension());
   for (int i = 0; i < pieces_; ++i) x(i) = tauFromDuration(durations(i));
   const int n = pieces_ - 1;
@@ -139,7 +142,8 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
       gc.noalias() += omega * (b0 * g.pos.transpose() + b1 * g.vel.transpose() + b2 * g.acc.transpose());
       const Eigen::Vector4d jerk = (cj.row(0) + t * cj.row(1) + t2 * cj.row(2)).transpose();
       // The sample sits at t = (j / K) T: it moves with T, and so does its weight.
-      gT += trap / K * value + omega * (double(j) / K) * (g.pos.dot(s.vel) + g.vel.dot(s.acc) + g.acc.dot(jerk));
+      gT += trap / K * value +
+            omega * (double(j) / K) * (g.pos.dot(s.vel) + g.vel.dot(s.acc) + g.acc.dot(jerk));
     }
     partialCoeffs_.middleRows<6>(6 * i) += gc;
     partialTimes_(i) += gT;
@@ -155,7 +159,8 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
   minco_.propagateGradient(partialCoeffs_, partialTimes_, gradWaypoints_, gradTimes_);
   const int n = pieces_ - 1;
   for (int i = 0; i < pieces_; ++i) grad[i] = gradTimes_(i) * durationGradient(x[i]);
-  for (int i = 0; i < n; ++i) Eigen::Map<Eigen::Vector3d>(grad + pieces_ + 3 * i) = gradWaypoints_.col(i).head<3>();
+  for (int i = 0; i < n; ++i)
+    Eigen::Map<Eigen::Vector3d>(grad + pieces_ + 3 * i) = gradWaypoints_.col(i).head<3>();
   if (radiusFree_)
     for (int i = 0; i < n; ++i) grad[pieces_ + 3 * n + i] = gradWaypoints_(3, i);
   return cost;

@@ -34,8 +34,8 @@ struct ObjectiveBreakdown {
 class MincoObjective {
  public:
   /** @param head, tail boundary states (rows p, v, a; columns x, y, z, r); @param pieces M. */
-  MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head, const Minco4::BoundaryState& tail,
-                 int pieces);
+  MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head,
+                 const Minco4::BoundaryState& tail, int pieces);
 
   /** Number of variables: M + 3 (M - 1), plus M - 1 when the radius is free. */
   int dimension() const;

@@ -4,8 +4,9 @@
 
 namespace morphplan {
 
-double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP,
-                                 double& dR, Eigen::Vector3d& dA, bool* queriedBody) const {
+double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a,
+                                 Eigen::Vector3d& dP, double& dR, Eigen::Vector3d& dA,
+                                 bool* queriedBody) const {
   if (queriedBody) *queriedBody = false;
   if (!clearance || weights.safety <= 0.0) return 0.0;
   // One centre query decides: if the whole body's bounding sphere keeps the margin, no point

@@ -103,8 +103,8 @@ class SamplePenalty {
                   bool* active = nullptr) const;
 
   /** Only the full-shape safety term (exposed for tests and benchmarks). */
-  double safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP, double& dR,
-                    Eigen::Vector3d& dA, bool* queriedBody = nullptr) const;
+  double safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP,
+                    double& dR, Eigen::Vector3d& dA, bool* queriedBody = nullptr) const;
 
  private:
   double bound(double x, double weight, double& slope) const { return bound(x, weight, slope, epsilon); }

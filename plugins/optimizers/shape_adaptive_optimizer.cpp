@@ -42,8 +42,9 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.maxIterations = params.getInt("max_iterations", o.maxIterations, 0, 1000000);
   o.radiusVariableScale = params.getPositive("radius_variable_scale", o.radiusVariableScale);
   o.timeScaling = params.getBool("initial_time_scaling", o.timeScaling);
-  const std::string ls = params.getChoice("line_search", "backtracking_wolfe",
-                                          {"more_thuente", "backtracking_wolfe", "backtracking_strong_wolfe", "armijo"});
+  const std::string ls =
+      params.getChoice("line_search", "backtracking_wolfe",
+                       {"more_thuente", "backtracking_wolfe", "backtracking_strong_wolfe", "armijo"});
   o.lineSearch = ls == "more_thuente"                ? LBFGS_LINESEARCH_MORETHUENTE
                  : ls == "backtracking_wolfe"        ? LBFGS_LINESEARCH_BACKTRACKING_WOLFE
                  : ls == "backtracking_strong_wolfe" ? LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE
@@ -64,7 +65,8 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
   const double rStart = radiusFree ? std::clamp(problem.startRadius, lo, hi) : lo;
   const double rGoal = radiusFree ? std::clamp(problem.goalRadius, lo, hi) : lo;
-  for (int i = 0; i + 1 < pieces; ++i) ws.waypoints(3, i) = radiusFree ? std::clamp(ws.waypoints(3, i), lo, hi) : lo;
+  for (int i = 0; i + 1 < pieces; ++i)
+    ws.waypoints(3, i) = radiusFree ? std::clamp(ws.waypoints(3, i), lo, hi) : lo;
 
   Minco4::BoundaryState head = Minco4::BoundaryState::Zero(), tail = Minco4::BoundaryState::Zero();
   head.row(0) << problem.startPosition.transpose(), rStart;
@@ -124,8 +126,8 @@ struct SolverContext {
   Eigen::VectorXd xBuffer, gBuffer;
 };
 
-lbfgsfloatval_t evaluateCallback(void* instance, const lbfgsfloatval_t* x, lbfgsfloatval_t* g, const int /*n*/,
-                                 const lbfgsfloatval_t /*step*/) {
+lbfgsfloatval_t evaluateCallback(void* instance, const lbfgsfloatval_t* x, lbfgsfloatval_t* g,
+                                 const int /*n*/, const lbfgsfloatval_t /*step*/) {
   auto* ctx = static_cast<SolverContext*>(instance);
   ++ctx->evaluations;
   const int n = static_cast<int>(ctx->scale.size());
@@ -200,7 +202,8 @@ void scaleTimes(MincoObjective& objective, Eigen::VectorXd& x) {
   for (int i = 0; i < m; ++i) x(i) = tauFromDuration(s * durations(i));
 }
 
-OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem, const FrontEndResult& warmStart) {
+OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
+                                                 const FrontEndResult& warmStart) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimizerResult result;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -257,12 +260,13 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
   ObjectiveBreakdown breakdown;
   const double cost = objective.evaluate(x, nullptr, &breakdown);
   std::ostringstream msg;
-  msg << "lbfgs status " << ret << " after " << ctx.iterations << " iterations (" << ctx.evaluations << " evaluations); pieces " << objective.pieceCount()
-      << "; cost " << cost << " (energy " << breakdown.positionEnergy + breakdown.radiusEnergy << ", time "
-      << breakdown.timeCost << ", sorr " << breakdown.samples.sorr << ", penalties dynamics "
-      << breakdown.samples.dynamics << " radius " << breakdown.samples.radius << " safety " << breakdown.samples.safety
-      << " bounds " << breakdown.samples.bounds << "); body points read at " << breakdown.samples.bodyQueries
-      << " of " << objective.pieceCount() * (options_.samplesPerPiece + 1) << " samples";
+  msg << "lbfgs status " << ret << " after " << ctx.iterations << " iterations (" << ctx.evaluations
+      << " evaluations); pieces " << objective.pieceCount() << "; cost " << cost << " (energy "
+      << breakdown.positionEnergy + breakdown.radiusEnergy << ", time " << breakdown.timeCost << ", sorr "
+      << breakdown.samples.sorr << ", penalties dynamics " << breakdown.samples.dynamics << " radius "
+      << breakdown.samples.radius << " safety " << breakdown.samples.safety << " bounds "
+      << breakdown.samples.bounds << "); body points read at " << breakdown.samples.bodyQueries << " of "
+      << objective.pieceCount() * (options_.samplesPerPiece + 1) << " samples";
   if (ret == LBFGS_STOP || ret == LBFGS_SUCCESS || ret == LBFGS_ALREADY_MINIMIZED)
     msg << "; converged (tolerance)";
   else if (ret == LBFGSERR_MAXIMUMITERATION)

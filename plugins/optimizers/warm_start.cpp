@@ -10,7 +10,8 @@ namespace morphplan {
 
 WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& options) {
   const auto& w = result.waypoints;
-  if (w.size() < 2) throw InputError("optimizer warm start", "the front-end path has fewer than two waypoints");
+  if (w.size() < 2)
+    throw InputError("optimizer warm start", "the front-end path has fewer than two waypoints");
   const std::size_t n = w.size();
   std::vector<double> arc(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (w[i].p - w[i - 1].p).norm();
@@ -26,10 +27,12 @@ WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& op
     // Coincident points (zero-length segments) still need increasing times.
     for (std::size_t i = 1; i < n; ++i) times[i] = std::max(times[i], times[i - 1] + 1e-3);
   }
-  const bool hermite = timesUsable && std::all_of(w.begin(), w.end(), [](const Waypoint& x) { return x.hasVelocity; });
+  const bool hermite =
+      timesUsable && std::all_of(w.begin(), w.end(), [](const Waypoint& x) { return x.hasVelocity; });
 
-  const int pieces = std::clamp(static_cast<int>(std::ceil(length / std::max(1e-3, options.pieceLength))),
-                                std::max(1, options.minPieces), std::max(options.minPieces, options.maxPieces));
+  const int pieces =
+      std::clamp(static_cast<int>(std::ceil(length / std::max(1e-3, options.pieceLength))),
+                 std::max(1, options.minPieces), std::max(options.minPieces, options.maxPieces));
   const double total = std::max(times.back(), 1e-2);
   WarmStart ws;
   ws.durations = Eigen::VectorXd::Constant(pieces, total / pieces);
@@ -49,7 +52,8 @@ WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& op
       va << w[seg].v, w[seg].vr;
       vb << w[seg + 1].v, w[seg + 1].vr;
       const double u2 = u * u, u3 = u2 * u;
-      q = (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * h * va + (-2 * u3 + 3 * u2) * b + (u3 - u2) * h * vb;
+      q = (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * h * va + (-2 * u3 + 3 * u2) * b +
+          (u3 - u2) * h * vb;
     }
     ws.waypoints.col(k - 1) = q;
   }

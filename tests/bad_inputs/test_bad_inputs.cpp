@@ -27,7 +27,9 @@ struct BadInputCase {
 };
 
 // gtest prints parameters on failure; the name is what identifies a case.
-void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadInputCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::string substitute(std::string s, const fs::path& tmp) {
   s = std::regex_replace(s, std::regex("\\{tmp\\}"), tmp.string());
@@ -96,7 +98,8 @@ TEST_P(BadInput, FailsCleanly) {
   std::string cmd = shellQuote(MORPHPLAN_CLI_PATH);
   for (const auto& a : c.args) cmd += " " + shellQuote(substitute(a, tmp));
   const fs::path errPath = tmp / "stderr.txt";
-  cmd += " > " + shellQuote((tmp / "stdout.txt").string()) + " 2> " + shellQuote(errPath.string()) + " < /dev/null";
+  cmd += " > " + shellQuote((tmp / "stdout.txt").string()) + " 2> " + shellQuote(errPath.string()) +
+         " < /dev/null";
   const int status = std::system(("timeout 120 " + cmd).c_str());
   ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal: " << cmd;
   const int code = WEXITSTATUS(status);
@@ -126,7 +129,9 @@ TEST_P(BadInput, FailsCleanly) {
   fs::remove_all(tmp);
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; }
+std::string caseName(const ::testing::TestParamInfo<BadInputCase>& info) {
+  return info.param.name;
+}
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(loadCases()), caseName);
 

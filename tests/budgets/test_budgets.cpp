@@ -65,7 +65,9 @@ morphplan::PlanningProblem makeProblem(const std::string& name, bool enclosedGoa
   return morphplan::makePlanningProblem(scene, robot, pipeline);
 }
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 class FrontEndBudget : public ::testing::TestWithParam<std::string> {};
 
@@ -78,19 +80,22 @@ TEST_P(FrontEndBudget, UnreachableGoalReturnsWithinBudget) {
   // reach, the time budget is what must stop it.
   YAML::Node params(YAML::NodeType::Map);
   if (GetParam() == "ompl_prmstar" || GetParam() == "ompl_lazyprmstar") params["roadmap_samples"] = 100000000;
-  morphplan::FrontEndPtr frontEnd = registry.makeFrontEnd(GetParam(), morphplan::Params(params, "frontend.params"));
+  morphplan::FrontEndPtr frontEnd =
+      registry.makeFrontEnd(GetParam(), morphplan::Params(params, "frontend.params"));
   const auto t0 = Clock::now();
   const morphplan::FrontEndResult result = frontEnd->plan(problem);
   const double elapsed = secondsSince(t0);
-  std::cout << "[ budget   ] " << GetParam() << ": " << elapsed << " s on " << problem.timeBudgetS << " s, status "
-            << morphplan::toString(result.status) << "\n";
+  std::cout << "[ budget   ] " << GetParam() << ": " << elapsed << " s on " << problem.timeBudgetS
+            << " s, status " << morphplan::toString(result.status) << "\n";
   EXPECT_FALSE(result.success()) << GetParam() << " found a path to an enclosed goal";
   EXPECT_LE(elapsed, 2.0 * problem.timeBudgetS + kNoiseS)
       << GetParam() << " took " << elapsed << " s on a " << problem.timeBudgetS << " s budget (status "
       << morphplan::toString(result.status) << ")";
 }
 
-std::vector<std::string> frontEnds() { return morphplan::makeBuiltinRegistry().frontEndNames(); }
+std::vector<std::string> frontEnds() {
+  return morphplan::makeBuiltinRegistry().frontEndNames();
+}
 
 INSTANTIATE_TEST_SUITE_P(Registered, FrontEndBudget, ::testing::ValuesIn(frontEnds()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
@@ -106,12 +111,14 @@ TEST_P(OptimizerBudget, LongClutteredPathReturnsWithinBudget) {
   ASSERT_TRUE(path.success()) << "front-end found no warm start: " << path.message;
   // A 22 m path through 36 pillars: far more than a few milliseconds of L-BFGS work.
   problem.timeBudgetS = 0.005;
-  morphplan::TrajectoryOptimizerPtr optimizer = registry.makeOptimizer(GetParam(), morphplan::Params("optimizer.params"));
+  morphplan::TrajectoryOptimizerPtr optimizer =
+      registry.makeOptimizer(GetParam(), morphplan::Params("optimizer.params"));
   const auto t0 = Clock::now();
   const morphplan::OptimizerResult result = optimizer->optimize(problem, path);
   const double elapsed = secondsSince(t0);
-  std::cout << "[ budget   ] " << GetParam() << ": " << elapsed << " s on " << problem.timeBudgetS << " s, status "
-            << morphplan::toString(result.status) << ", " << result.iterations << " iterations\n";
+  std::cout << "[ budget   ] " << GetParam() << ": " << elapsed << " s on " << problem.timeBudgetS
+            << " s, status " << morphplan::toString(result.status) << ", " << result.iterations
+            << " iterations\n";
   EXPECT_LE(elapsed, 2.0 * problem.timeBudgetS + kNoiseS)
       << GetParam() << " took " << elapsed << " s on a " << problem.timeBudgetS << " s budget (status "
       << morphplan::toString(result.status) << ", " << result.iterations << " iterations)";
@@ -122,15 +129,17 @@ TEST_P(OptimizerBudget, LongClutteredPathReturnsWithinBudget) {
   }
 }
 
-std::vector<std::string> optimizers() { return morphplan::makeBuiltinRegistry().optimizerNames(); }
+std::vector<std::string> optimizers() {
+  return morphplan::makeBuiltinRegistry().optimizerNames();
+}
 
 INSTANTIATE_TEST_SUITE_P(Registered, OptimizerBudget, ::testing::ValuesIn(optimizers()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // The NMPC bounds its work per control step by `time_budget_s`. Hard problem: a 200-stage horizon,
-// 300 cold-start iterations at tolerance 1e-9, from 10 m off the reference, upside down and spinning; with no budget the
-// same step takes far longer than the budget (checked first, so the test would catch a budget
-// that is never reached), and with it the step returns `timeout` within 2x the budget.
+// 300 cold-start iterations at tolerance 1e-9, from 10 m off the reference, upside down and spinning; with no
+// budget the same step takes far longer than the budget (checked first, so the test would catch a budget that
+// is never reached), and with it the step returns `timeout` within 2x the budget.
 morphplan::PiecewiseTrajectory nmpcReference() {
   morphplan::TrajectoryPiece piece;
   piece.duration = 5.0;
@@ -176,9 +185,10 @@ TEST(NmpcBudget, ControlStepHonoursTimeBudget) {
   unlimited->computeThrusts(farOffInput(0.0));
   const double unlimitedS = secondsSince(t0);
   const morphplan::NmpcSolveStats free = unlimited->core().lastStats();
-  std::cout << "[ budget   ] nmpc without a budget: " << unlimitedS << " s, " << free.iterations << " iterations, "
-            << morphplan::toString(free.status) << "\n";
-  ASSERT_GT(unlimitedS, 2.0 * kBudget) << "the problem is not hard enough to test a " << kBudget << " s budget";
+  std::cout << "[ budget   ] nmpc without a budget: " << unlimitedS << " s, " << free.iterations
+            << " iterations, " << morphplan::toString(free.status) << "\n";
+  ASSERT_GT(unlimitedS, 2.0 * kBudget)
+      << "the problem is not hard enough to test a " << kBudget << " s budget";
   EXPECT_NE(free.status, morphplan::NmpcSolveStatus::Timeout);
 
   auto nmpc = makeNmpc(kBudget);
@@ -200,16 +210,18 @@ TEST(NmpcBudget, BudgetMustBeANonNegativeNumber) {
   const auto registry = morphplan::makeBuiltinRegistry();
   for (const char* bad : {"-0.01", ".nan", "fast"}) {
     try {
-      registry.makeController("nmpc", morphplan::Params(YAML::Load(std::string("{time_budget_s: ") + bad + "}"),
-                                                        "controller.params"));
+      registry.makeController(
+          "nmpc",
+          morphplan::Params(YAML::Load(std::string("{time_budget_s: ") + bad + "}"), "controller.params"));
       ADD_FAILURE() << "time_budget_s: " << bad << " was accepted";
     } catch (const morphplan::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("time_budget_s"), std::string::npos) << e.what();
     }
   }
-  EXPECT_NO_THROW(registry.makeController("nmpc", morphplan::Params(YAML::Load("{time_budget_s: 0}"), "controller.params")));
-  EXPECT_NO_THROW(
-      registry.makeController("nmpc_enhanced", morphplan::Params(YAML::Load("{time_budget_s: 0.005}"), "controller.params")));
+  EXPECT_NO_THROW(registry.makeController(
+      "nmpc", morphplan::Params(YAML::Load("{time_budget_s: 0}"), "controller.params")));
+  EXPECT_NO_THROW(registry.makeController(
+      "nmpc_enhanced", morphplan::Params(YAML::Load("{time_budget_s: 0.005}"), "controller.params")));
 }
 
 // The fallback: when the budget runs out before an iteration completes, the solver keeps the

@@ -31,7 +31,9 @@ ControllerPtr make(const std::string& name, const std::string& yaml = "{}") {
   return registry.makeController(name, Params(YAML::Load(yaml), name));
 }
 
-double attitudeError(const TrackRow& row) { return row.q.angularDistance(row.qRef); }
+double attitudeError(const TrackRow& row) {
+  return row.q.angularDistance(row.qRef);
+}
 
 /** Last time in [from, to] at which the attitude error exceeded `band` (to when never settled). */
 double settlingTime(const ClosedLoopResult& r, double from, double band) {
@@ -65,10 +67,12 @@ TEST(EnhancedController, ForceEstimateConvergesToConstantExternalForce) {
   ControllerPtr c = make("nmpc_enhanced");
   const ClosedLoopResult r = runClosedLoop(robot, *c, hover({0, 0, 1}, 0.15, 4.0), d, ClosedLoopOptions{});
   ASSERT_FALSE(r.diverged) << r.divergence;
-  EXPECT_LT((c->externalForceEstimate() - d.windMeanForce).norm(), 0.01) << c->externalForceEstimate().transpose();
+  EXPECT_LT((c->externalForceEstimate() - d.windMeanForce).norm(), 0.01)
+      << c->externalForceEstimate().transpose();
   // And the compensated controller holds position under it, the baseline does not.
   ControllerPtr base = make("nmpc");
-  const ClosedLoopResult rb = runClosedLoop(robot, *base, hover({0, 0, 1}, 0.15, 4.0), d, ClosedLoopOptions{});
+  const ClosedLoopResult rb =
+      runClosedLoop(robot, *base, hover({0, 0, 1}, 0.15, 4.0), d, ClosedLoopOptions{});
   const double errEnhanced = (r.rows.back().p - r.rows.back().pRef).norm();
   const double errBase = (rb.rows.back().p - rb.rows.back().pRef).norm();
   EXPECT_LT(errEnhanced, 0.2 * errBase) << errEnhanced << " vs " << errBase;
@@ -94,8 +98,10 @@ TEST(EnhancedController, IndiRejectsStepTorqueFasterThanBaseline) {
   for (const auto& row : ri.rows) peakIndi = std::max(peakIndi, attitudeError(row));
   RecordProperty("settling_base_s", std::to_string(tBase));
   RecordProperty("settling_indi_s", std::to_string(tIndi));
-  EXPECT_LT(tIndi, 1.0) << "indi " << tIndi << " s, baseline " << tBase << " s, peaks " << peakIndi << " " << peakBase;
-  if (std::getenv("MORPHPLAN_VERBOSE")) std::printf("settling indi %g s baseline %g s, peak %g vs %g rad\n", tIndi, tBase, peakIndi, peakBase);
+  EXPECT_LT(tIndi, 1.0) << "indi " << tIndi << " s, baseline " << tBase << " s, peaks " << peakIndi << " "
+                        << peakBase;
+  if (std::getenv("MORPHPLAN_VERBOSE"))
+    std::printf("settling indi %g s baseline %g s, peak %g vs %g rad\n", tIndi, tBase, peakIndi, peakBase);
   EXPECT_LT(tIndi, 0.6 * tBase) << "indi " << tIndi << " s, baseline " << tBase << " s";
   EXPECT_LT(peakIndi, 0.5 * peakBase);
 }

@@ -4,8 +4,8 @@
 
 #include <Eigen/Cholesky>
 #include <IpIpoptApplication.hpp>
-#include <algorithm>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -45,7 +45,8 @@ NmpcProblem climbProblem() {
 /** The same discretised OCP for Ipopt in multiple-shooting form: z = [u_0, x_1, u_1, x_2, ...]. */
 class OcpNlp : public Ipopt::TNLP {
  public:
-  OcpNlp(const NmpcProblem& pr, const NmpcState& x0, const std::vector<NmpcInput>& u0) : pr_(pr), x0_(x0), u0_(u0) {}
+  OcpNlp(const NmpcProblem& pr, const NmpcState& x0, const std::vector<NmpcInput>& u0)
+      : pr_(pr), x0_(x0), u0_(u0) {}
   static constexpr int kBlock = kNmpcInputs + kNmpcStates;
   int n() const { return pr_.horizon * kBlock; }
 
@@ -53,13 +54,14 @@ class OcpNlp : public Ipopt::TNLP {
                     IndexStyleEnum& style) override {
     n = this->n();
     m = pr_.horizon * kNmpcStates;
-    nnz = pr_.horizon * (kNmpcStates * kNmpcInputs + kNmpcStates) + (pr_.horizon - 1) * kNmpcStates * kNmpcStates;
+    nnz = pr_.horizon * (kNmpcStates * kNmpcInputs + kNmpcStates) +
+          (pr_.horizon - 1) * kNmpcStates * kNmpcStates;
     nnzh = 0;
     style = C_STYLE;
     return true;
   }
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
-                       Ipopt::Number* gu) override {
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m,
+                       Ipopt::Number* gl, Ipopt::Number* gu) override {
     for (int k = 0; k < n; ++k) {
       xl[k] = -1e19;
       xu[k] = 1e19;
@@ -73,8 +75,8 @@ class OcpNlp : public Ipopt::TNLP {
     for (int k = 0; k < m; ++k) gl[k] = gu[k] = 0.0;
     return true;
   }
-  bool get_starting_point(Ipopt::Index, bool, Ipopt::Number* z, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index,
-                          bool, Ipopt::Number*) override {
+  bool get_starting_point(Ipopt::Index, bool, Ipopt::Number* z, bool, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool, Ipopt::Number*) override {
     NmpcState x = x0_;
     for (int i = 0; i < pr_.horizon; ++i) {
       x = pr_.model.step(x, u0_[i], pr_.stepSeconds);
@@ -113,7 +115,8 @@ class OcpNlp : public Ipopt::TNLP {
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index, Ipopt::Number* g) override {
     for (int i = 0; i < pr_.horizon; ++i) {
-      Eigen::Map<NmpcState>(g + i * kNmpcStates) = x(z, i + 1) - pr_.model.step(x(z, i), u(z, i), pr_.stepSeconds);
+      Eigen::Map<NmpcState>(g + i * kNmpcStates) =
+          x(z, i + 1) - pr_.model.step(x(z, i), u(z, i), pr_.stepSeconds);
     }
     return true;
   }
@@ -126,16 +129,22 @@ class OcpNlp : public Ipopt::TNLP {
       if (val) pr_.model.stepWithJacobians(x(z, i), u(z, i), pr_.stepSeconds, A, B);
       for (int r = 0; r < kNmpcStates; ++r) {
         for (int j = 0; j < kNmpcInputs; ++j, ++c) {
-          if (val) val[c] = -B(r, j);
-          else row[c] = i * kNmpcStates + r, col[c] = i * kBlock + j;
+          if (val)
+            val[c] = -B(r, j);
+          else
+            row[c] = i * kNmpcStates + r, col[c] = i * kBlock + j;
         }
-        if (val) val[c] = 1.0;
-        else row[c] = i * kNmpcStates + r, col[c] = i * kBlock + kNmpcInputs + r;
+        if (val)
+          val[c] = 1.0;
+        else
+          row[c] = i * kNmpcStates + r, col[c] = i * kBlock + kNmpcInputs + r;
         ++c;
         if (i > 0) {
           for (int j = 0; j < kNmpcStates; ++j, ++c) {
-            if (val) val[c] = -A(r, j);
-            else row[c] = i * kNmpcStates + r, col[c] = (i - 1) * kBlock + kNmpcInputs + j;
+            if (val)
+              val[c] = -A(r, j);
+            else
+              row[c] = i * kNmpcStates + r, col[c] = (i - 1) * kBlock + kNmpcInputs + j;
           }
         }
       }
@@ -144,7 +153,8 @@ class OcpNlp : public Ipopt::TNLP {
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* z, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
-                         Ipopt::Number obj, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                         Ipopt::Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     solution.assign(z, z + n);
     objective = obj;
   }
@@ -212,8 +222,10 @@ TEST(NmpcSolver, BoxQpMatchesActiveSetEnumeration) {
       Eigen::Vector4d y = Eigen::Vector4d::Zero();
       std::vector<int> f;
       for (int i = 0; i < 4; ++i, c /= 3) {
-        if (c % 3 == 0) f.push_back(i);
-        else y(i) = (c % 3 == 1) ? lo(i) : hi(i);
+        if (c % 3 == 0)
+          f.push_back(i);
+        else
+          y(i) = (c % 3 == 1) ? lo(i) : hi(i);
       }
       if (!f.empty()) {
         Eigen::MatrixXd Hf(f.size(), f.size());
@@ -255,8 +267,8 @@ TEST(NmpcSolver, MatchesIpoptWithSaturatedThrust) {
   ASSERT_TRUE(status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) << status;
 
   if (std::getenv("MORPHPLAN_VERBOSE"))
-    std::printf("box-DDP cost %.10g (%d iterations), Ipopt %.10g; u0 F %.6g vs %.6g\n", stats.cost, stats.iterations,
-                nlp->objective, solver.inputs()[0](0), nlp->solution[0]);
+    std::printf("box-DDP cost %.10g (%d iterations), Ipopt %.10g; u0 F %.6g vs %.6g\n", stats.cost,
+                stats.iterations, nlp->objective, solver.inputs()[0](0), nlp->solution[0]);
   EXPECT_NEAR(stats.cost, nlp->objective, 1e-3 * std::abs(nlp->objective));
   EXPECT_NEAR(pr.cost(x0, solver.inputs()), stats.cost, 1e-9 * stats.cost);
   const NmpcInput uIpopt = Eigen::Map<const NmpcInput>(nlp->solution.data());

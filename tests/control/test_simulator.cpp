@@ -94,7 +94,8 @@ TEST(Simulator, AllocationInvertibleAndRoundTripsOverRadiusRange) {
     EXPECT_LT((sim.rotorWrench() - H * t).norm(), 1e-12);
   }
   // The roll lever shrinks with the radius: torque per thrust difference is smaller at r_min.
-  const Eigen::Matrix4d Hmin = robot->allocation(robot->minRadius()), Hmax = robot->allocation(robot->maxRadius());
+  const Eigen::Matrix4d Hmin = robot->allocation(robot->minRadius()),
+                        Hmax = robot->allocation(robot->maxRadius());
   EXPECT_LT(Hmin.row(1).cwiseAbs().sum(), Hmax.row(1).cwiseAbs().sum());
 }
 
@@ -153,7 +154,8 @@ TEST(Simulator, PayloadGraspAndBladeOverlapChangeTheTruePlant) {
 
 TEST(Disturbances, ShippedFilesLoadAndTyposAreErrors) {
   for (const char* name : {"none", "realistic", "grasp", "gust", "torque_step"}) {
-    EXPECT_NO_THROW(loadDisturbances(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/" + name + ".yaml"))
+    EXPECT_NO_THROW(
+        loadDisturbances(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/" + name + ".yaml"))
         << name;
   }
   const DisturbanceSettings d =

@@ -28,7 +28,8 @@ struct CliRun {
 CliRun run(const std::string& args) {
   std::system(("mkdir -p " + kDir).c_str());
   const std::string outFile = kDir + "/stdout.txt";
-  const std::string cmd = std::string(MORPHPLAN_CLI_PATH) + " " + args + " > " + outFile + " 2> " + kDir + "/stderr.txt";
+  const std::string cmd =
+      std::string(MORPHPLAN_CLI_PATH) + " " + args + " > " + outFile + " 2> " + kDir + "/stderr.txt";
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -62,8 +63,9 @@ TEST(TrackCli, WritesLogAndPrintsRmse) {
   const std::string plan = writePlan("plan.json");
   const std::string log = kDir + "/log.csv";
   std::remove(log.c_str());
-  const CliRun r = run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
-                    std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/realistic.yaml --seed 3 --out " + log);
+  const CliRun r =
+      run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
+          std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/realistic.yaml --seed 3 --out " + log);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto at = r.out.find("rmse_m ");
   ASSERT_NE(at, std::string::npos) << r.out;
@@ -82,8 +84,9 @@ TEST(TrackCli, WritesLogAndPrintsRmse) {
   const double T = readPlanFile(plan).trajectory.duration();
   EXPECT_NEAR(rows, std::floor(T * 100.0 + 1e-9) + 1, 1.0);
   // Same seed, same output.
-  const CliRun again = run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
-                        std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/realistic.yaml --seed 3 --out " + log);
+  const CliRun again =
+      run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
+          std::string(MORPHPLAN_SOURCE_DIR) + "/configs/disturbances/realistic.yaml --seed 3 --out " + log);
   EXPECT_EQ(again.out, r.out);
 }
 

@@ -37,7 +37,8 @@ inline RunResult runCli(const std::vector<std::string>& args, const fs::path& di
   std::string cmd = "timeout " + std::to_string(timeoutS) + " " + shellQuote(MORPHPLAN_CLI_PATH);
   for (const auto& a : args) cmd += " " + shellQuote(a);
   const fs::path err = dir / "stderr.txt";
-  cmd += " > " + shellQuote((dir / "stdout.txt").string()) + " 2> " + shellQuote(err.string()) + " < /dev/null";
+  cmd +=
+      " > " + shellQuote((dir / "stdout.txt").string()) + " 2> " + shellQuote(err.string()) + " < /dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
@@ -79,7 +80,8 @@ inline std::string stripTimingColumns(const std::string& csv) {
     if (header) {
       for (const auto& c : cells) {
         const std::string suffix = "_time_s";
-        keep.push_back(!(c.size() >= suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0));
+        keep.push_back(
+            !(c.size() >= suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0));
       }
       header = false;
     }

@@ -61,10 +61,12 @@ void writeGenerousPipeline(const std::string& shippedName, const fs::path& out) 
   std::istringstream in(readFile(fs::path(MORPHPLAN_SOURCE_DIR) / "configs" / "pipelines" / shippedName));
   std::string text;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("time_budget_s:", 0) == 0) line = "time_budget_s: {frontend: 30.0, optimizer: 20.0, total: 60.0}";
+    if (line.rfind("time_budget_s:", 0) == 0)
+      line = "time_budget_s: {frontend: 30.0, optimizer: 20.0, total: 60.0}";
     text += line + "\n";
   }
-  ASSERT_NE(text.find("time_budget_s: {frontend: 30.0"), std::string::npos) << shippedName << " has no time_budget_s line";
+  ASSERT_NE(text.find("time_budget_s: {frontend: 30.0"), std::string::npos)
+      << shippedName << " has no time_budget_s line";
   writeText(out, text);
 }
 
@@ -121,11 +123,13 @@ TEST(Determinism, PlanOnGeneratedSceneSameSeedSameJson) {
                              dir);
   ASSERT_EQ(g.exitCode, 0) << g.stderrText;
   writeGenerousPipeline("shape_adaptive.yaml", dir / "pipeline.yaml");
-  const json plan = expectSamePlanTwice(dir, {"plan", "--scene", (dir / "scene" / "narrow_gaps.yaml").string(),
-                                              "--pipeline", (dir / "pipeline.yaml").string(), "--seed", "4"});
+  const json plan =
+      expectSamePlanTwice(dir, {"plan", "--scene", (dir / "scene" / "narrow_gaps.yaml").string(),
+                                "--pipeline", (dir / "pipeline.yaml").string(), "--seed", "4"});
   ASSERT_TRUE(plan.is_object());
   EXPECT_TRUE(plan.contains("frontend"));
-  EXPECT_NE(plan.value("status", ""), "timeout") << "a timeout is timing-dependent: the comparison proves nothing";
+  EXPECT_NE(plan.value("status", ""), "timeout")
+      << "a timeout is timing-dependent: the comparison proves nothing";
 }
 
 // The shipped pipeline exactly as installed (kinodynamic A*, its own 1 s front-end and 0.5 s
@@ -140,10 +144,9 @@ TEST(Determinism, PlanWithTheShippedPipelineAsIsSameSeedSameJson) {
                               "--out", (dir / "scene").string()},
                              dir);
   ASSERT_EQ(g.exitCode, 0) << g.stderrText;
-  const json plan =
-      expectSamePlanTwice(dir, {"plan", "--scene", (dir / "scene" / "narrow_gaps.yaml").string(), "--pipeline",
-                                std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml",
-                                "--seed", "2"});
+  const json plan = expectSamePlanTwice(
+      dir, {"plan", "--scene", (dir / "scene" / "narrow_gaps.yaml").string(), "--pipeline",
+            std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml", "--seed", "2"});
   ASSERT_TRUE(plan.is_object());
   EXPECT_EQ(plan.value("status", ""), "success") << plan.value("message", "");
   ASSERT_TRUE(plan.contains("trajectory"));
@@ -159,7 +162,9 @@ std::string frontEndPipeline(const std::string& type) {
          "limits: {max_vel: 2.0, max_acc: 3.0, max_radius_rate: 0.3, max_radius_acc: 1.0}\n"
          "safety_margin_m: 0.05\nbody: {n_theta: 16, n_l: 2}\n"
          "time_budget_s: {frontend: 5.0, optimizer: 1.0, total: 10.0}\n"
-         "frontend:\n  type: " + type + "\n  params: " + (ompl ? "{max_state_checks: 4000}" : "{}") + "\n"
+         "frontend:\n  type: " +
+         type + "\n  params: " + (ompl ? "{max_state_checks: 4000}" : "{}") +
+         "\n"
          "optimizer: {type: minco_shape_adaptive, params: {}}\n";
 }
 
@@ -170,14 +175,17 @@ TEST_P(FrontEndDeterminism, FrontEndOnlySameSeedSameJson) {
   if (!commandExists({"plan"}, dir)) GTEST_SKIP() << "plan command not available yet";
   writeText(dir / "box_room.yaml", kBoxRoom);
   writeText(dir / "pipeline.yaml", frontEndPipeline(GetParam()));
-  const json plan = expectSamePlanTwice(dir, {"plan", "--scene", (dir / "box_room.yaml").string(), "--pipeline",
-                                              (dir / "pipeline.yaml").string(), "--frontend-only", "--seed", "5"});
+  const json plan =
+      expectSamePlanTwice(dir, {"plan", "--scene", (dir / "box_room.yaml").string(), "--pipeline",
+                                (dir / "pipeline.yaml").string(), "--frontend-only", "--seed", "5"});
   ASSERT_TRUE(plan.is_object());
   ASSERT_TRUE(plan.contains("frontend"));
   EXPECT_EQ(plan["frontend"].value("name", ""), GetParam());
 }
 
-std::vector<std::string> frontEnds() { return morphplan::makeBuiltinRegistry().frontEndNames(); }
+std::vector<std::string> frontEnds() {
+  return morphplan::makeBuiltinRegistry().frontEndNames();
+}
 
 INSTANTIATE_TEST_SUITE_P(Registered, FrontEndDeterminism, ::testing::ValuesIn(frontEnds()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
@@ -208,7 +216,8 @@ TEST_P(GenerateDeterminism, SameSeedSameBytes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GenerateDeterminism, ::testing::Values("narrow_gaps", "grasp_transport", "pillars"));
+INSTANTIATE_TEST_SUITE_P(Presets, GenerateDeterminism,
+                         ::testing::Values("narrow_gaps", "grasp_transport", "pillars"));
 
 TEST(Determinism, BenchTable1SameSeedSameCsv) {
   const fs::path dir = scratchDir("table1");

@@ -39,13 +39,13 @@ class RoadmapDeterminism : public ::testing::TestWithParam<std::string> {};
 // Through the 0.40 m gap of the wall scene (or around the wall), 10 s cap: the default work limit
 // ends the search well before the cap, so the answer must not depend on timing.
 TEST_P(RoadmapDeterminism, SameSeedSameResultWithoutStateCheckLimit) {
-  const PlanningProblem problem = test::makeProblem(test::wallScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0},
-                                                    RadiusMode::Adaptive, 10.0, 5);
+  const PlanningProblem problem =
+      test::makeProblem(test::wallScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive, 10.0, 5);
   const FrontEndResult first = makeFrontEnd(GetParam())->plan(problem);
   const FrontEndResult second = makeFrontEnd(GetParam())->plan(problem);
-  std::cout << "[ roadmap  ] " << GetParam() << ": " << toString(first.status) << ", " << first.stats.expandedNodes
-            << " state checks, " << first.stats.wallTimeS << " s / " << second.stats.wallTimeS << " s, cost "
-            << first.stats.cost << "\n";
+  std::cout << "[ roadmap  ] " << GetParam() << ": " << toString(first.status) << ", "
+            << first.stats.expandedNodes << " state checks, " << first.stats.wallTimeS << " s / "
+            << second.stats.wallTimeS << " s, cost " << first.stats.cost << "\n";
   ASSERT_NE(first.status, PlanStatus::Timeout) << "stopped by the clock: the comparison proves nothing";
   EXPECT_TRUE(first.success()) << first.message;
   expectSameResult(first, second, GetParam());
@@ -54,8 +54,8 @@ TEST_P(RoadmapDeterminism, SameSeedSameResultWithoutStateCheckLimit) {
 // The work limit is the roadmap_samples key: a smaller roadmap costs fewer state checks, the
 // same smaller roadmap twice gives the same answer.
 TEST_P(RoadmapDeterminism, RoadmapSamplesIsTheWorkLimit) {
-  const PlanningProblem problem = test::makeProblem(test::wallScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0},
-                                                    RadiusMode::Adaptive, 10.0, 7);
+  const PlanningProblem problem =
+      test::makeProblem(test::wallScene(), {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive, 10.0, 7);
   const FrontEndResult small = makeFrontEnd(GetParam(), "{roadmap_samples: 150}")->plan(problem);
   const FrontEndResult smallAgain = makeFrontEnd(GetParam(), "{roadmap_samples: 150}")->plan(problem);
   const FrontEndResult large = makeFrontEnd(GetParam(), "{roadmap_samples: 900}")->plan(problem);

@@ -75,9 +75,12 @@ inline ScenePtr sealedGoalScene() {
   const Eigen::Vector3d c(5.0, 0.0, 1.0);
   const double s = 1.2, t = 0.1;
   std::vector<Primitive> prims = {
-      box(c + Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}), box(c - Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}),
-      box(c + Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}), box(c - Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}),
-      box(c + Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}), box(c - Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}),
+      box(c + Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}),
+      box(c - Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}),
+      box(c + Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}),
+      box(c - Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}),
+      box(c + Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}),
+      box(c - Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}),
   };
   return makeScene("sealed_goal", prims, wallBounds(), 0.05);
 }
@@ -89,8 +92,9 @@ inline RobotModelPtr robot() {
 }
 
 /** A query on `scene` from start to goal in the given mode (pipeline defaults otherwise). */
-inline PlanningProblem makeProblem(const ScenePtr& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                   RadiusMode mode, double budgetS, std::uint64_t seed = 1) {
+inline PlanningProblem makeProblem(const ScenePtr& scene, const Eigen::Vector3d& start,
+                                   const Eigen::Vector3d& goal, RadiusMode mode, double budgetS,
+                                   std::uint64_t seed = 1) {
   PipelineConfig cfg;
   cfg.path = "test";
   cfg.radiusMode = mode;
@@ -122,8 +126,11 @@ inline PathSample samplePath(const Waypoint& w0, const Waypoint& w1, double s) {
     return out;
   }
   const double s2 = s * s, s3 = s2 * s;
-  out.x = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
-  out.v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * T * v1) / T;
+  out.x =
+      (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
+  out.v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 +
+           (3 * s2 - 2 * s) * T * v1) /
+          T;
   out.a = ((12 * s - 6) * p0 + (6 * s - 4) * T * v0 + (-12 * s + 6) * p1 + (6 * s - 2) * T * v1) / (T * T);
   return out;
 }
@@ -165,17 +172,21 @@ inline Verification verifyPath(const PlanningProblem& problem, const std::vector
       }
       if (out.collisionFree && problem.collision.checker->inCollision(pose)) {
         out.collisionFree = false;
-        out.detail = "collision at (" + std::to_string(pose.position.x()) + ", " + std::to_string(pose.position.y()) +
-                     ", " + std::to_string(pose.position.z()) + ") r=" + std::to_string(pose.radius);
+        out.detail = "collision at (" + std::to_string(pose.position.x()) + ", " +
+                     std::to_string(pose.position.y()) + ", " + std::to_string(pose.position.z()) +
+                     ") r=" + std::to_string(pose.radius);
       }
       if (a.hasVelocity && b.hasVelocity) {
         const auto& L = problem.limits;
-        if (ps.v.head<3>().norm() > L.maxVel * (1 + 1e-3) + tol || ps.a.head<3>().norm() > L.maxAcc * (1 + 1e-3) + tol ||
-            std::abs(ps.v[3]) > L.maxRadiusRate * (1 + 1e-3) + tol || std::abs(ps.a[3]) > L.maxRadiusAcc * (1 + 1e-3) + tol) {
+        if (ps.v.head<3>().norm() > L.maxVel * (1 + 1e-3) + tol ||
+            ps.a.head<3>().norm() > L.maxAcc * (1 + 1e-3) + tol ||
+            std::abs(ps.v[3]) > L.maxRadiusRate * (1 + 1e-3) + tol ||
+            std::abs(ps.a[3]) > L.maxRadiusAcc * (1 + 1e-3) + tol) {
           if (out.withinLimits)
             out.detail = "limit exceeded at t=" + std::to_string(a.t + (b.t - a.t) * k / steps) +
-                         " |v|=" + std::to_string(ps.v.head<3>().norm()) + " |a|=" + std::to_string(ps.a.head<3>().norm()) +
-                         " vr=" + std::to_string(ps.v[3]) + " ar=" + std::to_string(ps.a[3]);
+                         " |v|=" + std::to_string(ps.v.head<3>().norm()) +
+                         " |a|=" + std::to_string(ps.a.head<3>().norm()) + " vr=" + std::to_string(ps.v[3]) +
+                         " ar=" + std::to_string(ps.a[3]);
           out.withinLimits = false;
         }
       }

@@ -57,7 +57,8 @@ TEST(NarrowPassage, WallGapIsFoundCentredAndAlongTheWallNormal) {
   // Through the gap (about 3 m plus the radius penalty), not round the wall (> 7 m).
   EXPECT_LT(guide.distance({1.5, 0.0, 1.0}), 4.0);
   NarrowPassageOptions o;
-  const std::vector<NarrowPassage> ps = findNarrowPassages(guide, clr, sc, {1.5, 0.0, 1.0}, {4.5, 0.0, 1.0}, o);
+  const std::vector<NarrowPassage> ps =
+      findNarrowPassages(guide, clr, sc, {1.5, 0.0, 1.0}, {4.5, 0.0, 1.0}, o);
   ASSERT_EQ(ps.size(), 1u);
   const NarrowPassage& p = ps[0];
   EXPECT_GT(p.axis.x(), 0.98);
@@ -82,7 +83,8 @@ TEST(NarrowPassage, NoneInOpenSpaceOrForAFixedRadius) {
   const ShapeClearance& clr = q.clr;
   const StateClearanceFn& sc = q.sc;
   const GuideDistanceField& guide = q.guide;
-  EXPECT_TRUE(findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, NarrowPassageOptions{}).empty());
+  EXPECT_TRUE(
+      findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, NarrowPassageOptions{}).empty());
   NarrowPassageOptions fixed;
   fixed.rLo = fixed.rHi = kRMax;
   EXPECT_TRUE(findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, fixed).empty());
@@ -139,7 +141,8 @@ TEST(AStarNarrowPassages, MinSizeThreadsTheGapAtItsFixedRadius) {
   const GuideDistanceField& guide = q.guide;
   NarrowPassageOptions fixed;
   fixed.rLo = fixed.rHi = kRMin;
-  const std::vector<NarrowPassage> ps = findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, fixed);
+  const std::vector<NarrowPassage> ps =
+      findNarrowPassages(guide, clr, sc, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, fixed);
   ASSERT_EQ(ps.size(), 1u);
   EXPECT_DOUBLE_EQ(ps[0].radius, kRMin);
   EXPECT_NEAR(ps[0].centre.y(), 0.0, 0.01);
@@ -174,7 +177,8 @@ int wallsThroughGaps(const Scene& scene, const std::vector<Waypoint>& wps, int& 
       if (!(a.p.x() <= x && b.p.x() > x)) continue;
       const Eigen::Vector3d q = a.p + (x - a.p.x()) / (b.p.x() - a.p.x()) * (b.p - a.p);
       for (const Primitive::Gap& g : w.gaps)
-        if (std::abs(q.y() - g.centre.y()) < 0.5 * g.width && std::abs(q.z() - g.centre.z()) < 0.5 * g.height) ++through;
+        if (std::abs(q.y() - g.centre.y()) < 0.5 * g.width && std::abs(q.z() - g.centre.z()) < 0.5 * g.height)
+          ++through;
       break;
     }
   }

@@ -18,8 +18,8 @@ FrontEndPtr make(const std::string& name, const std::string& yaml = "{}") {
 
 TEST(FrontEndRegistry, RegistersTheKinodynamicOmplAndSstFrontEnds) {
   const auto names = makeBuiltinRegistry().frontEndNames();
-  for (const char* n : {"kinodynamic_astar", "ompl_rrtconnect", "ompl_rrtstar", "ompl_informed_rrtstar", "ompl_bitstar",
-                        "ompl_prmstar", "ompl_lazyprmstar", "ompl_fmt", "ompl_sst"})
+  for (const char* n : {"kinodynamic_astar", "ompl_rrtconnect", "ompl_rrtstar", "ompl_informed_rrtstar",
+                        "ompl_bitstar", "ompl_prmstar", "ompl_lazyprmstar", "ompl_fmt", "ompl_sst"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
@@ -41,11 +41,13 @@ TEST(OmplFrontEndParams, OmplKeysAreAcceptedAndUnknownKeysNamed) {
 TEST(FrontEndPipelines, EveryOmplAndReferencePipelineBuildsItsFrontEnd) {
   PluginRegistry reg = makeBuiltinRegistry();
   const std::string dir = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/";
-  for (const char* name : {"ompl_rrtconnect", "ompl_rrtstar", "ompl_informed_rrtstar", "ompl_bitstar", "ompl_prmstar",
-                           "ompl_lazyprmstar", "ompl_fmt", "ompl_sst", "frontend_astar_reference"}) {
+  for (const char* name :
+       {"ompl_rrtconnect", "ompl_rrtstar", "ompl_informed_rrtstar", "ompl_bitstar", "ompl_prmstar",
+        "ompl_lazyprmstar", "ompl_fmt", "ompl_sst", "frontend_astar_reference"}) {
     const PipelineConfig cfg = loadPipeline(dir + name + ".yaml");
     EXPECT_EQ(cfg.name, name);
-    EXPECT_NO_THROW(reg.makeFrontEnd(cfg.frontend.type, Params(cfg.frontend.params, cfg.path + ": frontend.params")))
+    EXPECT_NO_THROW(
+        reg.makeFrontEnd(cfg.frontend.type, Params(cfg.frontend.params, cfg.path + ": frontend.params")))
         << name;
     EXPECT_EQ(cfg.optimizer.type, "minco_shape_adaptive");
   }
@@ -63,13 +65,15 @@ TEST(RadiusObjective, SegmentCostByHand) {
   EXPECT_NEAR(RadiusRegularisedObjective::segmentCost(2.0, 0.1, 0.1, 4.0, 0.2), 2.0 * 2.0, 1e-12);
   EXPECT_NEAR(RadiusRegularisedObjective::segmentCost(2.0, 0.2, 0.2, 4.0, 0.2), 2.0, 1e-12);
   // Linear ramp r_max -> r_max / 2: mean of e^2 over the segment = (0 + 0 + 0.25) / 3.
-  EXPECT_NEAR(RadiusRegularisedObjective::segmentCost(3.0, 0.2, 0.1, 6.0, 0.2), 3.0 * (1.0 + 6.0 * 0.25 / 3.0), 1e-12);
+  EXPECT_NEAR(RadiusRegularisedObjective::segmentCost(3.0, 0.2, 0.1, 6.0, 0.2),
+              3.0 * (1.0 + 6.0 * 0.25 / 3.0), 1e-12);
 }
 
 bool sameWaypoints(const FrontEndResult& a, const FrontEndResult& b) {
   if (a.waypoints.size() != b.waypoints.size()) return false;
   for (std::size_t i = 0; i < a.waypoints.size(); ++i)
-    if (a.waypoints[i].p != b.waypoints[i].p || a.waypoints[i].r != b.waypoints[i].r || a.waypoints[i].t != b.waypoints[i].t)
+    if (a.waypoints[i].p != b.waypoints[i].p || a.waypoints[i].r != b.waypoints[i].r ||
+        a.waypoints[i].t != b.waypoints[i].t)
       return false;
   return true;
 }

@@ -20,7 +20,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-int leadingInt(const std::string& s) { return std::stoi(s.substr(0, s.find(' '))); }
+int leadingInt(const std::string& s) {
+  return std::stoi(s.substr(0, s.find(' ')));
+}
 
 TEST(FrontendsBench, WritesAParsableOmplBenchmarkLog) {
   FrontendsBenchOptions opt;

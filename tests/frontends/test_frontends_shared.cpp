@@ -14,14 +14,18 @@ namespace {
 
 using test::makeProblem;
 
-std::vector<std::string> frontEndNames() { return makeBuiltinRegistry().frontEndNames(); }
+std::vector<std::string> frontEndNames() {
+  return makeBuiltinRegistry().frontEndNames();
+}
 
 FrontEndPtr make(const std::string& name) {
   PluginRegistry reg = makeBuiltinRegistry();
   return reg.makeFrontEnd(name, Params(YAML::Node(YAML::NodeType::Map), "test.frontend.params"));
 }
 
-bool isKinodynamicSearch(const std::string& name) { return name == "kinodynamic_astar"; }
+bool isKinodynamicSearch(const std::string& name) {
+  return name == "kinodynamic_astar";
+}
 
 /** Budget per query: the A* stops at its first solution; anytime OMPL planners use it all; the
  *  control-based SST needs longer to reach the goal region in 8-D. */
@@ -59,7 +63,8 @@ class FrontEndTest : public ::testing::TestWithParam<std::string> {
 
 TEST_P(FrontEndTest, OpenSpace) {
   auto scene = test::openScene();
-  const auto pb = makeProblem(scene, {0.5, -1.0, 0.8}, {5.0, 1.5, 1.4}, RadiusMode::Adaptive, budgetFor(GetParam()));
+  const auto pb =
+      makeProblem(scene, {0.5, -1.0, 0.8}, {5.0, 1.5, 1.4}, RadiusMode::Adaptive, budgetFor(GetParam()));
   const FrontEndResult res = make(GetParam())->plan(pb);
   expectVerified(pb, res);
   // Nothing to avoid: no reason to shrink (SST samples radius accelerations at random and is
@@ -73,7 +78,8 @@ TEST_P(FrontEndTest, OpenSpace) {
 
 TEST_P(FrontEndTest, WallGapAdaptive) {
   auto scene = test::wallScene();
-  const auto pb = makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive, budgetFor(GetParam()));
+  const auto pb =
+      makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::Adaptive, budgetFor(GetParam()));
   const FrontEndResult res = make(GetParam())->plan(pb);
   expectVerified(pb, res);
   if (isKinodynamicSearch(GetParam())) {
@@ -87,7 +93,8 @@ TEST_P(FrontEndTest, WallGapAdaptive) {
 
 TEST_P(FrontEndTest, WallGapMaxSizeDetours) {
   auto scene = test::wallScene();
-  const auto pb = makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MaxSize, budgetFor(GetParam()));
+  const auto pb =
+      makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MaxSize, budgetFor(GetParam()));
   const FrontEndResult res = make(GetParam())->plan(pb);
   expectVerified(pb, res);
   EXPECT_GT(crossingY(res.waypoints), 2.0);
@@ -96,7 +103,8 @@ TEST_P(FrontEndTest, WallGapMaxSizeDetours) {
 
 TEST_P(FrontEndTest, WallGapMinSize) {
   auto scene = test::wallScene();
-  const auto pb = makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MinSize, budgetFor(GetParam()));
+  const auto pb =
+      makeProblem(scene, {1.0, 0.0, 1.0}, {5.0, 0.0, 1.0}, RadiusMode::MinSize, budgetFor(GetParam()));
   const FrontEndResult res = make(GetParam())->plan(pb);
   expectVerified(pb, res);
   for (const auto& w : res.waypoints) EXPECT_NEAR(w.r, pb.robot->minRadius(), 1e-9);
@@ -136,9 +144,9 @@ TEST_P(FrontEndTest, UnreachableGoalEndsWithinTheBudget) {
 
 TEST_P(FrontEndTest, CorridorOnGeb079) {
   // The map's distance field and FCL tree are built once for every front-end.
-  static const PlanningProblem shared = makeProblem(
-      loadScene(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/maps/geb079.bt"), test::kGebStart, test::kGebGoal,
-      RadiusMode::Adaptive, 1.0);
+  static const PlanningProblem shared =
+      makeProblem(loadScene(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/maps/geb079.bt"), test::kGebStart,
+                  test::kGebGoal, RadiusMode::Adaptive, 1.0);
   PlanningProblem pb = shared;
   pb.timeBudgetS = isKinodynamicSearch(GetParam()) || GetParam() == "ompl_sst" ? 3.0 : 1.0;
   const FrontEndResult res = make(GetParam())->plan(pb);

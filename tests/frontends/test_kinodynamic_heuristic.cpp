@@ -112,7 +112,8 @@ TEST(Obvp, DepressedQuarticRootsAreRoots) {
     const int n = solveDepressedQuartic(p, q, r, roots);
     for (int i = 0; i < n; ++i) {
       const double x = roots[i];
-      EXPECT_NEAR(((x * x + p) * x + q) * x + r, 0.0, 1e-7 * (1 + std::abs(x * x * x * x) + std::abs(p * x * x)));
+      EXPECT_NEAR(((x * x + p) * x + q) * x + r, 0.0,
+                  1e-7 * (1 + std::abs(x * x * x * x) + std::abs(p * x * x)));
     }
     // r < 0 always has a positive and a negative root.
     if (r < 0) {
@@ -158,7 +159,8 @@ TEST(ShotLimitCheckRegression, RejectsAShotThatExceedsTheLimits) {
   const Vec4 shrink(0, 0, 1, 0.211), goalSmall(0.05, 0, 1, 0.131);
   EXPECT_FALSE(shotWithinLimits(shrink, Vec4::Zero(), goalSmall, 0.1, L, 0.131, 0.211));
   // Leaving the radius range rejects too.
-  EXPECT_FALSE(shotWithinLimits(Vec4(0, 0, 1, 0.14), Vec4(0, 0, 0, -0.25), Vec4(1, 0, 1, 0.14), 1.0, L, 0.131, 0.211));
+  EXPECT_FALSE(
+      shotWithinLimits(Vec4(0, 0, 1, 0.14), Vec4(0, 0, 0, -0.25), Vec4(1, 0, 1, 0.14), 1.0, L, 0.131, 0.211));
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ TEST(TimeAllocation, TrapezoidByHand) {
 TEST(TimeAllocation, RadiusLimitsCanDominate) {
   DynamicLimits L;
   // 0.05 m of travel but 0.08 m of shrink at 0.3 m/s, 1 m/s^2.
-  const std::vector<Eigen::Vector4d> v = {Eigen::Vector4d(0, 0, 1, 0.211), Eigen::Vector4d(0.05, 0, 1, 0.131)};
+  const std::vector<Eigen::Vector4d> v = {Eigen::Vector4d(0, 0, 1, 0.211),
+                                          Eigen::Vector4d(0.05, 0, 1, 0.131)};
   const auto w = allocateTimes(v, L);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NEAR(w.back().t, trapezoidalDuration(0.08, 0.3, 1.0), 1e-9);

@@ -13,7 +13,9 @@ std::string writeScratch(const std::uint8_t* data, std::size_t size, const std::
 
 // In the replay build every target keeps its own name; under libFuzzer each is the entry point.
 #ifdef MORPHPLAN_FUZZ_REPLAY
-#define MORPHPLAN_FUZZ_ENTRY(name) extern "C" int morphplan_fuzz_##name(const std::uint8_t* data, std::size_t size)
+#define MORPHPLAN_FUZZ_ENTRY(name) \
+  extern "C" int morphplan_fuzz_##name(const std::uint8_t* data, std::size_t size)
 #else
-#define MORPHPLAN_FUZZ_ENTRY(name) extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+#define MORPHPLAN_FUZZ_ENTRY(name) \
+  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 #endif

@@ -23,8 +23,10 @@ namespace {
 
 const std::map<std::string, int (*)(const std::uint8_t*, std::size_t)>& targets() {
   static const std::map<std::string, int (*)(const std::uint8_t*, std::size_t)> t = {
-      {"scene_yaml", morphplan_fuzz_scene_yaml},   {"pipeline_yaml", morphplan_fuzz_pipeline_yaml},
-      {"robot_model", morphplan_fuzz_robot_model}, {"octree_file", morphplan_fuzz_octree_file},
+      {"scene_yaml", morphplan_fuzz_scene_yaml},
+      {"pipeline_yaml", morphplan_fuzz_pipeline_yaml},
+      {"robot_model", morphplan_fuzz_robot_model},
+      {"octree_file", morphplan_fuzz_octree_file},
       {"plan_json", morphplan_fuzz_plan_json}};
   return t;
 }
@@ -54,7 +56,8 @@ TEST_P(FuzzRegression, KeptInputsAndSeedCorpusDoNotCrash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegression,
-                         ::testing::Values("scene_yaml", "pipeline_yaml", "robot_model", "octree_file", "plan_json"),
+                         ::testing::Values("scene_yaml", "pipeline_yaml", "robot_model", "octree_file",
+                                           "plan_json"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 int main(int argc, char** argv) {

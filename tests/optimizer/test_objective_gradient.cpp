@@ -119,7 +119,8 @@ TEST(ObjectiveGradient, MaxSizeMatchesFiniteDifferences) {
 ShapeAdaptiveOptions shippedOptions() {
   const PipelineConfig cfg =
       loadPipeline(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/shape_adaptive.yaml");
-  ShapeAdaptiveOptions o = ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml"));
+  ShapeAdaptiveOptions o =
+      ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml"));
   EXPECT_NE(o.penaltyEpsilonDynamics, o.penaltyEpsilon) << "the test would not cover the separate width";
   return o;
 }

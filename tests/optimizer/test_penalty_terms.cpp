@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-
 #include <random>
 
 #include "core/flatness.h"
@@ -56,7 +55,8 @@ void checkTerm(SamplePenalty pen, const FlatState& s, const std::string& term) {
   const double h = 1e-7;
   for (int block = 0; block < 3; ++block)
     for (int k = 0; k < 4; ++k) {
-      FlatState p = s, m = s, dummy{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+      FlatState p = s, m = s,
+                dummy{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
       Eigen::Vector4d* vp = block == 0 ? &p.pos : block == 1 ? &p.vel : &p.acc;
       Eigen::Vector4d* vm = block == 0 ? &m.pos : block == 1 ? &m.vel : &m.acc;
       (*vp)(k) += h;
@@ -177,8 +177,8 @@ TEST(SamplePenalty, SafetyTermPointSkipMatchesTheFullPointSum) {
       const PenaltyKind kind = pen.kind;
       const double eps = pen.epsilonSafety;
       const double ref = pen.clearance->penaltySum(
-          p, r, R, pen.margin, [&](double x, double& f, double& df) { penaltyFunction(kind, eps, x, f, df); }, gP, gR,
-          gRot);
+          p, r, R, pen.margin, [&](double x, double& f, double& df) { penaltyFunction(kind, eps, x, f, df); },
+          gP, gR, gRot);
       ++compared;
       const double w = pen.weights.safety;
       ASSERT_NEAR(v, w * ref, 1e-9 * (1.0 + w * ref)) << "payload " << payload << " sample " << k;

@@ -46,14 +46,16 @@ bool sameBytes(const PiecewiseTrajectory& a, const PiecewiseTrajectory& b) {
     const TrajectoryPiece& y = b.pieces()[i];
     if (std::memcmp(&x.duration, &y.duration, sizeof(double)) != 0) return false;
     for (int k = 0; k < x.coefficients.size(); ++k)
-      if (std::memcmp(x.coefficients.data() + k, y.coefficients.data() + k, sizeof(double)) != 0) return false;
+      if (std::memcmp(x.coefficients.data() + k, y.coefficients.data() + k, sizeof(double)) != 0)
+        return false;
   }
   return true;
 }
 
 ShapeAdaptiveOptions shippedOptions() {
   const PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
-  return ShapeAdaptiveOptions::fromParams(Params(cfg.optimizer.params, "shape_adaptive.yaml: optimizer.params"));
+  return ShapeAdaptiveOptions::fromParams(
+      Params(cfg.optimizer.params, "shape_adaptive.yaml: optimizer.params"));
 }
 
 TEST(Termination, ShippedSettingsStopOnTheToleranceNotTheClock) {

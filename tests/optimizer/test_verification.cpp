@@ -153,7 +153,6 @@ void recheck(const PlanningProblem& p, const PiecewiseTrajectory& traj) {
   }
 }
 
-
 TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
   const PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
   const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
@@ -163,9 +162,9 @@ TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
   const PlanRunResult run = runPlanPipeline(p, cfg, registry, options);
   ASSERT_TRUE(run.success()) << run.record.message;
   recheck(p, run.record.trajectory);
-  for (const char* key : {"pce", "rce", "sorr", "time_cost", "total_cost", "energy_kj", "duration_s",
-                          "min_clearance_m", "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s",
-                          "verify_time_s"})
+  for (const char* key :
+       {"pce", "rce", "sorr", "time_cost", "total_cost", "energy_kj", "duration_s", "min_clearance_m",
+        "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s", "verify_time_s"})
     EXPECT_TRUE(run.record.metrics.count(key)) << key;
   const auto& m = run.record.metrics;
   EXPECT_NEAR(m.at("total_cost"), m.at("pce") + m.at("rce") + m.at("sorr") + m.at("time_cost"), 1e-9);
@@ -199,11 +198,12 @@ TEST(GraspTransport, PostGraspPlanWithPayloadVerifies) {
   recheck(withPayload, run.record.trajectory);
   for (double t = 0.0; t <= run.record.trajectory.duration(); t += 0.05)
     ASSERT_NEAR(run.record.trajectory.evaluate(t)(3), cfg.fixedRadius, 1e-9);
-
 }
 
 // A room split by a wall whose only opening is a slot for the ring alone (h + 0.10 m high).
-ScenePtr slotRoom() { return slotRoomScene(); }
+ScenePtr slotRoom() {
+  return slotRoomScene();
+}
 ScenePtr slotRoomScene() {
   auto scene = std::make_shared<Scene>();
   scene->name = "slot_room";

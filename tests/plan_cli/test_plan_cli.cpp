@@ -1,6 +1,7 @@
 // `morphplan plan` exit codes and outputs (docs/CONTRACT.md): 0 success, 1 no verified solution
 // (JSON still written), 2 bad input (one error line, no output file).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -9,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -45,7 +45,8 @@ CliRun run(const std::string& args) {
 
 std::string graspScene() {
   static std::string path = [] {
-    const CliRun r = run("scene generate --preset grasp_transport --seed 1 --out '" + workDir().string() + "'");
+    const CliRun r =
+        run("scene generate --preset grasp_transport --seed 1 --out '" + workDir().string() + "'");
     EXPECT_EQ(r.code, 0) << r.err;
     return (workDir() / "grasp_transport.yaml").string();
   }();
@@ -60,16 +61,16 @@ nlohmann::json readJson(const fs::path& p) {
 TEST(PlanCli, SuccessWritesAVerifiedPlanAndCsv) {
   const fs::path out = workDir() / "ok.json", csv = workDir() / "ok.csv";
   fs::remove(out);
-  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines + "grasp_transport.yaml' --out '" +
-                    out.string() + "' --csv '" + csv.string() + "'");
+  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
+                       "grasp_transport.yaml' --out '" + out.string() + "' --csv '" + csv.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = readJson(out);
   EXPECT_EQ(j["status"], "success");
   EXPECT_FALSE(j["trajectory"]["pieces"].empty());
   EXPECT_FALSE(j["trajectory"]["samples"]["t"].empty());
-  for (const char* key : {"pce", "rce", "sorr", "time_cost", "total_cost", "energy_kj", "duration_s",
-                          "min_clearance_m", "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s",
-                          "verify_time_s"})
+  for (const char* key :
+       {"pce", "rce", "sorr", "time_cost", "total_cost", "energy_kj", "duration_s", "min_clearance_m",
+        "max_speed", "max_acc", "frontend_time_s", "optimizer_time_s", "verify_time_s"})
     EXPECT_TRUE(j["metrics"].contains(key)) << key;
   EXPECT_EQ(j["pipeline"]["mode"], "fixed");
   std::ifstream in(csv);
@@ -81,7 +82,7 @@ TEST(PlanCli, SuccessWritesAVerifiedPlanAndCsv) {
 TEST(PlanCli, FrontendOnlyWritesTheFrontEndPath) {
   const fs::path out = workDir() / "fe.json";
   const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                    "grasp_transport.yaml' --frontend-only --out '" + out.string() + "'");
+                       "grasp_transport.yaml' --frontend-only --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = readJson(out);
   EXPECT_EQ(j["status"], "success");
@@ -94,7 +95,7 @@ TEST(PlanCli, NoSolutionExitsOneAndStillWritesTheStatus) {
   fs::remove(out);
   // The start lies inside the dividing wall.
   const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                    "grasp_transport.yaml' --start 4.0,0.3,1.5 --out '" + out.string() + "'");
+                       "grasp_transport.yaml' --start 4.0,0.3,1.5 --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 1) << r.err;
   const auto j = readJson(out);
   EXPECT_NE(j["status"], "success");
@@ -134,7 +135,7 @@ TEST(PlanCli, UnknownOptimizerParameterIsBadInput) {
   text.replace(text.find(key), key.size(), "    samples_per_pice:");
   std::ofstream(pipeline) << text;
   const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + pipeline.string() + "' --out '" +
-                    out.string() + "'");
+                       out.string() + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("samples_per_pice"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));

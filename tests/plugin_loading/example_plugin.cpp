@@ -52,7 +52,8 @@ extern "C" __attribute__((visibility("default"))) int morphplan_register_plugins
   registry->addFrontEnd(
       "straight_line",
       [](const morphplan::Params& p) {
-        return std::make_unique<StraightLineFrontEnd>(p.getPositive("speed", 1.0), p.getPositive("step_m", 0.05));
+        return std::make_unique<StraightLineFrontEnd>(p.getPositive("speed", 1.0),
+                                                      p.getPositive("step_m", 0.05));
       },
       "example plugin: straight segment if it is free");
   return 0;

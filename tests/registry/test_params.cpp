@@ -8,7 +8,9 @@ using morphplan::Params;
 
 namespace {
 
-Params parse(const std::string& text) { return Params(YAML::Load(text), "cfg.yaml: block"); }
+Params parse(const std::string& text) {
+  return Params(YAML::Load(text), "cfg.yaml: block");
+}
 
 std::string messageOf(const std::function<void()>& f) {
   try {
@@ -48,10 +50,14 @@ TEST(Params, RejectsWrongTypesNaNAndRanges) {
   EXPECT_NE(messageOf([&] { p.getDouble("b", 0); }).find("finite"), std::string::npos);
   EXPECT_NE(messageOf([&] { p.getPositive("c", 1); }).find("> 0"), std::string::npos);
   EXPECT_NE(messageOf([&] { p.getInt("d", 0); }).find("integer"), std::string::npos);
-  EXPECT_NE(messageOf([&] { p.getVector3("e", Eigen::Vector3d::Zero()); }).find("[x, y, z]"), std::string::npos);
+  EXPECT_NE(messageOf([&] { p.getVector3("e", Eigen::Vector3d::Zero()); }).find("[x, y, z]"),
+            std::string::npos);
   EXPECT_NE(messageOf([&] { p.getBool("f", false); }).find("true or false"), std::string::npos);
   EXPECT_NE(messageOf([&] { p.getInt("g", 0, 0, 10); }).find("[0, 10]"), std::string::npos);
-  EXPECT_NE(messageOf([&] { p.getChoice("f", "x", {"x", "y"}); }).find("expected one of: x, y"), std::string::npos);
+  EXPECT_NE(messageOf([&] {
+              p.getChoice("f", "x", {"x", "y"});
+            }).find("expected one of: x, y"),
+            std::string::npos);
 }
 
 TEST(Params, NonMappingIsAnError) {

@@ -62,8 +62,10 @@ TEST(Pipeline, ErrorsNameFileAndField) {
             std::string::npos);
   EXPECT_NE(errorOf(writeTemp("neg.yaml", "limits: {max_vel: -1}\n")).find("limits.max_vel: must be > 0"),
             std::string::npos);
-  EXPECT_NE(errorOf(writeTemp("mode.yaml", "mode: huge\n")).find("unknown radius mode 'huge'"), std::string::npos);
-  EXPECT_NE(errorOf(writeTemp("bad.yaml", "mode: [unclosed\n")).find("malformed YAML at line"), std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("mode.yaml", "mode: huge\n")).find("unknown radius mode 'huge'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("bad.yaml", "mode: [unclosed\n")).find("malformed YAML at line"),
+            std::string::npos);
   EXPECT_NE(errorOf(writeTemp("empty.yaml", "")).find("file is empty"), std::string::npos);
   EXPECT_NE(errorOf("/nonexistent/pipeline.yaml").find("/nonexistent/pipeline.yaml: cannot open file"),
             std::string::npos);

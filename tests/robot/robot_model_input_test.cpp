@@ -48,7 +48,8 @@ class RobotInputTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 
   /** Writes both files and expects load() to fail with a message containing every needle. */
-  void expectError(const std::string& urdfText, const std::string& yamlText, const std::vector<std::string>& needles) {
+  void expectError(const std::string& urdfText, const std::string& yamlText,
+                   const std::vector<std::string>& needles) {
     const std::string u = (dir / "robot.urdf").string(), y = (dir / "robot.yaml").string();
     std::ofstream(u) << urdfText;
     std::ofstream(y) << yamlText;
@@ -89,7 +90,9 @@ TEST_F(RobotInputTest, MissingFiles) {
   }
 }
 
-TEST_F(RobotInputTest, NotXml) { expectError("<robot name=\"rr\"><link name=", yaml, {urdfPath(), "not a valid URDF"}); }
+TEST_F(RobotInputTest, NotXml) {
+  expectError("<robot name=\"rr\"><link name=", yaml, {urdfPath(), "not a valid URDF"});
+}
 
 TEST_F(RobotInputTest, WithoutMorphJoint) {
   std::string u = replace(urdf, "name=\"morph\" type", "name=\"slide\" type");
@@ -112,18 +115,21 @@ TEST_F(RobotInputTest, LowerLimitNotBelowUpper) {
 }
 
 TEST_F(RobotInputTest, MissingInertial) {
-  const std::string block = "<inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"0.050\"/>\n"
-                            "      <inertia ixx=\"6.2e-6\" ixy=\"0\" ixz=\"0\" iyy=\"6.2e-6\" iyz=\"0\" izz=\"4.9e-6\"/>\n"
-                            "    </inertial>";
+  const std::string block =
+      "<inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"0.050\"/>\n"
+      "      <inertia ixx=\"6.2e-6\" ixy=\"0\" ixz=\"0\" iyy=\"6.2e-6\" iyz=\"0\" izz=\"4.9e-6\"/>\n"
+      "    </inertial>";
   expectError(replace(urdf, block, ""), yaml, {urdfPath(), "rotor_1", "<inertial>"});
 }
 
 TEST_F(RobotInputTest, NaNMass) {
-  expectError(replace(urdf, "<mass value=\"0.200\"/>", "<mass value=\"nan\"/>"), yaml, {urdfPath(), "mass", "arm_1"});
+  expectError(replace(urdf, "<mass value=\"0.200\"/>", "<mass value=\"nan\"/>"), yaml,
+              {urdfPath(), "mass", "arm_1"});
 }
 
 TEST_F(RobotInputTest, ZeroMassAndBadInertia) {
-  expectError(replace(urdf, "<mass value=\"0.600\"/>", "<mass value=\"0\"/>"), yaml, {urdfPath(), "base_link", "mass"});
+  expectError(replace(urdf, "<mass value=\"0.600\"/>", "<mass value=\"0\"/>"), yaml,
+              {urdfPath(), "base_link", "mass"});
   expectError(replace(urdf, "izz=\"1.0e-3\"", "izz=\"5.0e-3\""), yaml, {urdfPath(), "base_link", "triangle"});
   expectError(replace(urdf, "izz=\"1.0e-3\"", "izz=\"-1.0e-3\""), yaml, {urdfPath(), "base_link", "inertia"});
 }
@@ -148,26 +154,34 @@ TEST_F(RobotInputTest, NaNYamlNumber) {
 }
 
 TEST_F(RobotInputTest, YamlValuesValidated) {
-  expectError(urdf, replace(yaml, "rotor_thrust_min_n: 0.15", "rotor_thrust_min_n: 9.0"), {yamlPath(), "rotor_thrust_max_n"});
+  expectError(urdf, replace(yaml, "rotor_thrust_min_n: 0.15", "rotor_thrust_min_n: 9.0"),
+              {yamlPath(), "rotor_thrust_max_n"});
   expectError(urdf, replace(yaml, "motor_time_constant_s: 0.03", "motor_time_constant_s: -0.03"),
               {yamlPath(), "motor_time_constant_s"});
-  expectError(urdf, replace(yaml, "servo_angle_at_max_radius_rad: 3.14159265358979", "servo_angle_at_max_radius_rad: 0.0"),
-              {yamlPath(), "servo_angle"});
+  expectError(
+      urdf,
+      replace(yaml, "servo_angle_at_max_radius_rad: 3.14159265358979", "servo_angle_at_max_radius_rad: 0.0"),
+      {yamlPath(), "servo_angle"});
   expectError(urdf, yaml + "max_thrust: 3\n", {yamlPath(), "max_thrust"});
-  expectError(urdf, replace(yaml, "collision_height_m: 0.10", "collision_height_m: 0.12"), {yamlPath(), "collision_height_m"});
+  expectError(urdf, replace(yaml, "collision_height_m: 0.10", "collision_height_m: 0.12"),
+              {yamlPath(), "collision_height_m"});
 }
 
 TEST_F(RobotInputTest, EveryYamlKeyIsRequired) {
-  expectError(urdf, replace(yaml, "motor_time_constant_s: 0.03\n", ""), {yamlPath(), "motor_time_constant_s", "missing"});
-  expectError(urdf, replace(yaml, "rotor_thrust_min_n: 0.15\n", ""), {yamlPath(), "rotor_thrust_min_n", "missing"});
+  expectError(urdf, replace(yaml, "motor_time_constant_s: 0.03\n", ""),
+              {yamlPath(), "motor_time_constant_s", "missing"});
+  expectError(urdf, replace(yaml, "rotor_thrust_min_n: 0.15\n", ""),
+              {yamlPath(), "rotor_thrust_min_n", "missing"});
   expectError(urdf, "collision_height_m: 0.1\n", {yamlPath(), "missing"});
   expectError(urdf, "- 1\n- 2\n", {yamlPath(), "mapping"});
 }
 
 TEST_F(RobotInputTest, RotorListValidated) {
-  expectError(urdf, replace(yaml, "link: rotor_3,", "link: rotor_9,"), {yamlPath(), "rotors[2].link", "rotor_9"});
+  expectError(urdf, replace(yaml, "link: rotor_3,", "link: rotor_9,"),
+              {yamlPath(), "rotors[2].link", "rotor_9"});
   expectError(urdf, replace(yaml, "link: rotor_3,", "link: rotor_1,"), {yamlPath(), "rotors[2].link"});
-  expectError(urdf, replace(yaml, "{link: rotor_2, spin: -1}", "{link: rotor_2, spin: 0}"), {yamlPath(), "rotors[1].spin"});
+  expectError(urdf, replace(yaml, "{link: rotor_2, spin: -1}", "{link: rotor_2, spin: 0}"),
+              {yamlPath(), "rotors[1].spin"});
   expectError(urdf, replace(yaml, "  - {link: rotor_4, spin: -1}   # 315 deg\n", ""), {yamlPath(), "rotors"});
   // All spins alike: no yaw authority, a singular allocation.
   expectError(urdf, replace(yaml, "spin: -1", "spin: 1", true), {yamlPath(), "singular"});

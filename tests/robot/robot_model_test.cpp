@@ -1,4 +1,6 @@
 // RobotModel against hand computations for the shipped rr.urdf numbers.
+#include "core/robot_model.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -6,7 +8,6 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/robot_model.h"
 
 namespace morphplan {
 namespace {
@@ -30,7 +31,8 @@ Eigen::Matrix3d handInertia(double r, double* comZ) {
   const double side = kBaseI.x() + kBaseMass * std::pow(kBaseComZ - cz, 2) + 2 * (kArmI.x() + kArmI.y()) +
                       4 * kArmMass * (ra * ra / 2 + cz * cz) + 4 * kRotorI.x() +
                       4 * kRotorMass * (rr * rr / 2 + std::pow(kRotorZ - cz, 2));
-  const double vertical = kBaseI.z() + 4 * kArmI.z() + 4 * kArmMass * ra * ra + 4 * kRotorI.z() + 4 * kRotorMass * rr * rr;
+  const double vertical =
+      kBaseI.z() + 4 * kArmI.z() + 4 * kArmMass * ra * ra + 4 * kRotorI.z() + 4 * kRotorMass * rr * rr;
   if (comZ) *comZ = cz;
   return Eigen::Vector3d(side, side, vertical).asDiagonal();
 }
@@ -152,8 +154,8 @@ TEST_F(RobotModelTest, PayloadComposesByTheParallelAxisTheorem) {
   auto shift = [](double m, const Eigen::Vector3d& d) {
     return Eigen::Matrix3d(m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
   };
-  const Eigen::Matrix3d expected =
-      bare.inertia + shift(bare.mass, bare.com - com) + p.inertiaAboutCentre() + shift(p.mass, p.offset - com);
+  const Eigen::Matrix3d expected = bare.inertia + shift(bare.mass, bare.com - com) + p.inertiaAboutCentre() +
+                                   shift(p.mass, p.offset - com);
   EXPECT_LT((loaded.inertia - expected).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_GT(loaded.inertia(0, 0), bare.inertia(0, 0));
   // An off-centre payload creates products of inertia.
@@ -169,7 +171,8 @@ TEST_F(RobotModelTest, ServoAngleMapIsLinearAndInvertible) {
   EXPECT_DOUBLE_EQ(robot->servoAngle(robot->minRadius()), a.servoAngleAtMinRadius);
   EXPECT_DOUBLE_EQ(robot->servoAngle(robot->maxRadius()), a.servoAngleAtMaxRadius);
   EXPECT_NEAR(robot->servoAngle(0.171), 0.5 * (a.servoAngleAtMinRadius + a.servoAngleAtMaxRadius), 1e-12);
-  for (double r : {0.131, 0.15, 0.2, 0.211}) EXPECT_NEAR(robot->radiusFromServoAngle(robot->servoAngle(r)), r, 1e-12);
+  for (double r : {0.131, 0.15, 0.2, 0.211})
+    EXPECT_NEAR(robot->radiusFromServoAngle(robot->servoAngle(r)), r, 1e-12);
   EXPECT_DOUBLE_EQ(robot->radiusFromServoAngle(a.servoAngleAtMaxRadius + 10.0), robot->maxRadius());
 }
 

@@ -82,8 +82,12 @@ struct VoxelGrid {
   Eigen::Vector3i lo, n;  // index of the first cell (floor(min / res)) and cell counts
   double res = 0.1;
   std::vector<char> occ;
-  std::size_t index(int i, int j, int k) const { return (static_cast<std::size_t>(k) * n.y() + j) * n.x() + i; }
-  bool inside(int i, int j, int k) const { return i >= 0 && j >= 0 && k >= 0 && i < n.x() && j < n.y() && k < n.z(); }
+  std::size_t index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * n.y() + j) * n.x() + i;
+  }
+  bool inside(int i, int j, int k) const {
+    return i >= 0 && j >= 0 && k >= 0 && i < n.x() && j < n.y() && k < n.z();
+  }
   Eigen::Vector3d centre(int i, int j, int k) const {
     return Eigen::Vector3d((lo.x() + i + 0.5) * res, (lo.y() + j + 0.5) * res, (lo.z() + k + 0.5) * res);
   }

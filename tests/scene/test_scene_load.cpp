@@ -1,6 +1,5 @@
 // Loading scenes and maps: the real map, the demo scene, primitives, and every kind of bad input.
 #include <gtest/gtest.h>
-
 #include <octomap/OcTree.h>
 
 #include <filesystem>
@@ -93,7 +92,8 @@ TEST(SceneLoad, Geb079DemoStartAndGoalAreClearAndConnected) {
     for (auto it = tree.begin_leafs_bbx(lo, hi); it != tree.end_leafs_bbx(); ++it) {
       if (!tree.isNodeOccupied(*it)) continue;
       const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
-      nearest = std::min(nearest, ((p - c).cwiseAbs().array() - 0.5 * it.getSize()).cwiseMax(0.0).matrix().norm());
+      nearest =
+          std::min(nearest, ((p - c).cwiseAbs().array() - 0.5 * it.getSize()).cwiseMax(0.0).matrix().norm());
     }
     EXPECT_GE(nearest, 0.4) << p.transpose();
     EXPECT_NE(tree.search(p.x(), p.y(), p.z()), nullptr) << "endpoint in unmapped space";
@@ -120,7 +120,8 @@ TEST(SceneLoad, Geb079DemoStartAndGoalAreClearAndConnected) {
         for (int c = -m; c <= m; ++c)
           for (int b = -m; b <= m; ++b)
             for (int a = -m; a <= m; ++a)
-              if ((a * a + b * b + c * c) * grid.res * grid.res <= 0.2 * 0.2 && grid.inside(i + a, j + b, k + c))
+              if ((a * a + b * b + c * c) * grid.res * grid.res <= 0.2 * 0.2 &&
+                  grid.inside(i + a, j + b, k + c))
                 clear[grid.index(i + a, j + b, k + c)] = 0;
       }
   EXPECT_TRUE(test::reachable(grid, clear, grid.cellOf(s->start->position), grid.cellOf(s->goal->position)));
@@ -183,8 +184,10 @@ TEST(SceneLoad, MissingAndUnreadableFiles) {
   expectInputError(dir + "/nope.yaml", "not found");
   expectInputError(dir + "/nope.bt", "not found");
   expectInputError(dir, "directory");
-  expectInputError(writeScene(dir, "ref.yaml", replaced(kGood, "  resolution: 0.1\n  primitives:", "  file: gone.bt\n  primitives:")),
-                   "gone.bt");
+  expectInputError(
+      writeScene(dir, "ref.yaml",
+                 replaced(kGood, "  resolution: 0.1\n  primitives:", "  file: gone.bt\n  primitives:")),
+      "gone.bt");
   test::writeBytes(dir + "/empty.bt", "");
   expectInputError(dir + "/empty.bt", "empty");
   expectInputError(writeScene(dir, "empty.yaml", ""), "empty");
@@ -195,48 +198,69 @@ TEST(SceneLoad, MalformedYamlUnknownKeysAndWrongTypes) {
   expectInputError(writeScene(dir, "syntax.yaml", "name: [unclosed\nmap: {"), "malformed YAML");
   expectInputError(writeScene(dir, "list.yaml", "- a\n- b\n"), "mapping");
   expectInputError(writeScene(dir, "topkey.yaml", std::string(kGood) + "colour: red\n"), "colour");
-  expectInputError(writeScene(dir, "startkey.yaml", replaced(kGood, "radius: 0.2}", "radius: 0.2, speed: 1}")),
-                   "start: unknown key(s): speed");
-  expectInputError(writeScene(dir, "primkey.yaml", replaced(kGood, "size: [0.4, 0.4, 2]}", "size: [0.4, 0.4, 2], rot: 1}")),
+  expectInputError(
+      writeScene(dir, "startkey.yaml", replaced(kGood, "radius: 0.2}", "radius: 0.2, speed: 1}")),
+      "start: unknown key(s): speed");
+  expectInputError(writeScene(dir, "primkey.yaml",
+                              replaced(kGood, "size: [0.4, 0.4, 2]}", "size: [0.4, 0.4, 2], rot: 1}")),
                    "primitives[0]: unknown key(s): rot");
   expectInputError(writeScene(dir, "type.yaml", replaced(kGood, "type: box", "type: cone")), "cone");
-  expectInputError(writeScene(dir, "vec.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [0.5, 1]")),
-                   "start.position");
-  expectInputError(writeScene(dir, "str.yaml", replaced(kGood, "radius: 0.3", "radius: wide")), "primitives[1].radius");
-  expectInputError(writeScene(dir, "res.yaml", replaced(kGood, "resolution: 0.1", "resolution: [1]")), "map.resolution");
+  expectInputError(
+      writeScene(dir, "vec.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [0.5, 1]")),
+      "start.position");
+  expectInputError(writeScene(dir, "str.yaml", replaced(kGood, "radius: 0.3", "radius: wide")),
+                   "primitives[1].radius");
+  expectInputError(writeScene(dir, "res.yaml", replaced(kGood, "resolution: 0.1", "resolution: [1]")),
+                   "map.resolution");
   expectInputError(writeScene(dir, "name.yaml", replaced(kGood, "name: tiny", "name: [a]")), "name");
   expectInputError(writeScene(dir, "nomap.yaml", "name: x\nbounds: {min: [0,0,0], max: [1,1,1]}\n"), "map");
   expectInputError(writeScene(dir, "nothing.yaml", "name: x\nmap: {resolution: 0.1}\n"), "map");
-  expectInputError(writeScene(dir, "gapkey.yaml", replaced(kGood, "width: 0.4, height: 0.6}", "width: 0.4, height: 0.6, depth: 1}")),
-                   "gaps[0]: unknown key(s): depth");
-  expectInputError(writeScene(dir, "payload.yaml", replaced(kGood, "shape: box, size", "shape: sphere, size")), "payload.shape");
+  expectInputError(
+      writeScene(dir, "gapkey.yaml",
+                 replaced(kGood, "width: 0.4, height: 0.6}", "width: 0.4, height: 0.6, depth: 1}")),
+      "gaps[0]: unknown key(s): depth");
+  expectInputError(
+      writeScene(dir, "payload.yaml", replaced(kGood, "shape: box, size", "shape: sphere, size")),
+      "payload.shape");
   expectInputError(writeScene(dir, "binary.yaml", std::string("name: x\0\x01\x02", 10)), "not a text file");
 }
 
 TEST(SceneLoad, NonFiniteAndNegativeNumbers) {
   const std::string dir = test::scratchDir("load_bad_numbers");
-  expectInputError(writeScene(dir, "nan.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [.nan, 1, 1]")),
-                   "start.position");
-  expectInputError(writeScene(dir, "inf.yaml", replaced(kGood, "radius: 0.3", "radius: .inf")), "primitives[1].radius");
-  expectInputError(writeScene(dir, "negsize.yaml", replaced(kGood, "size: [0.4, 0.4, 2]", "size: [0.4, -0.4, 2]")),
-                   "primitives[0].size");
-  expectInputError(writeScene(dir, "negrad.yaml", replaced(kGood, "radius: 0.2}", "radius: -0.2}")), "start.radius");
-  expectInputError(writeScene(dir, "zerores.yaml", replaced(kGood, "resolution: 0.1", "resolution: 0")), "map.resolution");
-  expectInputError(writeScene(dir, "negmass.yaml", replaced(kGood, "mass_kg: 0.16", "mass_kg: -1")), "payload.mass_kg");
-  expectInputError(writeScene(dir, "grasp.yaml", replaced(kGood, "grasp_radius_m: 0.15", "grasp_radius_m: .nan")),
-                   "grasp_radius_m");
-  expectInputError(writeScene(dir, "gapw.yaml", replaced(kGood, "width: 0.4, height: 0.6", "width: -0.4, height: 0.6")),
-                   "gaps[0].width");
-  expectInputError(writeScene(dir, "bounds.yaml", replaced(kGood, "max: [5, 2, 2]", "max: [5, -2, 2]")), "bounds");
-  expectInputError(writeScene(dir, "fine.yaml", replaced(kGood, "resolution: 0.1", "resolution: 0.0001")), "resolution");
+  expectInputError(
+      writeScene(dir, "nan.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [.nan, 1, 1]")),
+      "start.position");
+  expectInputError(writeScene(dir, "inf.yaml", replaced(kGood, "radius: 0.3", "radius: .inf")),
+                   "primitives[1].radius");
+  expectInputError(
+      writeScene(dir, "negsize.yaml", replaced(kGood, "size: [0.4, 0.4, 2]", "size: [0.4, -0.4, 2]")),
+      "primitives[0].size");
+  expectInputError(writeScene(dir, "negrad.yaml", replaced(kGood, "radius: 0.2}", "radius: -0.2}")),
+                   "start.radius");
+  expectInputError(writeScene(dir, "zerores.yaml", replaced(kGood, "resolution: 0.1", "resolution: 0")),
+                   "map.resolution");
+  expectInputError(writeScene(dir, "negmass.yaml", replaced(kGood, "mass_kg: 0.16", "mass_kg: -1")),
+                   "payload.mass_kg");
+  expectInputError(
+      writeScene(dir, "grasp.yaml", replaced(kGood, "grasp_radius_m: 0.15", "grasp_radius_m: .nan")),
+      "grasp_radius_m");
+  expectInputError(
+      writeScene(dir, "gapw.yaml", replaced(kGood, "width: 0.4, height: 0.6", "width: -0.4, height: 0.6")),
+      "gaps[0].width");
+  expectInputError(writeScene(dir, "bounds.yaml", replaced(kGood, "max: [5, 2, 2]", "max: [5, -2, 2]")),
+                   "bounds");
+  expectInputError(writeScene(dir, "fine.yaml", replaced(kGood, "resolution: 0.1", "resolution: 0.0001")),
+                   "resolution");
 }
 
 TEST(SceneLoad, EndpointsOutsideTheBounds) {
   const std::string dir = test::scratchDir("load_outside");
-  expectInputError(writeScene(dir, "start.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [-0.5, 1, 1]")),
-                   "start.position");
-  expectInputError(writeScene(dir, "goal.yaml", replaced(kGood, "position: [4.5, 1, 1]", "position: [4.5, 1, 9]")),
-                   "goal.position");
+  expectInputError(
+      writeScene(dir, "start.yaml", replaced(kGood, "position: [0.5, 1, 1]", "position: [-0.5, 1, 1]")),
+      "start.position");
+  expectInputError(
+      writeScene(dir, "goal.yaml", replaced(kGood, "position: [4.5, 1, 1]", "position: [4.5, 1, 9]")),
+      "goal.position");
 }
 
 TEST(SceneLoad, EmptyMaps) {
@@ -261,7 +285,8 @@ TEST(SceneLoad, CorruptOctreesAreInputErrorsNotCrashes) {
   ASSERT_GT(good.size(), 100000u);
   const std::size_t dataStart = good.find("data\n") + 5;
   // Truncated at several places (header, data start, middle, one byte short).
-  for (std::size_t cut : {std::size_t{10}, dataStart - 3, dataStart, dataStart + 1, good.size() / 2, good.size() - 1}) {
+  for (std::size_t cut :
+       {std::size_t{10}, dataStart - 3, dataStart, dataStart + 1, good.size() / 2, good.size() - 1}) {
     const std::string path = dir + "/cut_" + std::to_string(cut) + ".bt";
     test::writeBytes(path, good.substr(0, cut));
     expectInputError(path, "");

@@ -1,7 +1,6 @@
 // `morphplan scene generate|info` run as a real process: exit codes, outputs and the one-line
 // `error: <where>: <what>` messages of the contract.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,12 +37,13 @@ CliRun run(const std::string& args) {
   static int counter = 0;
   // One directory per test process: ctest runs the tests of this file as parallel processes,
   // each counting from 0 (regression: one test read another's out0.txt).
-  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("cli_io_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("cli_io_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path out = dir / ("out" + std::to_string(counter) + ".txt");
   const fs::path err = dir / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string("'") + MORPHPLAN_CLI_PATH + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
+  const std::string cmd = std::string("'") + MORPHPLAN_CLI_PATH + "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -63,12 +63,15 @@ void expectOneLineError(const CliRun& r, const std::string& prefix) {
 TEST(SceneCli, GenerateWritesYamlAndBtAndIsByteStable) {
   const fs::path a = scratch("gen_a") / "new" / "dir", b = scratch("gen_b");
   for (const char* preset : {"narrow_gaps", "grasp_transport", "pillars"}) {
-    const CliRun ra = run(std::string("scene generate --preset ") + preset + " --seed 4 --out '" + a.string() + "'");
+    const CliRun ra =
+        run(std::string("scene generate --preset ") + preset + " --seed 4 --out '" + a.string() + "'");
     ASSERT_EQ(ra.code, 0) << ra.err;
-    const CliRun rb = run(std::string("scene generate --preset ") + preset + " --seed 4 --out '" + b.string() + "'");
+    const CliRun rb =
+        run(std::string("scene generate --preset ") + preset + " --seed 4 --out '" + b.string() + "'");
     ASSERT_EQ(rb.code, 0) << rb.err;
     for (const char* ext : {".yaml", ".bt"}) {
-      const std::string fa = slurp(a / (std::string(preset) + ext)), fb = slurp(b / (std::string(preset) + ext));
+      const std::string fa = slurp(a / (std::string(preset) + ext)),
+                        fb = slurp(b / (std::string(preset) + ext));
       EXPECT_FALSE(fa.empty()) << preset << ext;
       EXPECT_EQ(fa, fb) << preset << ext;
     }
@@ -97,7 +100,8 @@ TEST(SceneCli, InfoSummaryAndFields) {
   EXPECT_EQ(g.code, 0);
   EXPECT_EQ(g.out, "143729\n");
   EXPECT_TRUE(g.err.empty()) << g.err;  // no OctoMap chatter on stderr
-  const CliRun demo = run("scene info '" + std::string(MORPHPLAN_SOURCE_DIR) + "/configs/scenes/geb079_demo.yaml' --field start");
+  const CliRun demo = run("scene info '" + std::string(MORPHPLAN_SOURCE_DIR) +
+                          "/configs/scenes/geb079_demo.yaml' --field start");
   EXPECT_EQ(demo.code, 0) << demo.err;
   EXPECT_EQ(demo.out, "1.6,3,1.2\n");
   // grasp_transport reports its payload and grasp radius.
@@ -109,25 +113,33 @@ TEST(SceneCli, InfoSummaryAndFields) {
 
 TEST(SceneCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = scratch("bad");
-  expectOneLineError(run("scene generate --preset maze --seed 1 --out '" + dir.string() + "'"), "--preset: unknown preset 'maze'");
-  expectOneLineError(run("scene generate --preset narrow_gaps --seed -3 --out '" + dir.string() + "'"), "--seed");
-  expectOneLineError(run("scene generate --preset narrow_gaps --seed 1x --out '" + dir.string() + "'"), "--seed");
-  expectOneLineError(run("scene generate --preset narrow_gaps --seed 1 --length -5 --out '" + dir.string() + "'"),
-                     "--length");
-  expectOneLineError(run("scene generate --preset pillars --seed 1 --length nan --out '" + dir.string() + "'"), "");
+  expectOneLineError(run("scene generate --preset maze --seed 1 --out '" + dir.string() + "'"),
+                     "--preset: unknown preset 'maze'");
+  expectOneLineError(run("scene generate --preset narrow_gaps --seed -3 --out '" + dir.string() + "'"),
+                     "--seed");
+  expectOneLineError(run("scene generate --preset narrow_gaps --seed 1x --out '" + dir.string() + "'"),
+                     "--seed");
+  expectOneLineError(
+      run("scene generate --preset narrow_gaps --seed 1 --length -5 --out '" + dir.string() + "'"),
+      "--length");
+  expectOneLineError(
+      run("scene generate --preset pillars --seed 1 --length nan --out '" + dir.string() + "'"), "");
   expectOneLineError(run("scene generate --preset narrow_gaps --seed 1"), "");  // --out missing
   // An output "directory" that is a file.
   std::ofstream(dir / "file.txt") << "x";
-  expectOneLineError(run("scene generate --preset narrow_gaps --seed 1 --out '" + (dir / "file.txt").string() + "'"),
-                     (dir / "file.txt").string());
+  expectOneLineError(
+      run("scene generate --preset narrow_gaps --seed 1 --out '" + (dir / "file.txt").string() + "'"),
+      (dir / "file.txt").string());
   const std::string missing = (dir / "missing.yaml").string();
   expectOneLineError(run("scene info '" + missing + "'"), missing + ": file not found");
   std::ofstream(dir / "broken.yaml") << "name: [x\n";
   expectOneLineError(run("scene info '" + (dir / "broken.yaml").string() + "'"),
                      (dir / "broken.yaml").string() + ": malformed YAML");
-  std::ofstream(dir / "corrupt.bt", std::ios::binary) << "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.1\ndata\n"
-                                                      << std::string(64, '\xff');
-  expectOneLineError(run("scene info '" + (dir / "corrupt.bt").string() + "'"), (dir / "corrupt.bt").string() + ": corrupt");
+  std::ofstream(dir / "corrupt.bt", std::ios::binary)
+      << "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.1\ndata\n"
+      << std::string(64, '\xff');
+  expectOneLineError(run("scene info '" + (dir / "corrupt.bt").string() + "'"),
+                     (dir / "corrupt.bt").string() + ": corrupt");
   const std::string geb = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/maps/geb079.bt";
   expectOneLineError(run("scene info '" + geb + "' --field start"), geb + ": has no start");
   expectOneLineError(run("scene info '" + geb + "' --field colour"), "");

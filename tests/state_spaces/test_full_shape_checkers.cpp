@@ -62,7 +62,8 @@ TEST(FullShapeValidityChecker, AgreesWithShapeClearance) {
     ob::ScopedState<PositionRadiusStateSpace> s(w.space);
     int valid = 0, invalid = 0;
     for (int i = 0; i < 3000; ++i) {
-      const Eigen::Vector3d p(rng.uniformReal(0.3, 3.7), rng.uniformReal(-1.2, 1.2), rng.uniformReal(0.4, 1.6));
+      const Eigen::Vector3d p(rng.uniformReal(0.3, 3.7), rng.uniformReal(-1.2, 1.2),
+                              rng.uniformReal(0.4, 1.6));
       const double r = rng.uniformReal(0.131, 0.211);
       s->setPosition(p);
       s->setRadius(r);

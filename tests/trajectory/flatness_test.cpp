@@ -1,11 +1,11 @@
 // Differential flatness: attitude, body rates and the attitude gradient against finite differences.
+#include "core/flatness.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "core/flatness.h"
 
 namespace morphplan {
 namespace {
@@ -17,7 +17,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
 }
 
 TEST(Flatness, HoverIsIdentityAndYawRotatesAboutZ) {
-  EXPECT_LT((attitudeFromAcceleration(Eigen::Vector3d::Zero(), 0.0) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+  EXPECT_LT((attitudeFromAcceleration(Eigen::Vector3d::Zero(), 0.0) - Eigen::Matrix3d::Identity()).norm(),
+            1e-15);
   const double yaw = 0.8;
   const Eigen::Matrix3d expected = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_LT((attitudeFromAcceleration(Eigen::Vector3d::Zero(), yaw) - expected).norm(), 1e-15);
@@ -45,8 +46,10 @@ TEST(Flatness, DegenerateCasesStayFinite) {
   const Eigen::Matrix3d sideways = attitudeFromAcceleration(Eigen::Vector3d(50, 0, -kGravity), 0.0);
   EXPECT_TRUE(sideways.allFinite());
   EXPECT_NEAR(sideways.determinant(), 1.0, 1e-12);
-  EXPECT_TRUE(bodyRatesFromJerk(Eigen::Vector3d(50, 0, -kGravity), Eigen::Vector3d(1, 2, 3), 0.0).allFinite());
-  EXPECT_TRUE(attitudeGradientToAcceleration(Eigen::Vector3d(0, 0, -kGravity), 0.0, Eigen::Matrix3d::Ones()).allFinite());
+  EXPECT_TRUE(
+      bodyRatesFromJerk(Eigen::Vector3d(50, 0, -kGravity), Eigen::Vector3d(1, 2, 3), 0.0).allFinite());
+  EXPECT_TRUE(attitudeGradientToAcceleration(Eigen::Vector3d(0, 0, -kGravity), 0.0, Eigen::Matrix3d::Ones())
+                  .allFinite());
 }
 
 /** Body rates against the finite-difference derivative of R(a(t)) along a polynomial a(t). */
@@ -66,8 +69,8 @@ TEST(Flatness, BodyRatesMatchFiniteDifferencesOfTheAttitude) {
     const Eigen::Matrix3d omegaHat = r.transpose() * rDot;  // R' = R [w]x
     const Eigen::Vector3d fd(omegaHat(2, 1), omegaHat(0, 2), omegaHat(1, 0));
     const Eigen::Vector3d omega = bodyRatesFromJerk(acc(t), jerk, yaw0 + yawRate * t, yawRate);
-    EXPECT_LT((omega - fd).norm(), 1e-6 * (1 + omega.norm())) << "trial " << trial << ": " << omega.transpose()
-                                                               << " vs " << fd.transpose();
+    EXPECT_LT((omega - fd).norm(), 1e-6 * (1 + omega.norm()))
+        << "trial " << trial << ": " << omega.transpose() << " vs " << fd.transpose();
     EXPECT_LT((omegaHat + omegaHat.transpose()).norm(), 1e-6);
     EXPECT_LT((skew(omega) - omegaHat).norm(), 1e-5);
   }
@@ -82,7 +85,9 @@ TEST(Flatness, AttitudeGradientMatchesCentralDifferences) {
     Eigen::Matrix3d g;
     for (int i = 0; i < 9; ++i) g(i / 3, i % 3) = u(rng);
     // L(R) = sum G_kl R_kl, so dL/dR = G.
-    auto loss = [&](const Eigen::Vector3d& x) { return (g.array() * attitudeFromAcceleration(x, yaw).array()).sum(); };
+    auto loss = [&](const Eigen::Vector3d& x) {
+      return (g.array() * attitudeFromAcceleration(x, yaw).array()).sum();
+    };
     const Eigen::Vector3d grad = attitudeGradientToAcceleration(a, yaw, g);
     const double h = 1e-6;
     for (int i = 0; i < 3; ++i) {

@@ -1,4 +1,6 @@
 // Plan JSON: contract keys, exact round trip, and every malformed file an InputError.
+#include "core/plan_record.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +11,6 @@
 #include <random>
 
 #include "core/errors.h"
-#include "core/plan_record.h"
 
 namespace morphplan {
 namespace {
@@ -25,7 +26,8 @@ PlanRecord makePlan() {
   PlanRecord plan;
   plan.status = PlanStatus::Success;
   plan.message = "";
-  plan.pipeline = {{"name", "shape_adaptive"}, {"frontend", {{"type", "kinodynamic_astar"}, {"max_tau", 0.6}}}};
+  plan.pipeline = {{"name", "shape_adaptive"},
+                   {"frontend", {{"type", "kinodynamic_astar"}, {"max_tau", 0.6}}}};
   plan.seed = 18446744073709551557ull;  // needs all 64 bits
   plan.scenePath = "configs/scenes/narrow_gaps.yaml";
   plan.sceneName = "narrow_gaps";
@@ -45,7 +47,8 @@ PlanRecord makePlan() {
     plan.frontend.waypoints.push_back(w);
   }
   plan.frontend.stats = {12345, 0.1 / 3.0, 2.0 / 7.0, std::sqrt(2.0)};
-  plan.metrics = {{"pce", 7.34 + u(rng)}, {"rce", 1e-300}, {"total_cost", 3.2e+250}, {"min_clearance_m", NAN}};
+  plan.metrics = {
+      {"pce", 7.34 + u(rng)}, {"rce", 1e-300}, {"total_cost", 3.2e+250}, {"min_clearance_m", NAN}};
   std::vector<TrajectoryPiece> pieces(3);
   for (TrajectoryPiece& p : pieces) {
     p.duration = 0.5 + std::abs(u(rng));
@@ -87,8 +90,8 @@ class PlanRecordTest : public ::testing::Test {
 
 TEST_F(PlanRecordTest, HasTheContractKeys) {
   const json j = toJson(makePlan());
-  for (const char* key : {"status", "pipeline", "seed", "scene", "frontend", "metrics", "trajectory", "radius_mode",
-                          "payload", "message"})
+  for (const char* key : {"status", "pipeline", "seed", "scene", "frontend", "metrics", "trajectory",
+                          "radius_mode", "payload", "message"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j.size(), 10u);
   EXPECT_EQ(j["status"], "success");
@@ -233,8 +236,10 @@ TEST_F(PlanRecordTest, MissingKeys) {
   for (const char* key : {"status", "trajectory"}) expectError([&](json& j) { j.erase(key); }, key);
   expectError([](json& j) { j["scene"]["bounds"].erase("max"); }, "scene.bounds.max");
   expectError([](json& j) { j["trajectory"].erase("pieces"); }, "trajectory.pieces");
-  expectError([](json& j) { j["trajectory"]["pieces"][1].erase("coefficients"); }, "trajectory.pieces[1].coefficients");
-  expectError([](json& j) { j["trajectory"]["pieces"][1].erase("duration"); }, "trajectory.pieces[1].duration");
+  expectError([](json& j) { j["trajectory"]["pieces"][1].erase("coefficients"); },
+              "trajectory.pieces[1].coefficients");
+  expectError([](json& j) { j["trajectory"]["pieces"][1].erase("duration"); },
+              "trajectory.pieces[1].duration");
   expectError([](json& j) { j["frontend"].erase("waypoints"); }, "frontend.waypoints");
 }
 
@@ -257,10 +262,14 @@ TEST_F(PlanRecordTest, BadValues) {
   expectError([](json& j) { j["status"] = "great"; }, "status");
   expectError([](json& j) { j["seed"] = -3; }, "seed");
   expectError([](json& j) { j["seed"] = 1.5; }, "seed");
-  expectError([](json& j) { j["trajectory"]["pieces"][0]["duration"] = nullptr; }, "trajectory.pieces[0].duration");
-  expectError([](json& j) { j["trajectory"]["pieces"][2]["duration"] = -0.5; }, "trajectory.pieces[2].duration");
-  expectError([](json& j) { j["trajectory"]["pieces"][2]["duration"] = 0.0; }, "trajectory.pieces[2].duration");
-  expectError([](json& j) { j["trajectory"]["pieces"][0]["duration"] = "1"; }, "trajectory.pieces[0].duration");
+  expectError([](json& j) { j["trajectory"]["pieces"][0]["duration"] = nullptr; },
+              "trajectory.pieces[0].duration");
+  expectError([](json& j) { j["trajectory"]["pieces"][2]["duration"] = -0.5; },
+              "trajectory.pieces[2].duration");
+  expectError([](json& j) { j["trajectory"]["pieces"][2]["duration"] = 0.0; },
+              "trajectory.pieces[2].duration");
+  expectError([](json& j) { j["trajectory"]["pieces"][0]["duration"] = "1"; },
+              "trajectory.pieces[0].duration");
   expectError([](json& j) { j["frontend"]["waypoints"][1] = {1, 2, 3}; }, "frontend.waypoints[1]");
   expectError([](json& j) { j["frontend"]["waypoints"][1][4] = "r"; }, "frontend.waypoints[1][4]");
   expectError([](json& j) { j["metrics"]["pce"] = "high"; }, "metrics.pce");
@@ -277,7 +286,8 @@ TEST_F(PlanRecordTest, BadValues) {
 }
 
 TEST_F(PlanRecordTest, WrongCoefficientShapes) {
-  expectError([](json& j) { j["trajectory"]["pieces"][0]["coefficients"].erase(5); }, "trajectory.pieces[0].coefficients");
+  expectError([](json& j) { j["trajectory"]["pieces"][0]["coefficients"].erase(5); },
+              "trajectory.pieces[0].coefficients");
   expectError([](json& j) { j["trajectory"]["pieces"][1]["coefficients"][3].push_back(1.0); },
               "trajectory.pieces[1].coefficients[3]");
   expectError([](json& j) { j["trajectory"]["pieces"][1]["coefficients"][3] = 2.0; },

@@ -1,4 +1,6 @@
 // PiecewiseTrajectory: evaluation, location, validation, sampling.
+#include "core/trajectory.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -7,7 +9,6 @@
 
 #include "core/errors.h"
 #include "core/flatness.h"
-#include "core/trajectory.h"
 
 namespace morphplan {
 namespace {
@@ -76,8 +77,10 @@ TEST(PiecewiseTrajectory, EvaluatesThePolynomial) {
   piece.coefficients.col(0) << 1, 2, 3, 4, 5, 6;  // x = 1 + 2t + 3t^2 + 4t^3 + 5t^4 + 6t^5
   const PiecewiseTrajectory traj({piece});
   const double t = 0.6;
-  EXPECT_NEAR(traj.evaluate(t, 0)[0], 1 + 2 * t + 3 * t * t + 4 * std::pow(t, 3) + 5 * std::pow(t, 4) + 6 * std::pow(t, 5), 1e-13);
-  EXPECT_NEAR(traj.evaluate(t, 1)[0], 2 + 6 * t + 12 * t * t + 20 * std::pow(t, 3) + 30 * std::pow(t, 4), 1e-13);
+  EXPECT_NEAR(traj.evaluate(t, 0)[0],
+              1 + 2 * t + 3 * t * t + 4 * std::pow(t, 3) + 5 * std::pow(t, 4) + 6 * std::pow(t, 5), 1e-13);
+  EXPECT_NEAR(traj.evaluate(t, 1)[0], 2 + 6 * t + 12 * t * t + 20 * std::pow(t, 3) + 30 * std::pow(t, 4),
+              1e-13);
   EXPECT_NEAR(traj.evaluate(t, 2)[0], 6 + 24 * t + 60 * t * t + 120 * std::pow(t, 3), 1e-12);
   EXPECT_NEAR(traj.evaluate(t, 3)[0], 24 + 120 * t + 360 * t * t, 1e-12);
   EXPECT_NEAR(traj.evaluate(t, 4)[0], 120 + 720 * t, 1e-12);
@@ -92,7 +95,8 @@ TEST(PiecewiseTrajectory, DerivativesMatchFiniteDifferences) {
   const double h = 1e-5;
   for (double t : {0.1, 0.5, 1.0, 1.9, 2.3}) {
     for (int order = 1; order <= 5; ++order) {
-      const Eigen::Vector4d fd = (traj.evaluate(t + h, order - 1) - traj.evaluate(t - h, order - 1)) / (2 * h);
+      const Eigen::Vector4d fd =
+          (traj.evaluate(t + h, order - 1) - traj.evaluate(t - h, order - 1)) / (2 * h);
       const Eigen::Vector4d exact = traj.evaluate(t, order);
       EXPECT_LT((fd - exact).norm(), 1e-6 * (1 + exact.norm())) << "t " << t << " order " << order;
     }
