@@ -11,7 +11,7 @@ endif()
 
 option(MORPHPLAN_BUILD_TESTS "Build the test suite" ON)
 option(MORPHPLAN_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
-option(MORPHPLAN_WERROR "Treat warnings as errors" OFF)
+option(MORPHPLAN_WERROR "Treat warnings as errors (on for developers; -DMORPHPLAN_WERROR=OFF for a newer compiler)" ON)
 set(MORPHPLAN_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
 option(MORPHPLAN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
@@ -26,7 +26,7 @@ include(morphplanDependencies)
 
 # Warnings apply to our own targets only; third-party headers come in as SYSTEM.
 add_library(morphplan_warnings INTERFACE)
-target_compile_options(morphplan_warnings INTERFACE -Wall -Wextra $<$<BOOL:${MORPHPLAN_WERROR}>:-Werror>)
+target_compile_options(morphplan_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${MORPHPLAN_WERROR}>:-Werror>)
 if(MORPHPLAN_SANITIZE)
   string(REPLACE "," ";" _sanitizers "${MORPHPLAN_SANITIZE}")
   foreach(_s ${_sanitizers})
@@ -42,6 +42,24 @@ if(MORPHPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Build-tree programs find shipped configs through MORPHPLAN_SOURCE_DIR; installed ones use the
+# share dir. The define goes only on the sources that use it: on every command line it would make
+# each checkout's objects differ, and ccache (CCACHE_BASEDIR) could not share them between worktrees.
+function(morphplan_source_dir_define target)
+  get_target_property(_srcs ${target} SOURCES)
+  foreach(_src ${_srcs})
+    if(NOT IS_ABSOLUTE "${_src}")
+      get_target_property(_dir ${target} SOURCE_DIR)
+      set(_src "${_dir}/${_src}")
+    endif()
+    file(STRINGS "${_src}" _uses REGEX "MORPHPLAN_SOURCE_DIR" LIMIT_COUNT 1)
+    if(_uses)
+      set_property(SOURCE "${_src}" APPEND PROPERTY COMPILE_DEFINITIONS
+        MORPHPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
+  endforeach()
+endfunction()
+
 # Helper so every library folder declares itself the same way.
 # Sources are globbed per folder so parallel work on one library never edits the same list.
 function(morphplan_add_library name)
@@ -56,9 +74,8 @@ function(morphplan_add_library name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/morphplan>)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:morphplan_warnings>)
-  # Build-tree programs find shipped configs through this; installed ones use the share dir.
-  target_compile_definitions(${name} PUBLIC $<BUILD_INTERFACE:MORPHPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}">
-    PRIVATE MORPHPLAN_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/morphplan/configs")
+  target_compile_definitions(${name} PRIVATE MORPHPLAN_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/morphplan/configs")
+  morphplan_source_dir_define(${name})
   set_property(GLOBAL APPEND PROPERTY MORPHPLAN_LIBRARIES ${name})
 endfunction()
 
@@ -67,8 +84,14 @@ add_subdirectory(collision)
 add_subdirectory(state_spaces)
 add_subdirectory(sim)
 add_subdirectory(plugins)
+add_subdirectory(pipeline)
 add_subdirectory(bench)
 add_subdirectory(app)
+
+# Every build fails on a wrong-way include (cmake/check_floors.cmake, docs/DEVELOPING.md).
+add_custom_target(morphplan_check_floors ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_floors.cmake
+  COMMENT "Checking that no include points up a floor" VERBATIM)
 
 if(MORPHPLAN_BUILD_TESTS)
   enable_testing()
@@ -86,7 +109,7 @@ install(TARGETS ${_libs} morphplan_all EXPORT morphplanTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS morphplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(_dir core collision state_spaces sim plugins)
+foreach(_dir core collision state_spaces sim plugins pipeline)
   install(DIRECTORY ${_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morphplan/${_dir} FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/morphplan/configs)

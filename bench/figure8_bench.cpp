@@ -7,8 +7,8 @@
 
 #include "core/errors.h"
 #include "core/robot_model.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/controllers/closed_loop.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/closed_loop.h"
 
 namespace morphplan {
 

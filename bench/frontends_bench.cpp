@@ -12,8 +12,8 @@
 
 #include "core/errors.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/pipeline.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/planning_query.h"
 
 namespace morphplan {
 

@@ -11,8 +11,8 @@
 #include "core/errors.h"
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/plan_pipeline.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/plan_pipeline.h"
 
 namespace morphplan {
 namespace {

@@ -14,7 +14,7 @@ PACKAGES=(
   liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liblbfgs-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev ccache
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   chromium
 )
 

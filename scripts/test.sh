@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite:
-#   1. Release build (-Wall -Wextra -Werror) and every test (ctest), browser tests included;
+#   0. every C++ file formatted by the root .clang-format (scripts/format.sh --check);
+#   1. Release build (-Wall -Wextra -Wshadow -Werror) and every test (ctest), browser tests included;
 #   2. the same tree built with AddressSanitizer + UndefinedBehaviorSanitizer, and the tests
 #      that cover every loader and every plugin run in it (any report fails the run);
 #   3. each libFuzzer target for a short fixed number of executions (RUNS, default 5000, each
@@ -14,6 +15,9 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # (The OMPL 1.5.2 leaks in LazyPRM and SST are worked around in the front-ends, see
 # docs/RELIABILITY.md.)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+
+echo "== formatting" >&2
+bash scripts/format.sh --check
 
 echo "== release build and tests" >&2
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMORPHPLAN_WERROR=ON >&2

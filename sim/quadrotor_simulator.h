@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
+#include "core/controller_input.h"
 #include "core/robot_model.h"
 #include "core/vehicle_state.h"
-#include "plugins/controller.h"
 #include "sim/disturbances.h"
 #include "sim/rotor_model.h"
 #include "sim/servo_model.h"

@@ -1,3 +1,3 @@
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 morphplan_add_library(morphplan_state_spaces SOURCES ${_sources}
-  PUBLIC_DEPS morphplan_plugin_api morphplan_dep::ompl)
+  PUBLIC_DEPS morphplan_collision morphplan_dep::ompl)

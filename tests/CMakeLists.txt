@@ -1,6 +1,8 @@
 # One test executable per folder under tests/ (one folder per area, one file per concept).
 # A folder with its own CMakeLists.txt (e.g. the install-consumer test) is added as is.
 find_package(GTest REQUIRED)
+# Tests read shipped configs and fixtures from the source tree.
+add_compile_definitions(MORPHPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 
 file(GLOB _children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -19,7 +21,7 @@ foreach(_area ${_children})
   endif()
   # An area may name the libraries it needs in libraries.txt (one target per line), so it can
   # link before unrelated parts of the tree are complete; by default it links everything.
-  set(_libs morphplan_bench morphplan_builtin_plugins)
+  set(_libs morphplan_bench morphplan_pipeline)
   set(_needs_cli ON)
   if(EXISTS ${_dir}/libraries.txt)
     file(STRINGS ${_dir}/libraries.txt _libs)

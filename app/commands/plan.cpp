@@ -12,8 +12,8 @@
 #include "core/plan_record.h"
 #include "core/robot_model.h"
 #include "core/scene.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/plan_pipeline.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/plan_pipeline.h"
 
 namespace morphplan::app {
 namespace {

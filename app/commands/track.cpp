@@ -9,8 +9,8 @@
 #include "core/errors.h"
 #include "core/plan_record.h"
 #include "core/robot_model.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/controllers/closed_loop.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/closed_loop.h"
 #include "sim/disturbances.h"
 
 namespace morphplan::app {

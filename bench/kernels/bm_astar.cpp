@@ -7,10 +7,10 @@
 
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
+#include "pipeline/planning_query.h"
 #include "plugins/frontends/guide_distance_field.h"
 #include "plugins/frontends/kinodynamic_astar.h"
 #include "plugins/frontends/narrow_passage.h"
-#include "plugins/pipeline.h"
 #include "state_spaces/full_shape_validity_checker.h"
 
 namespace {

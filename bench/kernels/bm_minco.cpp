@@ -8,11 +8,11 @@
 
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/planning_query.h"
+#include "pipeline/trajectory_verifier.h"
 #include "plugins/optimizers/minco.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
-#include "plugins/pipeline.h"
-#include "plugins/trajectory_verifier.h"
 
 namespace {
 

@@ -3,8 +3,8 @@
 
 #include "bench/figure8_bench.h"
 #include "core/robot_model.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/controllers/closed_loop.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/closed_loop.h"
 #include "plugins/controllers/flat_reference.h"
 #include "plugins/controllers/nmpc_controller.h"
 

@@ -1,3 +1,3 @@
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 morphplan_add_library(morphplan_controllers SOURCES ${_sources}
-  PUBLIC_DEPS morphplan_plugin_api morphplan_sim)
+  PUBLIC_DEPS morphplan_plugin_api)

@@ -2,7 +2,7 @@
 // `geometric`: the SE(3) tracking controller of Lee, Leok and McClamroch (CDC 2010), written
 // for z up, as an independent peer of the NMPC controllers. J and H_k follow the radius.
 #include "core/params.h"
-#include "plugins/controller.h"
+#include "plugins/api/controller.h"
 #include "plugins/controllers/flat_reference.h"
 
 namespace morphplan {

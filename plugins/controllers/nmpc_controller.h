@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "core/params.h"
-#include "plugins/controller.h"
+#include "plugins/api/controller.h"
 #include "plugins/controllers/flat_reference.h"
 #include "plugins/controllers/nmpc_solver.h"
 

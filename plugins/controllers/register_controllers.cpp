@@ -1,6 +1,7 @@
+#include "plugins/controllers/register_controllers.h"
+
 #include <memory>
 
-#include "plugins/builtin_plugins.h"
 #include "plugins/controllers/enhanced_controller.h"
 #include "plugins/controllers/geometric_controller.h"
 #include "plugins/controllers/nmpc_controller.h"

@@ -16,7 +16,7 @@
 
 #include "core/frontend_result.h"
 #include "core/params.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

@@ -5,7 +5,7 @@
 // the goal that is only accepted when it is collision-free AND within every limit.
 #include <string>
 
-#include "plugins/frontend.h"
+#include "plugins/api/frontend.h"
 #include "plugins/frontends/kinodynamic_astar_config.h"
 #include "plugins/frontends/kinodynamic_heuristic.h"
 

@@ -4,7 +4,7 @@
 // value problem (OBVP) used both as the heuristic and as the analytic "shot" to the goal.
 #include <Eigen/Core>
 
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

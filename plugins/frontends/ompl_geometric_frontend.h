@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/params.h"
-#include "plugins/frontend.h"
+#include "plugins/api/frontend.h"
 
 namespace morphplan {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/params.h"
-#include "plugins/frontend.h"
+#include "plugins/api/frontend.h"
 
 namespace morphplan {
 

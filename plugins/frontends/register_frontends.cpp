@@ -1,7 +1,8 @@
+#include "plugins/frontends/register_frontends.h"
+
 #include <memory>
 #include <string>
 
-#include "plugins/builtin_plugins.h"
 #include "plugins/frontends/kinodynamic_astar.h"
 #include "plugins/frontends/ompl_geometric_frontend.h"
 #include "plugins/frontends/ompl_sst_frontend.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/frontend_result.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

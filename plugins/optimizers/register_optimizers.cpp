@@ -1,4 +1,5 @@
-#include "plugins/builtin_plugins.h"
+#include "plugins/optimizers/register_optimizers.h"
+
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
 
 namespace morphplan {

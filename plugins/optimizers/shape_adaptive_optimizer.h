@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/params.h"
-#include "plugins/optimizer.h"
+#include "plugins/api/optimizer.h"
 #include "plugins/optimizers/minco_objective.h"
 #include "plugins/optimizers/warm_start.h"
 

@@ -14,13 +14,13 @@
 #include "core/errors.h"
 #include "core/robot_model.h"
 #include "core/scene.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/controller.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/planning_query.h"
+#include "plugins/api/controller.h"
+#include "plugins/api/frontend.h"
+#include "plugins/api/optimizer.h"
 #include "plugins/controllers/nmpc_controller.h"
 #include "plugins/controllers/nmpc_solver.h"
-#include "plugins/frontend.h"
-#include "plugins/optimizer.h"
-#include "plugins/pipeline.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -98,7 +98,9 @@ std::vector<std::string> frontEnds() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, FrontEndBudget, ::testing::ValuesIn(frontEnds()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 class OptimizerBudget : public ::testing::TestWithParam<std::string> {};
 
@@ -134,7 +136,9 @@ std::vector<std::string> optimizers() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, OptimizerBudget, ::testing::ValuesIn(optimizers()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 // The NMPC bounds its work per control step by `time_budget_s`. Hard problem: a 200-stage horizon,
 // 300 cold-start iterations at tolerance 1e-9, from 10 m off the reference, upside down and spinning; with no

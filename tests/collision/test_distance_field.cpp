@@ -122,9 +122,9 @@ TEST_P(DistanceFieldMethod, VoxelCentresMatchCentreToCentreDistances) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, DistanceFieldMethod,
                          ::testing::Values(EdtMethod::Separable, EdtMethod::DynamicEdt3d),
-                         [](const auto& info) {
-                           return info.param == EdtMethod::Separable ? std::string("Separable")
-                                                                     : std::string("DynamicEdt3d");
+                         [](const auto& param_info) {
+                           return param_info.param == EdtMethod::Separable ? std::string("Separable")
+                                                                           : std::string("DynamicEdt3d");
                          });
 
 TEST(DistanceField, GradientMatchesCentralDifferences) {

@@ -11,8 +11,8 @@
 #include "bench/figure8_bench.h"
 #include "core/errors.h"
 #include "core/robot_model.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/controllers/closed_loop.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/closed_loop.h"
 #include "plugins/controllers/low_pass_filter.h"
 
 using namespace morphplan;

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
 #include "tests/determinism/cli_runner.h"
 
 namespace {
@@ -188,7 +188,9 @@ std::vector<std::string> frontEnds() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, FrontEndDeterminism, ::testing::ValuesIn(frontEnds()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 class GenerateDeterminism : public ::testing::TestWithParam<std::string> {};
 

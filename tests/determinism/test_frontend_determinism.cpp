@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "core/errors.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/frontend.h"
+#include "pipeline/builtin_plugins.h"
+#include "plugins/api/frontend.h"
 #include "tests/frontends/frontend_test_support.h"
 
 namespace {
@@ -66,7 +66,9 @@ TEST_P(RoadmapDeterminism, RoadmapSamplesIsTheWorkLimit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PrmFamily, RoadmapDeterminism, ::testing::Values("ompl_prmstar", "ompl_lazyprmstar"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 TEST(RoadmapSamples, OnlyThePrmFamilyTakesIt) {
   try {

@@ -10,8 +10,8 @@
 #include "core/frontend_result.h"
 #include "core/robot_model.h"
 #include "core/scene.h"
-#include "plugins/pipeline.h"
-#include "plugins/planning_problem.h"
+#include "pipeline/planning_query.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan::test {
 

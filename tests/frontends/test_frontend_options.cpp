@@ -3,7 +3,7 @@
 
 #include "core/errors.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
 #include "plugins/frontends/kinodynamic_astar.h"
 #include "plugins/frontends/radius_objective.h"
 #include "tests/frontends/frontend_test_support.h"

@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "core/scene.h"
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
 #include "tests/frontends/frontend_test_support.h"
 
 namespace morphplan {
@@ -154,7 +154,9 @@ TEST_P(FrontEndTest, CorridorOnGeb079) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFrontEnds, FrontEndTest, ::testing::ValuesIn(frontEndNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 }  // namespace
 }  // namespace morphplan

@@ -1,6 +1,6 @@
 // Pipeline YAML loader, including the registry's parameter checks for every built-in type.
 #include "core/errors.h"
-#include "plugins/pipeline.h"
+#include "pipeline/pipeline_config.h"
 #include "tests/fuzz/fuzz_support.h"
 
 MORPHPLAN_FUZZ_ENTRY(pipeline_yaml) {

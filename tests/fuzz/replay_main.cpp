@@ -58,7 +58,9 @@ TEST_P(FuzzRegression, KeptInputsAndSeedCorpusDoNotCrash) {
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegression,
                          ::testing::Values("scene_yaml", "pipeline_yaml", "robot_model", "octree_file",
                                            "plan_json"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/scene_generator.h"
-#include "plugins/pipeline.h"
+#include "pipeline/pipeline_config.h"
 
 namespace morphplan::test {
 

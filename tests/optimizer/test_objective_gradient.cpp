@@ -8,8 +8,8 @@
 
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
+#include "pipeline/planning_query.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
-#include "plugins/pipeline.h"
 
 namespace morphplan {
 namespace {

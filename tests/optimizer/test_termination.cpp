@@ -10,9 +10,9 @@
 
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/plan_pipeline.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
-#include "plugins/plan_pipeline.h"
 #include "tests/optimizer/optimizer_test_scenes.h"
 
 namespace morphplan {

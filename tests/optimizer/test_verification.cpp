@@ -7,8 +7,8 @@
 #include "core/flatness.h"
 #include "core/robot_model.h"
 #include "core/scene_generator.h"
-#include "plugins/builtin_plugins.h"
-#include "plugins/plan_pipeline.h"
+#include "pipeline/builtin_plugins.h"
+#include "pipeline/plan_pipeline.h"
 #include "tests/optimizer/optimizer_test_scenes.h"
 
 namespace morphplan {

@@ -3,7 +3,7 @@
 // the segment lacks clearance. It exists to show (and test) the plugin entry point.
 #include <cmath>
 
-#include "plugins/registry.h"
+#include "plugins/api/registry.h"
 
 namespace {
 

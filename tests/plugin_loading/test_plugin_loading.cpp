@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
-#include "plugins/registry.h"
+#include "plugins/api/registry.h"
 
 using namespace morphplan;
 

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "core/errors.h"
-#include "plugins/pipeline.h"
+#include "pipeline/pipeline_config.h"
 
 using namespace morphplan;
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "core/robot_model.h"
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) return 2;

@@ -1,4 +1,4 @@
-#include "plugins/trajectory_verifier.h"
+#include "pipeline/trajectory_verifier.h"
 
 #include <chrono>
 #include <cstdio>

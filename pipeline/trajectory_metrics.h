@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/trajectory.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

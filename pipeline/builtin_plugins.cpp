@@ -1,4 +1,8 @@
-#include "plugins/builtin_plugins.h"
+#include "pipeline/builtin_plugins.h"
+
+#include "plugins/controllers/register_controllers.h"
+#include "plugins/frontends/register_frontends.h"
+#include "plugins/optimizers/register_optimizers.h"
 
 namespace morphplan {
 

@@ -1,4 +1,4 @@
-#include "plugins/plan_pipeline.h"
+#include "pipeline/plan_pipeline.h"
 
 #include <chrono>
 #include <cmath>

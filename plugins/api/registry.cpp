@@ -1,4 +1,4 @@
-#include "plugins/registry.h"
+#include "plugins/api/registry.h"
 
 #include <dlfcn.h>
 

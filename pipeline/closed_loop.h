@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "plugins/controller.h"
+#include "plugins/api/controller.h"
 #include "sim/disturbances.h"
 
 namespace morphplan {

@@ -1,4 +1,4 @@
-#include "plugins/controllers/closed_loop.h"
+#include "pipeline/closed_loop.h"
 
 #include <chrono>
 #include <cmath>

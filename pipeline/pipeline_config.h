@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/params.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 
@@ -47,19 +47,6 @@ struct PipelineConfig {
 
 /** Loads and validates a pipeline YAML (unknown keys are errors naming them). */
 PipelineConfig loadPipeline(const std::string& path);
-
-/** Command-line overrides of a planning query. */
-struct QueryOverrides {
-  std::optional<Eigen::Vector3d> start, goal;
-  std::optional<std::uint64_t> seed;
-};
-
-/** Builds the planning query for a scene, robot and pipeline: start/goal from the scene or the
- *  overrides (InputError when neither gives them, or they lie outside the bounds), radius mode and
- *  limits from the pipeline, payload when the pipeline enables it, collision models built. The
- *  front-end budget is the pipeline's `time_budget_s.frontend`. */
-PlanningProblem makePlanningProblem(ScenePtr scene, RobotModelPtr robot, const PipelineConfig& pipeline,
-                                    const QueryOverrides& overrides = {});
 
 /** Loads every plugin library the pipeline names into the registry. */
 class PluginRegistry;

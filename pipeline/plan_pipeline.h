@@ -6,11 +6,11 @@
 #include <string>
 
 #include "core/plan_record.h"
-#include "plugins/optimizer.h"
-#include "plugins/pipeline.h"
-#include "plugins/registry.h"
-#include "plugins/trajectory_metrics.h"
-#include "plugins/trajectory_verifier.h"
+#include "pipeline/planning_query.h"
+#include "pipeline/trajectory_metrics.h"
+#include "pipeline/trajectory_verifier.h"
+#include "plugins/api/optimizer.h"
+#include "plugins/api/registry.h"
 
 namespace morphplan {
 

@@ -1,4 +1,4 @@
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 #include "core/errors.h"
 

@@ -5,7 +5,7 @@
 
 #include "core/frontend_result.h"
 #include "core/trajectory.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

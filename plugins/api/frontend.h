@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/frontend_result.h"
-#include "plugins/planning_problem.h"
+#include "plugins/api/planning_problem.h"
 
 namespace morphplan {
 

@@ -1,4 +1,4 @@
-#include "plugins/trajectory_metrics.h"
+#include "pipeline/trajectory_metrics.h"
 
 #include <cmath>
 #include <limits>

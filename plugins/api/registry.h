@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/params.h"
-#include "plugins/controller.h"
-#include "plugins/frontend.h"
-#include "plugins/optimizer.h"
+#include "plugins/api/controller.h"
+#include "plugins/api/frontend.h"
+#include "plugins/api/optimizer.h"
 
 namespace morphplan {
 
