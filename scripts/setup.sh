@@ -16,6 +16,12 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang libclang-rt-14-dev clang-format
   chromium
+  # ROS 1 (ros/, docs/ROS.md): the nodes and export --rosbag (C++), roscore, roslaunch, rosbag
+  # and rospy for the ROS tests, robot_state_publisher for the demo launch file.
+  libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-msgs-dev libnav-msgs-dev libsensor-msgs-dev
+  libtrajectory-msgs-dev libvisualization-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
+  python3-rospy python3-roslaunch python3-rosbag ros-robot-state-publisher
+  python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-trajectory-msgs python3-tf2-msgs
 )
 
 missing=()
