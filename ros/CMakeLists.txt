@@ -46,7 +46,6 @@ set_target_properties(morphplan_ros_export PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 # Only the export command needs to know (on every CLI source it would rebuild them all).
 set_property(SOURCE ${PROJECT_SOURCE_DIR}/app/commands/export.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/app
   APPEND PROPERTY COMPILE_DEFINITIONS MORPHPLAN_WITH_ROS)
-add_dependencies(morphplan_cli morphplan_ros_export)
 
 install(TARGETS morphplan_ros_export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS morphplan_planner_node morphplan_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_DATADIR}/morphplan/ros/morphplan)

@@ -29,7 +29,8 @@ int runExport(const ExportArgs& a) {
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   const fs::path helper = (ec ? fs::path() : self.parent_path()) / "morphplan_ros_export";
   if (ec || !fs::exists(helper))
-    throw InputError("--rosbag", "morphplan_ros_export is missing next to the morphplan binary");
+    throw InputError("--rosbag",
+                     "morphplan_ros_export is missing next to the morphplan binary (build the whole tree)");
   std::vector<std::string> args = {helper.string(), a.rosbag, a.plan};
   if (!a.track.empty()) args.push_back(a.track);
   std::vector<char*> argv;
