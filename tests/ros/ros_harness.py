@@ -6,6 +6,7 @@ environment: MORPHPLAN_CLI, MORPHPLAN_ROS_PACKAGE_DIR, MORPHPLAN_SOURCE_DIR.
 """
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -134,6 +135,10 @@ class RosTest:
                 except subprocess.TimeoutExpired:
                     os.killpg(p.pid, signal.SIGKILL)
                     p.wait()
+        if exc[0] is None:
+            shutil.rmtree(self.scratch, ignore_errors=True)  # kept with its logs when the test failed
+        else:
+            print("scratch folder kept: " + self.scratch, flush=True)
         return False
 
 
