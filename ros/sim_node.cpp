@@ -126,9 +126,12 @@ void SimNode::controlStep() {
 
 void SimNode::onTimer(const ros::WallTimerEvent&) {
   const double due = (ros::WallTime::now() - runStartWall_).toSec();
-  for (int k = 0; k < kMaxCatchUpSteps && sim_->time() + 0.5 * controller_->period() < due; ++k)
+  // One state message per control step, so odometry is at the control rate in simulated time
+  // even when a late tick runs several steps.
+  for (int k = 0; k < kMaxCatchUpSteps && sim_->time() + 0.5 * controller_->period() < due; ++k) {
     controlStep();
-  publishState();
+    publishState();
+  }
 }
 
 void SimNode::publishState() {
