@@ -87,6 +87,7 @@ add_subdirectory(plugins)
 add_subdirectory(pipeline)
 add_subdirectory(bench)
 add_subdirectory(app)
+add_subdirectory(python)
 
 # Every build fails on a wrong-way include (cmake/check_floors.cmake, docs/DEVELOPING.md).
 add_custom_target(morphplan_check_floors ALL

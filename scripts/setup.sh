@@ -16,6 +16,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang libclang-rt-14-dev clang-format
   chromium
+  pybind11-dev python3-dev python3-numpy python3-matplotlib
 )
 
 missing=()

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "bench/bench_plots.h"
 #include "bench/collision_bench.h"
 #include "core/errors.h"
 #include "core/robot_model.h"
@@ -56,6 +57,7 @@ int run(const BenchArgs& args) {
   writeFileAtomically((fs::path(args.out) / "collision.md").string(),
                       collisionBenchMarkdown(result, options));
   std::cout << collisionBenchMarkdown(result, options);
+  writeBenchFigures(args.out, std::cerr);
   return 0;
 }
 

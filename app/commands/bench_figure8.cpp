@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "bench/bench_plots.h"
 #include "bench/figure8_bench.h"
 #include "core/errors.h"
 
@@ -61,6 +62,7 @@ int runFigure8(const Figure8Args& a) {
   writeFileAtomically((std::filesystem::path(a.out) / "figure8.csv").string(), figure8Csv(results));
   writeFileAtomically((std::filesystem::path(a.out) / "figure8.md").string(), md);
   std::cout << md;
+  writeFigure8Figures(o, a.out, std::cerr);
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "bench/bench_plots.h"
 #include "bench/table1_bench.h"
 #include "core/errors.h"
 
@@ -31,6 +32,7 @@ int runTable1Command(const Table1Args& a) {
   o.progress = &std::cerr;
   const auto rows = runTable1(o);
   std::cout << table1Markdown(rows, o);
+  writeBenchFigures(o.outDir, std::cerr);
   return 0;
 }
 
