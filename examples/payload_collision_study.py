@@ -48,13 +48,13 @@ def int_list(text):
     return [int(x) for x in text.split(",") if x]
 
 
-def study(cases, n_theta, n_l, samples, seed, scene_path):
+def study(cases, n_theta, n_l, samples, seed, scene_path, margin):
     """Runs the bench for every case; returns the CSV rows as dicts."""
     rows = []
     for name, payload in cases:
         print(f"payload study: {name}", file=sys.stderr)
         r = mp.collision_bench(scene_path=scene_path, payload=payload, n_theta=n_theta, n_l=n_l,
-                               samples=samples, seed=seed)
+                               samples=samples, seed=seed, margin=margin)
         offset = payload.offset if payload is not None else [0.0, 0.0, 0.0]
         for i in range(len(r["n_theta"])):
             row = {"case": name, "payload": payload.shape if payload is not None else "none",
@@ -67,37 +67,40 @@ def study(cases, n_theta, n_l, samples, seed, scene_path):
     return rows
 
 
-def answer(rows):
-    """Per case: the coarsest sampling with no missed collision, and its cost against FCL."""
+def answer(rows, margin):
+    """Per case: missed collisions at the coarsest and the finest sampling, with and without the
+    planners' margin, and what a query costs against FCL."""
     lines = []
     for case in dict.fromkeys(r["case"] for r in rows):
         sel = sorted((r for r in rows if r["case"] == case), key=lambda r: r["points"])
-        worst = max(sel, key=lambda r: r["missed"])
-        safe = next((r for r in sel if r["missed"] == 0), None)
-        hits = sel[0]["fcl_collisions"]
-        text = (f"- **{case}**: {hits} of {sel[0]['states']} states collide (FCL); the sampled model misses up "
-                f"to {worst['missed']} ({100.0 * worst['missed'] / max(1, hits):.1f}%) at N_theta "
-                f"{worst['n_theta']} x N_l {worst['n_l']}")
-        if safe:
-            text += (f"; none from N_theta {safe['n_theta']} x N_l {safe['n_l']} ({safe['points']} points, "
-                     f"{safe['clearance_cpu_ns'] / 1000:.2f} µs per query vs {safe['fcl_cpu_ns'] / 1000:.2f} µs "
-                     f"for FCL)")
-        else:
-            text += "; every sampling tried misses some (the exact check stays necessary)"
-        lines.append(text + ".")
+        coarse, fine = sel[0], sel[-1]
+        hits = max(1, coarse["fcl_collisions"])
+
+        def describe(r):
+            return (f"{100.0 * r['missed'] / hits:.1f}% at N_theta {r['n_theta']} x N_l {r['n_l']} "
+                    f"({r['points']} points, {r['clearance_cpu_ns'] / 1000:.2f} µs)")
+
+        worst = max(r["worst_missed_clearance_m"] for r in sel)
+        at_margin = max(r["missed_at_margin"] for r in sel)
+        lines.append(f"- **{case}**: {coarse['fcl_collisions']} of {coarse['states']} states collide (FCL, "
+                     f"{coarse['fcl_cpu_ns'] / 1000:.2f} µs per query); the model misses {describe(coarse)} "
+                     f"down to {describe(fine)}; the worst missed state has clearance {worst:.3f} m, so "
+                     f"counting a clearance below the {margin:g} m margin as a collision misses at most "
+                     f"{at_margin}.")
     return "\n".join(lines)
 
 
 def markdown(rows, args):
     out = ["# Payload collision study: sampled-point model vs exact FCL", "",
            f"{args.samples} random states near obstacles per case, seed {args.seed}, scene "
-           f"{args.scene or 'generated narrow_gaps'}; missed = FCL collides but the clearance is >= 0. "
-           "CPU times per query (best of several passes).", "", answer(rows), "",
-           "| case | N_theta | N_l | points | FCL collisions | missed | false alarms | worst missed (m) | "
-           "clearance µs | FCL µs |", "|---|---|---|---|---|---|---|---|---|---|"]
+           f"{args.scene or 'generated narrow_gaps'}; missed = FCL collides but the clearance is >= 0; with the "
+           f"margin = FCL collides but the clearance is >= D_margin = {args.margin:g} m (the planners' safety margin). "
+           "CPU times per query (best of several passes).", "", answer(rows, args.margin), "",
+           "| case | N_theta | N_l | points | FCL collisions | missed | missed (margin) | false alarms | "
+           "worst missed (m) | clearance µs | FCL µs |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f"| {r['case']} | {r['n_theta']} | {r['n_l']} | {r['points']} | {r['fcl_collisions']} | "
-                   f"{r['missed']} | {r['false_alarms']} | {r['worst_missed_clearance_m']:.3f} | "
+                   f"{r['missed']} | {r['missed_at_margin']} | {r['false_alarms']} | {r['worst_missed_clearance_m']:.3f} | "
                    f"{r['clearance_cpu_ns'] / 1000:.2f} | {r['fcl_cpu_ns'] / 1000:.2f} |")
     return "\n".join(out) + "\n"
 
@@ -110,6 +113,7 @@ def main(argv=None):
     parser.add_argument("--n-theta", type=int_list, default=None, help="N_theta list (default 8,12,16,24,32)")
     parser.add_argument("--n-l", type=int_list, default=None, help="N_l list (default 1,2,4)")
     parser.add_argument("--seed", type=int, default=1, help="seed of the states and the generated scene")
+    parser.add_argument("--margin", type=float, default=0.05, help="D_margin, m (default 0.05, the pipelines')")
     parser.add_argument("--scene", default="", help="scene YAML or map (default: generated narrow_gaps)")
     args = parser.parse_args(argv)
     cases = [c for c in CASES if c[0] in SMALL_CASES] if args.small else CASES
@@ -118,7 +122,7 @@ def main(argv=None):
     n_l = args.n_l or ([1, 2] if args.small else [1, 2, 4])
     try:
         os.makedirs(args.out, exist_ok=True)
-        rows = study(cases, n_theta, n_l, args.samples, args.seed, args.scene)
+        rows = study(cases, n_theta, n_l, args.samples, args.seed, args.scene, args.margin)
     except (mp.InputError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

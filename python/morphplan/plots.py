@@ -72,8 +72,9 @@ def plot_table1(csv_path, out_dir):
         ax.margins(y=0.15)
     runs = rows[0]["runs"] if rows else "0"
     common = rows[0]["common_runs"] if rows else "0"
-    fig.suptitle(f"Table I: radius modes on {runs} narrow-gap scene{'' if runs == '1' else 's'} "
-                 f"(means over the {common} scenes all modes verified; success and time over all)")
+    plural = {"1": ""}
+    fig.suptitle(f"Table I: radius modes on {runs} narrow-gap scene{plural.get(runs, 's')} (means over the "
+                 f"{common} scene{plural.get(common, 's')} where all modes verified; success and time over all)")
     return _save(fig, os.path.join(out_dir, "table1.png"))
 
 
@@ -155,14 +156,18 @@ def _missed_percent(r):
     return 100.0 * float(r["missed"]) / hits if hits > 0 else 0.0
 
 
-def _resolution_curves(ax_miss, ax_time, rows, label_prefix="", style="-o"):
-    """Missed collisions and CPU time over N_theta, one curve per N_l."""
-    for n_l in sorted({int(r["n_l"]) for r in rows}):
+def _resolution_curves(ax_miss, ax_time, rows):
+    """Missed collisions and CPU time over N_theta, one curve per N_l (shrinking markers and
+    different dashes, so curves that coincide stay visible)."""
+    styles = [("-", "o", 9), ("--", "s", 6), (":", "^", 4), ("-.", "D", 3)]
+    for k, n_l in enumerate(sorted({int(r["n_l"]) for r in rows})):
         sel = sorted((r for r in rows if int(r["n_l"]) == n_l), key=lambda r: int(r["n_theta"]))
         x = [int(r["n_theta"]) for r in sel]
-        ax_miss.plot(x, [_missed_percent(r) for r in sel], style, label=f"{label_prefix}N_l = {n_l}")
-        ax_time.plot(x, [float(r["clearance_cpu_ns"]) / 1000.0 for r in sel], style,
-                     label=f"{label_prefix}sampled model, N_l = {n_l}")
+        ls, marker, size = styles[k % len(styles)]
+        style = dict(ls=ls, marker=marker, markersize=size, color=f"C{k}")
+        ax_miss.plot(x, [_missed_percent(r) for r in sel], label=f"N_l = {n_l}", **style)
+        ax_time.plot(x, [float(r["clearance_cpu_ns"]) / 1000.0 for r in sel],
+                     label=f"sampled model, N_l = {n_l}", **style)
 
 
 def _label_resolution_axes(ax_miss, ax_time, fcl_us, rows):
@@ -195,23 +200,41 @@ def plot_collision(csv_path, out_dir):
 
 
 def plot_payload_study(csv_path, out_dir):
-    """examples/payload_collision_study.py: the collision curves per payload case."""
+    """examples/payload_collision_study.py: per payload case (one colour each), missed collisions
+    and CPU time over N_theta at the case's finest N_l, with its exact FCL time dashed."""
     rows = _read(csv_path)
     cases = list(dict.fromkeys(r["case"] for r in rows))
-    fig, (ax_miss, ax_time) = plt.subplots(1, 2, figsize=(12, 4.6))
-    styles = ["-o", "--s", ":^", "-.v", "-D", "--x"]
+    fig, (ax_miss, ax_time) = plt.subplots(1, 2, figsize=(12, 5))
+    markers = "osv^Dx*P"
     for k, case in enumerate(cases):
         sel = [r for r in rows if r["case"] == case]
         # One curve per case at its finest N_l keeps the figure readable; the table has them all.
         finest = max(int(r["n_l"]) for r in sel)
-        _resolution_curves(ax_miss, ax_time, [r for r in sel if int(r["n_l"]) == finest],
-                           label_prefix=f"{case}, ", style=styles[k % len(styles)])
-    fcl_us = max(float(r["fcl_cpu_ns"]) for r in rows) / 1000.0 if rows else 0.0
-    _label_resolution_axes(ax_miss, ax_time, fcl_us, rows)
-    ax_time.lines[-1].set_label("exact FCL check (slowest case)")
-    ax_time.legend(fontsize=7)
-    fig.suptitle("Payload shapes and offsets: how often the sampled model misses an FCL collision")
-    return _save(fig, os.path.join(out_dir, "payload_study.png"))
+        sel = sorted((r for r in sel if int(r["n_l"]) == finest), key=lambda r: int(r["n_theta"]))
+        x = [int(r["n_theta"]) for r in sel]
+        style = dict(color=f"C{k}", marker=markers[k % len(markers)])
+        ax_miss.plot(x, [_missed_percent(r) for r in sel], label=f"{case} (N_l = {finest})", **style)
+        ax_time.plot(x, [float(r["clearance_cpu_ns"]) / 1000.0 for r in sel], **style)
+        ax_time.axhline(float(sel[0]["fcl_cpu_ns"]) / 1000.0, color=f"C{k}", ls="--", lw=1)
+    ticks = sorted({int(r["n_theta"]) for r in rows})
+    ax_miss.set_ylabel("missed collisions (% of FCL collisions)")
+    ax_miss.set_title("Collisions the sampled-point model misses (clearance >= 0)")
+    ax_time.set_ylabel("CPU time per query (µs)")
+    ax_time.set_title("Cost per query: sampled model (solid), exact FCL (dashed)")
+    for ax in (ax_miss, ax_time):
+        ax.set_xlabel("N_theta (sample points per ring)")
+        ax.set_xticks(ticks)
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+    fig.legend(*ax_miss.get_legend_handles_labels(), loc="lower center", ncol=min(3, len(cases)),
+               bbox_to_anchor=(0.5, -0.02), fontsize=9, title="payload (centre offset in the body frame, m)")
+    fig.suptitle("Payload shapes and offsets: how often the sampled model misses an exact FCL collision")
+    fig.tight_layout(rect=(0, 0.16, 1, 1))
+    fig.set_constrained_layout(False)
+    path = os.path.join(out_dir, "payload_study.png")
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return path
 
 
 PLOTTERS = [

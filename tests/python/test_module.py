@@ -56,6 +56,7 @@ class SceneTest(unittest.TestCase):
             mp.load_scene("/nonexistent/scene.yaml")
         self.assertEqual(str(ctx.exception), cli_error("scene", "info", "/nonexistent/scene.yaml"))
         self.assertIsInstance(ctx.exception, ValueError)
+        self.assertTrue(issubclass(mp.NoSolutionError, RuntimeError))
 
     def test_generate_scene_matches_the_cli(self):
         scene = mp.generate_scene("grasp_transport", seed=3)
@@ -70,6 +71,10 @@ class SceneTest(unittest.TestCase):
             os.mkdir(os.path.dirname(mine))
             scene.save(mine)
             self.assertEqual(mp.load_scene(mine).occupied_voxels, scene.occupied_voxels)
+
+    def test_scene_save_to_a_missing_directory(self):
+        with self.assertRaisesRegex(mp.InputError, "^/nonexistent/dir/"):
+            mp.load_scene(ROOM).save("/nonexistent/dir/room.yaml")
 
     def test_generate_scene_unknown_preset(self):
         with self.assertRaises(mp.InputError) as ctx:
@@ -236,6 +241,8 @@ class PlanTrackTest(unittest.TestCase):
             mp.plan(self.scene, self.pipeline, frontend="nope")
         with self.assertRaisesRegex(mp.InputError, "^--start: "):
             mp.plan(self.scene, self.pipeline, start=[50.0, 3.0, 1.5])
+        with self.assertRaisesRegex(mp.InputError, "^/nonexistent/dir/plan.json: cannot write file$"):
+            self.result.save("/nonexistent/dir/plan.json")
 
     def test_track_result_and_file_agree_with_the_cli(self):
         flown = mp.track(self.result, "geometric", seed=1)
