@@ -1,7 +1,8 @@
 # The `morphplan` Python package: a pybind11 module over the C++ libraries plus pure-Python
 # plotting. Built when Debian's pybind11-dev is found, for Debian's /usr/bin/python3 (whose
 # numpy and matplotlib the package uses); -DMORPHPLAN_PYTHON=OFF skips it.
-# The plotting script alone is installed even without the module, for `morphplan bench` (it needs matplotlib, not the module).
+# The plotting script alone is installed even without the module: `morphplan bench` runs it
+# (it needs matplotlib, not the module).
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/morphplan/plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/morphplan COMPONENT python)
 option(MORPHPLAN_PYTHON "Build the morphplan Python module (needs pybind11-dev)" ON)
 set(MORPHPLAN_PYTHON_AVAILABLE OFF PARENT_SCOPE)
