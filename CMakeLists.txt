@@ -110,6 +110,7 @@ add_subdirectory(app)
 if(MORPHPLAN_BUILD_ROS)
   add_subdirectory(ros)
 endif()
+add_subdirectory(python)
 
 # Every build fails on a wrong-way include (cmake/check_floors.cmake, docs/DEVELOPING.md).
 add_custom_target(morphplan_check_floors ALL

@@ -22,6 +22,7 @@ PACKAGES=(
   libtrajectory-msgs-dev libvisualization-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
   python3-rospy python3-roslaunch python3-rosbag ros-robot-state-publisher
   python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-trajectory-msgs python3-tf2-msgs
+  pybind11-dev python3-dev python3-numpy python3-matplotlib
 )
 
 missing=()
