@@ -138,10 +138,10 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
       results.push_back(runPlanPipeline(forMode(base, configs[m]), configs[m], registry, runOptions));
       const PlanRunResult& r = results.back();
       rows[m].runs++;
-      rows[m].planningTimeAllS += r.wallTimeS;
+      rows[m].planningTimeAllS += r.record.wallTimeS;
       if (r.success()) rows[m].successes++;
       runsCsv << k << ',' << seed << ',' << rows[m].mode << ',' << toString(r.record.status) << ','
-              << r.wallTimeS;
+              << r.record.wallTimeS;
       for (const char* key : kMetricKeys) {
         const auto it = r.record.metrics.find(key);
         runsCsv << ',';
@@ -155,7 +155,7 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
       for (int m = 0; m < nModes; ++m) {
         rows[m].commonRuns++;
         for (const auto& [key, value] : results[m].record.metrics) sums[m][key] += value;
-        sums[m]["planning_time_s"] += results[m].wallTimeS;
+        sums[m]["planning_time_s"] += results[m].record.wallTimeS;
       }
     }
     progressBar(options.progress, k + 1, options.runs);

@@ -37,6 +37,11 @@ enum class EdtMethod {
   DynamicEdt3d,
 };
 
+/** Largest outward rounding of the trilinear field at a convex obstacle corner, in voxels: the
+ *  zero crossing of the interpolant lies up to this far outside the corner of the occupied
+ *  voxels (see above), so a trajectory that keeps a margin on the field can still touch a corner. */
+inline constexpr double kCornerRoundingVoxels = 0.62;
+
 /** Signed Euclidean distance to the nearest occupied voxel (negative inside obstacles). */
 class DistanceField {
  public:

@@ -187,4 +187,30 @@ YAML::Node loadYamlFile(const std::string& path) {
   }
 }
 
+nlohmann::json yamlToJson(const YAML::Node& node) {
+  if (!node || node.IsNull()) return nullptr;
+  if (node.IsMap()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& kv : node) out[kv.first.as<std::string>()] = yamlToJson(kv.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : node) out.push_back(yamlToJson(item));
+    return out;
+  }
+  const std::string text = node.Scalar();
+  if (text == "true" || text == "false") return text == "true";
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(x)) {
+      if (text.find_first_of(".eE") == std::string::npos) return static_cast<long long>(x);
+      return x;
+    }
+  } catch (const std::exception&) {
+  }
+  return text;
+}
+
 }  // namespace morphplan

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -61,5 +62,9 @@ class Params {
 
 /** Loads a YAML file, turning parse errors into InputError naming file and line. */
 YAML::Node loadYamlFile(const std::string& path);
+
+/** YAML -> JSON for parameter blocks echoed into outputs (numbers and booleans typed, the rest
+ *  strings; null or absent -> null). */
+nlohmann::json yamlToJson(const YAML::Node& node);
 
 }  // namespace morphplan

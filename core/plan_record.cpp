@@ -219,23 +219,27 @@ json toJson(const PlanRecord& plan, double sampleRate) {
     for (int k = 0; k < 6; ++k) coefficients.push_back(row(piece.coefficients.row(k)));
     pieces.push_back({{"duration", piece.duration}, {"coefficients", coefficients}});
   }
-  return {{"status", toString(plan.status)},
-          {"message", plan.message},
-          {"pipeline", plan.pipeline},
-          {"seed", plan.seed},
-          {"scene",
-           {{"path", plan.scenePath},
-            {"name", plan.sceneName},
-            {"bounds", {{"min", row(plan.boundsMin)}, {"max", row(plan.boundsMax)}}}}},
-          {"radius_mode", plan.radiusMode},
-          {"payload", plan.payload ? payloadJson(*plan.payload) : json(nullptr)},
-          {"frontend", toJson(plan.frontend)},
-          {"metrics", metrics},
-          {"trajectory",
-           {{"yaw", number(plan.yaw)},
-            {"duration", plan.trajectory.duration()},
-            {"pieces", pieces},
-            {"samples", samplesJson(plan.trajectory, sampleRate, plan.yaw)}}}};
+  json out = {{"status", toString(plan.status)},
+              {"message", plan.message},
+              {"pipeline", plan.pipeline},
+              {"seed", plan.seed},
+              {"scene",
+               {{"path", plan.scenePath},
+                {"name", plan.sceneName},
+                {"bounds", {{"min", row(plan.boundsMin)}, {"max", row(plan.boundsMax)}}}}},
+              {"radius_mode", plan.radiusMode},
+              {"payload", plan.payload ? payloadJson(*plan.payload) : json(nullptr)},
+              {"frontend", toJson(plan.frontend)},
+              {"metrics", metrics},
+              {"trajectory",
+               {{"yaw", number(plan.yaw)},
+                {"duration", plan.trajectory.duration()},
+                {"pieces", pieces},
+                {"samples", samplesJson(plan.trajectory, sampleRate, plan.yaw)}}},
+              {"attempts", plan.attempts},
+              {"wall_time_s", number(plan.wallTimeS)}};
+  if (plan.frontendOnly) out["frontend_only"] = true;
+  return out;
 }
 
 PlanRecord readPlanFile(const std::string& path) {
@@ -307,6 +311,16 @@ PlanRecord readPlanFile(const std::string& path) {
         plan.metrics[key] = in.numberOrNull(value, "metrics." + key);
     }
     plan.trajectory = readTrajectory(in, in.member(root, "trajectory", ""), plan.yaw);
+    if (const json* only = in.optional(root, "frontend_only")) {
+      if (!only->is_boolean()) in.fail("frontend_only", "must be true or false");
+      plan.frontendOnly = only->get<bool>();
+    }
+    if (const json* attempts = in.optional(root, "attempts")) {
+      if (!attempts->is_number_unsigned() || attempts->get<std::uint64_t>() > 1000)
+        in.fail("attempts", "must be an integer in [0, 1000]");
+      plan.attempts = attempts->get<int>();
+    }
+    if (const json* wall = in.optional(root, "wall_time_s")) plan.wallTimeS = in.finite(*wall, "wall_time_s");
     return plan;
   } catch (const json::exception& e) {
     // Defensive: a type mismatch the checks above did not foresee is still bad input, not a crash.

@@ -38,6 +38,12 @@ struct PlanRecord {
   PiecewiseTrajectory trajectory;
   /** Yaw used for the attitude samples, rad. */
   double yaw = 0.0;
+  /** The run stopped after the front-end (`--frontend-only`; written only when true). */
+  bool frontendOnly = false;
+  /** Optimizer attempts made (0 with --frontend-only or a front-end failure). */
+  int attempts = 0;
+  /** Whole planning run wall time, s. */
+  double wallTimeS = 0.0;
 };
 
 /** Serialises a plan, with `trajectory.samples` at `sampleRate` Hz (contract: 100). */

@@ -27,7 +27,29 @@ ComponentConfig readComponent(const Params& root, const std::string& key, const 
   return c;
 }
 
+/** The retry keys that lived in optimizer.params before the `retry:` block, and their new names. */
+void rejectMovedRetryKeys(const ComponentConfig& optimizer, const std::string& path) {
+  const std::pair<const char*, const char*> moved[] = {{"verify_retries", "max_retries"},
+                                                       {"retry_weight_factor", "weight_factor"}};
+  for (const auto& [oldKey, newKey] : moved)
+    if (optimizer.params.IsMap() && optimizer.params[oldKey])
+      throw InputError(path + ": optimizer.params." + oldKey,
+                       std::string("moved to the pipeline's retry block: write `retry: {") + newKey +
+                           ": ...}` at the top level (see README, Migration)");
+}
+
 }  // namespace
+
+RetryPolicy RetryPolicy::fromParams(const Params& block) {
+  RetryPolicy r;
+  r.maxRetries = block.getInt("max_retries", r.maxRetries, 0, 10);
+  r.weightFactor = block.getPositive("weight_factor", r.weightFactor);
+  if (r.weightFactor < 1.0)
+    throw InputError(block.context() + ".weight_factor", "must be >= 1 (a retry raises the penalty weights)");
+  r.widenMarginOnCollision = block.getBool("widen_margin_on_collision", r.widenMarginOnCollision);
+  block.finish();
+  return r;
+}
 
 PipelineConfig loadPipeline(const std::string& path) {
   const YAML::Node node = loadYamlFile(path);
@@ -90,6 +112,8 @@ PipelineConfig loadPipeline(const std::string& path) {
   cfg.frontend = readComponent(root, "frontend", "kinodynamic_astar");
   cfg.optimizer = readComponent(root, "optimizer", "minco_shape_adaptive");
   cfg.controller = readComponent(root, "controller", "nmpc_enhanced");
+  rejectMovedRetryKeys(cfg.optimizer, path);
+  cfg.retry = RetryPolicy::fromParams(root.child("retry"));
   root.finish();
   return cfg;
 }

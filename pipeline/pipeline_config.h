@@ -17,6 +17,22 @@ struct ComponentConfig {
   YAML::Node params;
 };
 
+/** What the plan pipeline does after a verification failure (the pipeline's `retry:` block). */
+struct RetryPolicy {
+  /** [max_retries] optimizer runs after the first one, 0..10 (while the total budget lasts). */
+  int maxRetries = 2;
+  /** [weight_factor] >= 1: retry k runs the optimizer with its constraint-penalty weights
+   *  multiplied by weight_factor^k (TrajectoryOptimizer::withPenaltiesRaised). */
+  double weightFactor = 10.0;
+  /** [widen_margin_on_collision]: a retry after a collision also widens the safety margin by
+   *  k x kCornerRoundingVoxels field voxels (collision/distance_field.h), which raised weights
+   *  cannot do: the field rounds obstacle corners outwards. */
+  bool widenMarginOnCollision = true;
+
+  /** Reads the `retry:` block (unknown keys are errors naming them). */
+  static RetryPolicy fromParams(const Params& block);
+};
+
 /** A parsed pipeline. */
 struct PipelineConfig {
   /** Path it was loaded from (for error messages). */
@@ -43,6 +59,8 @@ struct PipelineConfig {
   /** How the distance field is computed (`field_method: dynamic_edt3d | separable`). */
   EdtMethod fieldMethod = EdtMethod::DynamicEdt3d;
   ComponentConfig frontend, optimizer, controller;
+  /** The `retry:` block. */
+  RetryPolicy retry;
 };
 
 /** Loads and validates a pipeline YAML (unknown keys are errors naming them). */

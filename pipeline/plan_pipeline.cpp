@@ -4,63 +4,54 @@
 #include <cmath>
 #include <iostream>
 
+#include "collision/distance_field.h"
 #include "core/errors.h"
 
 namespace morphplan {
+namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/** Outward rounding of the trilinear field at an obstacle corner, in voxels. */
-constexpr double kCornerRounding = 0.62;
-
-nlohmann::json yamlToJson(const YAML::Node& node) {
-  if (!node || node.IsNull()) return nullptr;
-  if (node.IsMap()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (const auto& kv : node) out[kv.first.as<std::string>()] = yamlToJson(kv.second);
-    return out;
-  }
-  if (node.IsSequence()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& item : node) out.push_back(yamlToJson(item));
-    return out;
-  }
-  const std::string text = node.Scalar();
-  if (text == "true" || text == "false") return text == "true";
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(x)) {
-      if (text.find_first_of(".eE") == std::string::npos) return static_cast<long long>(x);
-      return x;
-    }
-  } catch (const std::exception&) {
-  }
-  return text;
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-MetricOptions metricOptionsFor(const PipelineConfig& pipeline) {
+/** The two plugins of a run, built (and so validated) before any search. */
+struct Stages {
+  std::string frontendType;
+  YAML::Node frontendParams;
+  FrontEndPtr frontEnd;
+  TrajectoryOptimizerPtr optimizer;
+};
+
+Stages makeStages(const PipelineConfig& cfg, const PluginRegistry& registry, const PlanRunOptions& options) {
+  Stages s;
+  s.frontendType = options.frontendType.value_or(cfg.frontend.type);
+  // --frontend with another type runs that front-end on its defaults: the pipeline's block is
+  // written for its own type.
+  s.frontendParams =
+      s.frontendType == cfg.frontend.type ? cfg.frontend.params : YAML::Node(YAML::NodeType::Map);
+  s.frontEnd =
+      registry.makeFrontEnd(s.frontendType, Params(s.frontendParams, cfg.path + ": frontend.params"));
+  // Built before the search so a bad optimizer block is an input error, not a late failure.
+  s.optimizer = registry.makeOptimizer(cfg.optimizer.type,
+                                       Params(cfg.optimizer.params, cfg.path + ": optimizer.params"));
+  return s;
+}
+
+/** The metrics are taken with the optimizer's own weights, so the reported costs are those of
+ *  the objective it minimised. */
+MetricOptions metricOptionsFor(const TrajectoryOptimizer& optimizer) {
+  const ObjectiveWeights w = optimizer.objectiveWeights();
   MetricOptions m;
-  // Read without key tracking: the optimizer factory owns and validates these keys.
-  const YAML::Node& p = pipeline.optimizer.params;
-  auto read = [&](const char* key, double& value) {
-    if (p && p.IsMap() && p[key] && p[key].IsScalar()) {
-      try {
-        value = p[key].as<double>();
-      } catch (const YAML::Exception&) {
-      }
-    }
-  };
-  read("sorr_weight", m.sorrWeight);
-  read("time_weight", m.timeWeight);
-  read("yaw", m.yaw);
+  m.sorrWeight = w.sorrWeight;
+  m.timeWeight = w.timeWeight;
+  m.yaw = w.yaw;
   return m;
 }
 
-namespace {
-
-nlohmann::json pipelineJson(const PipelineConfig& cfg, const std::string& frontendType,
-                            const YAML::Node& frontendParams) {
+/** The plan JSON's `pipeline` block: the configuration as run. */
+nlohmann::json pipelineJson(const PipelineConfig& cfg, const Stages& stages) {
   nlohmann::json j;
   j["name"] = cfg.name;
   j["path"] = cfg.path;
@@ -75,24 +66,18 @@ nlohmann::json pipelineJson(const PipelineConfig& cfg, const std::string& fronte
   j["time_budget_s"] = {{"frontend", cfg.frontendTimeBudgetS},
                         {"optimizer", cfg.optimizerTimeBudgetS},
                         {"total", cfg.totalTimeBudgetS}};
-  j["frontend"] = {{"type", frontendType}, {"params", yamlToJson(frontendParams)}};
+  j["retry"] = {{"max_retries", cfg.retry.maxRetries},
+                {"weight_factor", cfg.retry.weightFactor},
+                {"widen_margin_on_collision", cfg.retry.widenMarginOnCollision}};
+  j["frontend"] = {{"type", stages.frontendType}, {"params", yamlToJson(stages.frontendParams)}};
   j["optimizer"] = {{"type", cfg.optimizer.type}, {"params", yamlToJson(cfg.optimizer.params)}};
   return j;
 }
 
-}  // namespace
-
-PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& cfg,
-                              const PluginRegistry& registry, const PlanRunOptions& options) {
-  const auto t0 = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  PlanRunResult run;
-  PlanRecord& rec = run.record;
-
-  const std::string feType = options.frontendType.value_or(cfg.frontend.type);
-  const YAML::Node feParams =
-      feType == cfg.frontend.type ? cfg.frontend.params : YAML::Node(YAML::NodeType::Map);
-  rec.pipeline = pipelineJson(cfg, feType, feParams);
+/** Fills what the record knows before planning: configuration, query and scene. */
+void startRecord(PlanRecord& rec, const PlanningProblem& problem, const PipelineConfig& cfg,
+                 const Stages& stages, const PlanRunOptions& options, double yaw) {
+  rec.pipeline = pipelineJson(cfg, stages);
   rec.seed = problem.seed;
   if (problem.scene) {
     rec.scenePath = problem.scene->sourcePath;
@@ -102,99 +87,160 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   }
   rec.radiusMode = toString(problem.radiusMode);
   rec.payload = problem.payload;
-  const MetricOptions metricOptions = metricOptionsFor(cfg);
-  rec.yaw = metricOptions.yaw;
+  rec.yaw = yaw;
+  rec.frontendOnly = options.frontendOnly;
+}
 
-  FrontEndPtr frontEnd = registry.makeFrontEnd(feType, Params(feParams, cfg.path + ": frontend.params"));
-  // Built before the search so a bad optimizer block is an input error, not a late failure.
-  const Params optParams(cfg.optimizer.params, cfg.path + ": optimizer.params");
-  TrajectoryOptimizerPtr optimizer = registry.makeOptimizer(cfg.optimizer.type, optParams);
-
+/** Runs the front-end into the record; false when the run ends here (failure or --frontend-only). */
+bool runFrontEnd(PlanRecord& rec, FrontEnd& frontEnd, const std::string& type, const PlanningProblem& problem,
+                 const PipelineConfig& cfg, const PlanRunOptions& options) {
   PlanningProblem feProblem = problem;
   feProblem.timeBudgetS = std::min(problem.timeBudgetS, cfg.totalTimeBudgetS);
-  if (options.verbose) std::cerr << "front-end " << feType << " ...\n";
-  rec.frontend = frontEnd->plan(feProblem);
-  rec.frontend.frontend = rec.frontend.frontend.empty() ? feType : rec.frontend.frontend;
+  if (options.verbose) std::cerr << "front-end " << type << " ...\n";
+  rec.frontend = frontEnd.plan(feProblem);
+  rec.frontend.frontend = rec.frontend.frontend.empty() ? type : rec.frontend.frontend;
   rec.metrics["frontend_time_s"] = rec.frontend.stats.wallTimeS;
   if (options.verbose)
     std::cerr << "front-end: " << toString(rec.frontend.status) << ", " << rec.frontend.waypoints.size()
               << " waypoints, " << rec.frontend.stats.wallTimeS << " s"
               << (rec.frontend.message.empty() ? "" : ": ") << rec.frontend.message << "\n";
-  if (!rec.frontend.success() || options.frontendOnly) {
-    rec.status = rec.frontend.status;
-    rec.message = rec.frontend.message;
-    run.wallTimeS = elapsed();
-    return run;
+  if (rec.frontend.success() && !options.frontendOnly) return true;
+  rec.status = rec.frontend.status;
+  rec.message = rec.frontend.message;
+  return false;
+}
+
+/** The problem of optimizer attempt `attempt` (0 = first): what is left of the total budget
+ *  and, after a collision, the safety margin widened (RetryPolicy::widenMarginOnCollision). */
+PlanningProblem attemptProblem(const PlanningProblem& problem, const PipelineConfig& cfg, int attempt,
+                               double remainingS, bool widenMargin) {
+  PlanningProblem p = problem;
+  p.timeBudgetS = std::max(1e-3, std::min(cfg.optimizerTimeBudgetS, remainingS));
+  if (widenMargin)
+    p.safetyMargin =
+        problem.safetyMargin + attempt * kCornerRoundingVoxels * problem.collision.field->resolution();
+  return p;
+}
+
+/** Optimizer and verifier attempts under the retry policy; fills run and its record's status. */
+class AttemptLoop {
+ public:
+  AttemptLoop(PlanRunResult& run, const PlanningProblem& problem, const PipelineConfig& cfg,
+              const PlanRunOptions& options, Clock::time_point t0, double yaw)
+      : run_(run), problem_(problem), cfg_(cfg), options_(options), t0_(t0) {
+    verification_ = options.verification;
+    verification_.yaw = yaw;
   }
 
-  const Params readOnly(cfg.optimizer.params, cfg.path + ": optimizer.params");
-  const int retries = readOnly.getInt("verify_retries", 2, 0, 10);
-  const double factor = readOnly.getPositive("retry_weight_factor", 10.0);
-  const double baseScale = readOnly.getPositive("penalty_scale", 1.0);
-  VerificationOptions vopt = options.verification;
-  vopt.yaw = metricOptions.yaw;
+  /** Runs attempts until one verifies, the retries or the total budget are spent, or a
+   *  timeout ends the run. */
+  void run(TrajectoryOptimizer& base) {
+    const RetryPolicy& retry = cfg_.retry;
+    bool collided = false;
+    for (int attempt = 0; attempt <= retry.maxRetries; ++attempt) {
+      const double remaining = cfg_.totalTimeBudgetS - secondsSince(t0_);
+      if (attempt > 0 && remaining <= 0.0) break;
+      // Retry k raises the base weights by factor^k in one step, so its weights equal those the
+      // configuration would give with penalty_scale * factor^k.
+      TrajectoryOptimizerPtr raised =
+          attempt > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, attempt)) : nullptr;
+      const bool widen = attempt > 0 && collided && retry.widenMarginOnCollision && problem_.collision.field;
+      // An optimizer without a stiffer variant would only repeat itself on an unchanged problem.
+      if (attempt > 0 && !raised && !widen) break;
+      TrajectoryOptimizer& optimizer = raised ? *raised : base;
+      const Outcome outcome =
+          runAttempt(optimizer, attemptProblem(problem_, cfg_, attempt, remaining, widen));
+      if (outcome == Outcome::Verified || outcome == Outcome::TimedOut) break;
+      // An optimizer failure leaves the last verification's verdict standing.
+      if (outcome != Outcome::OptimizerFailed) collided = outcome == Outcome::Collided;
+    }
+  }
 
-  double optimizerTime = 0.0, verifyTime = 0.0;
-  bool collided = false;
-  for (int attempt = 0; attempt <= retries; ++attempt) {
-    const double remaining = cfg.totalTimeBudgetS - elapsed();
-    if (attempt > 0 && remaining <= 0.0) break;
-    if (attempt > 0) {
-      YAML::Node raised = YAML::Clone(cfg.optimizer.params);
-      raised["penalty_scale"] = baseScale * std::pow(factor, attempt);
-      optimizer = registry.makeOptimizer(cfg.optimizer.type, Params(raised, cfg.path + ": optimizer.params"));
-    }
-    PlanningProblem optProblem = problem;
-    optProblem.timeBudgetS = std::max(1e-3, std::min(cfg.optimizerTimeBudgetS, remaining));
-    if (attempt > 0 && collided && problem.collision.field) {
-      // The trilinear field rounds convex obstacle edges and corners outwards by up to 0.62
-      // voxel (collision/distance_field.h), so a trajectory can keep the margin on the field
-      // and still touch a corner; raised weights cannot see that. A retry after a collision
-      // therefore also widens the margin by that rounding bound per attempt.
-      optProblem.safetyMargin =
-          problem.safetyMargin + attempt * kCornerRounding * problem.collision.field->resolution();
-    }
-    run.optimizer = optimizer->optimize(optProblem, rec.frontend);
-    ++run.attempts;
-    optimizerTime += run.optimizer.wallTimeS;
-    if (options.verbose)
-      std::cerr << "optimizer attempt " << attempt + 1 << ": " << toString(run.optimizer.status) << ", "
-                << run.optimizer.wallTimeS << " s; " << run.optimizer.message << "\n";
-    if (run.optimizer.status != PlanStatus::Success) {
-      rec.status = run.optimizer.status;
-      rec.message = "optimizer: " + run.optimizer.message;
+  /** Optimizer and verification wall times summed over the attempts, s. */
+  double optimizerTimeS() const { return optimizerTime_; }
+  double verifyTimeS() const { return verifyTime_; }
+
+ private:
+  enum class Outcome { Verified, OptimizerFailed, TimedOut, Collided, OtherCheckFailed };
+
+  Outcome runAttempt(TrajectoryOptimizer& optimizer, const PlanningProblem& optProblem) {
+    PlanRecord& rec = run_.record;
+    run_.optimizer = optimizer.optimize(optProblem, rec.frontend);
+    ++rec.attempts;
+    optimizerTime_ += run_.optimizer.wallTimeS;
+    if (options_.verbose)
+      std::cerr << "optimizer attempt " << rec.attempts << ": " << toString(run_.optimizer.status) << ", "
+                << run_.optimizer.wallTimeS << " s; " << run_.optimizer.message << "\n";
+    if (run_.optimizer.status != PlanStatus::Success) {
+      rec.status = run_.optimizer.status;
+      rec.message = "optimizer: " + run_.optimizer.message;
       // A timeout is the wall-clock safety cap: the plan is `timeout`, and a retry with raised
       // weights would only run into the clock again.
-      if (run.optimizer.status == PlanStatus::Timeout) break;
-      continue;
+      return run_.optimizer.status == PlanStatus::Timeout ? Outcome::TimedOut : Outcome::OptimizerFailed;
     }
-    run.verification = verifyTrajectory(problem, run.optimizer.trajectory, vopt);
-    verifyTime += run.verification.wallTimeS;
-    if (options.verbose)
-      std::cerr << "verification: " << (run.verification.passed ? "passed" : run.verification.message) << " ("
-                << run.verification.posesChecked << " poses, " << run.verification.fclQueries
-                << " FCL queries, " << run.verification.wallTimeS << " s)\n";
-    if (run.verification.passed) {
+    return verify();
+  }
+
+  Outcome verify() {
+    PlanRecord& rec = run_.record;
+    run_.verification = verifyTrajectory(problem_, run_.optimizer.trajectory, verification_);
+    verifyTime_ += run_.verification.wallTimeS;
+    if (options_.verbose)
+      std::cerr << "verification: " << (run_.verification.passed ? "passed" : run_.verification.message)
+                << " (" << run_.verification.posesChecked << " poses, " << run_.verification.fclQueries
+                << " FCL queries, " << run_.verification.wallTimeS << " s)\n";
+    if (run_.verification.passed) {
       rec.status = PlanStatus::Success;
       rec.message.clear();
-      rec.trajectory = run.optimizer.trajectory;
-      break;
+      rec.trajectory = run_.optimizer.trajectory;
+      return Outcome::Verified;
     }
     rec.status = PlanStatus::VerificationFailed;
-    rec.message = "verification failed: " + run.verification.message;
-    collided =
-        run.verification.failedCheck == "collision" || run.verification.failedCheck == "payload_collision";
+    rec.message = "verification failed: " + run_.verification.message;
+    const std::string& check = run_.verification.failedCheck;
+    return check == "collision" || check == "payload_collision" ? Outcome::Collided
+                                                                : Outcome::OtherCheckFailed;
   }
-  if (rec.status == PlanStatus::Success) {
-    const auto m0 = Clock::now();
-    for (const auto& [key, value] : computeTrajectoryMetrics(problem, rec.trajectory, metricOptions))
-      rec.metrics[key] = value;
-    if (options.verbose)
-      std::cerr << "metrics: " << std::chrono::duration<double>(Clock::now() - m0).count() << " s\n";
+
+  PlanRunResult& run_;
+  const PlanningProblem& problem_;
+  const PipelineConfig& cfg_;
+  const PlanRunOptions& options_;
+  Clock::time_point t0_;
+  VerificationOptions verification_;
+  double optimizerTime_ = 0.0, verifyTime_ = 0.0;
+};
+
+/** Table I metrics of a verified trajectory into the record. */
+void recordMetrics(PlanRecord& rec, const PlanningProblem& problem, const MetricOptions& metricOptions,
+                   const PlanRunOptions& options) {
+  const auto m0 = Clock::now();
+  for (const auto& [key, value] : computeTrajectoryMetrics(problem, rec.trajectory, metricOptions))
+    rec.metrics[key] = value;
+  if (options.verbose) std::cerr << "metrics: " << secondsSince(m0) << " s\n";
+}
+
+}  // namespace
+
+PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& cfg,
+                              const PluginRegistry& registry, const PlanRunOptions& options) {
+  const auto t0 = Clock::now();
+  PlanRunResult run;
+  PlanRecord& rec = run.record;
+  Stages stages = makeStages(cfg, registry, options);
+  const MetricOptions metricOptions = metricOptionsFor(*stages.optimizer);
+  startRecord(rec, problem, cfg, stages, options, metricOptions.yaw);
+
+  if (!runFrontEnd(rec, *stages.frontEnd, stages.frontendType, problem, cfg, options)) {
+    rec.wallTimeS = secondsSince(t0);
+    return run;
   }
-  rec.metrics["optimizer_time_s"] = optimizerTime;
-  rec.metrics["verify_time_s"] = verifyTime;
-  run.wallTimeS = elapsed();
+  AttemptLoop attempts(run, problem, cfg, options, t0, metricOptions.yaw);
+  attempts.run(*stages.optimizer);
+  if (rec.status == PlanStatus::Success) recordMetrics(rec, problem, metricOptions, options);
+  rec.metrics["optimizer_time_s"] = attempts.optimizerTimeS();
+  rec.metrics["verify_time_s"] = attempts.verifyTimeS();
+  rec.wallTimeS = secondsSince(t0);
   return run;
 }
 

@@ -29,23 +29,20 @@ struct PlanRunOptions {
 
 /** Everything a run produced. */
 struct PlanRunResult {
-  /** The plan JSON content. */
+  /** The plan JSON content (with the attempts made and the run's wall time). */
   PlanRecord record;
   /** Optimizer result of the last attempt. */
   OptimizerResult optimizer;
   /** Verification of the last attempt. */
   VerificationResult verification;
-  /** Optimizer attempts made (0 with --frontend-only or a front-end failure). */
-  int attempts = 0;
-  /** Whole run wall time, s. */
-  double wallTimeS = 0.0;
+  /** True when the plan verified. */
   bool success() const { return record.status == PlanStatus::Success; }
 };
 
 /** Runs the pipeline on a prepared problem (collision models built; its timeBudgetS is the
- *  front-end budget). Optimizer keys read here: `verify_retries` (default 2) and
- *  `retry_weight_factor` (default 10): after a failed verification the optimizer is rebuilt with
- *  `penalty_scale` multiplied by the factor, while the total budget lasts. */
+ *  front-end budget): build both plugins, front-end, optimizer and verification attempts under
+ *  the pipeline's RetryPolicy (retry k asks the optimizer for a copy with its penalties raised
+ *  by weight_factor^k), then the metrics with the optimizer's objective weights. */
 PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& pipeline,
                               const PluginRegistry& registry, const PlanRunOptions& options = {});
 
@@ -53,12 +50,5 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
 PlanRunResult runPlanPipeline(ScenePtr scene, RobotModelPtr robot, const PipelineConfig& pipeline,
                               const PluginRegistry& registry, const QueryOverrides& overrides,
                               const PlanRunOptions& options = {});
-
-/** The metric weights (sorr_weight, time_weight, yaw) the pipeline's optimizer uses, so the
- *  reported costs are the optimised objective's. */
-MetricOptions metricOptionsFor(const PipelineConfig& pipeline);
-
-/** YAML -> JSON for parameter blocks (numbers and booleans typed, the rest strings). */
-nlohmann::json yamlToJson(const YAML::Node& node);
 
 }  // namespace morphplan

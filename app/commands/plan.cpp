@@ -81,14 +81,10 @@ int runPlan(const PlanArgs& a) {
             << toString(pipeline.radiusMode) << ")\n";
   const PlanRunResult run = runPlanPipeline(scene, robot, pipeline, registry, overrides, options);
   const PlanRecord& rec = run.record;
-  nlohmann::json j = toJson(rec);
-  if (a.frontendOnly) j["frontend_only"] = true;
-  j["attempts"] = run.attempts;
-  j["wall_time_s"] = run.wallTimeS;
-  writeFileAtomically(a.out, j.dump(1) + "\n");
+  writeFileAtomically(a.out, toJson(rec).dump(1) + "\n");
   if (!a.csv.empty()) writeFileAtomically(a.csv, samplesCsv(rec));
   std::cerr << "status " << toString(rec.status) << (rec.message.empty() ? "" : ": ") << rec.message << " ("
-            << run.wallTimeS << " s)\n";
+            << rec.wallTimeS << " s)\n";
   if (rec.status == PlanStatus::Success && !a.frontendOnly) {
     std::cout << "status success\n";
     for (const char* key :

@@ -8,6 +8,7 @@ limits: {max_vel: 1.0, max_acc: 2.0, max_radius_rate: 0.3, max_radius_acc: 1.0}
 safety_margin_m: 0.02
 body: {n_theta: 24, n_l: 2, payload: true, payload_spacing_m: 0.04}
 time_budget_s: {frontend: 1.0, optimizer: 1.0, total: 3.0}
+retry: {max_retries: 2, weight_factor: 10, widen_margin_on_collision: true}
 frontend:
   type: kinodynamic_astar
   params: {}
@@ -36,5 +37,3 @@ optimizer:
     radius_variable_scale: 0.1
     line_search: backtracking_wolfe
     initial_time_scaling: false
-    verify_retries: 2
-    retry_weight_factor: 10

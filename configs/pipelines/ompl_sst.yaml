@@ -6,6 +6,7 @@ limits: {max_vel: 2.0, max_acc: 3.0, max_radius_rate: 0.3, max_radius_acc: 1.0}
 safety_margin_m: 0.05
 body: {n_theta: 16, n_l: 2}
 time_budget_s: {frontend: 3.0, optimizer: 1.0, total: 5.0}
+retry: {max_retries: 2, weight_factor: 10, widen_margin_on_collision: true}
 frontend:
   type: ompl_sst
   params:
@@ -41,5 +42,3 @@ optimizer:
     radius_variable_scale: 0.1
     line_search: backtracking_wolfe
     initial_time_scaling: false
-    verify_retries: 2
-    retry_weight_factor: 10

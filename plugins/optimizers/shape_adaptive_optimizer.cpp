@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/errors.h"
 #include "plugins/optimizers/time_map.h"
@@ -49,10 +50,23 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
                  : ls == "backtracking_wolfe"        ? LBFGS_LINESEARCH_BACKTRACKING_WOLFE
                  : ls == "backtracking_strong_wolfe" ? LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE
                                                      : LBFGS_LINESEARCH_BACKTRACKING_ARMIJO;
-  // Consumed by the plan pipeline (plugins/plan_pipeline.h); validated here.
-  params.getInt("verify_retries", 2, 0, 10);
-  params.getPositive("retry_weight_factor", 10.0);
   return o;
+}
+
+ObjectiveWeights ShapeAdaptiveOptimizer::objectiveWeights() const {
+  ObjectiveWeights w;
+  w.sorrWeight = options_.weights.sorr;
+  w.timeWeight = options_.timeWeight;
+  w.yaw = options_.yaw;
+  return w;
+}
+
+TrajectoryOptimizerPtr ShapeAdaptiveOptimizer::withPenaltiesRaised(double factor) const {
+  if (!std::isfinite(factor) || factor <= 0.0)
+    throw std::invalid_argument("withPenaltiesRaised: factor must be finite and > 0");
+  ShapeAdaptiveOptions raised = options_;
+  raised.penaltyScale *= factor;
+  return std::make_unique<ShapeAdaptiveOptimizer>(std::move(raised));
 }
 
 MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,

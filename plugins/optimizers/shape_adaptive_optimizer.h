@@ -32,7 +32,8 @@ struct ShapeAdaptiveOptions {
   /** [weight_vel], [weight_acc], [weight_radius_rate], [weight_radius_acc], [weight_radius_range],
    *  [weight_safety], [weight_bounds], [sorr_weight]. */
   PenaltyWeights weights;
-  /** [penalty_scale]: multiplies every constraint weight (the pipeline raises it on retries). */
+  /** [penalty_scale]: multiplies every constraint weight (a retry raises it through
+   *  withPenaltiesRaised). */
   double penaltyScale = 1.0;
   /** [yaw] heading of the attitude R(a), rad. */
   double yaw = 0.0;
@@ -52,7 +53,8 @@ struct ShapeAdaptiveOptions {
   /** [initial_time_scaling]: 1-D search of a uniform time scale of the warm start first. */
   bool timeScaling = false;
 
-  /** Reads every key (unknown ones are rejected by the registry). */
+  /** Reads and validates every key once (unknown ones are rejected by the registry's
+   *  Params::finish). */
   static ShapeAdaptiveOptions fromParams(const Params& params);
 };
 
@@ -68,6 +70,10 @@ class ShapeAdaptiveOptimizer : public TrajectoryOptimizer {
  public:
   explicit ShapeAdaptiveOptimizer(ShapeAdaptiveOptions options) : options_(std::move(options)) {}
   OptimizerResult optimize(const PlanningProblem& problem, const FrontEndResult& warmStart) override;
+  /** sorr_weight, time_weight and yaw of the options. */
+  ObjectiveWeights objectiveWeights() const override;
+  /** The same options with penalty_scale multiplied by `factor`. */
+  TrajectoryOptimizerPtr withPenaltiesRaised(double factor) const override;
   /** Options in use. */
   const ShapeAdaptiveOptions& options() const { return options_; }
 

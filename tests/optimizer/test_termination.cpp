@@ -116,7 +116,7 @@ TEST(Termination, PipelineTurnsAnOptimizerTimeoutIntoATimeoutPlan) {
   const PlanRunResult run = runPlanPipeline(p, cfg, registry, options);
   if (!run.record.frontend.success()) GTEST_SKIP() << "no front-end path: " << run.record.frontend.message;
   EXPECT_EQ(run.record.status, PlanStatus::Timeout) << run.record.message;
-  EXPECT_EQ(run.attempts, 1) << "a timeout must not be retried with raised weights";
+  EXPECT_EQ(run.record.attempts, 1) << "a timeout must not be retried with raised weights";
   EXPECT_NE(run.record.message.find("wall-clock budget"), std::string::npos) << run.record.message;
   EXPECT_TRUE(run.record.trajectory.empty()) << "an unverified trajectory must not be the plan";
 }

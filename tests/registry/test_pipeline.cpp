@@ -85,3 +85,53 @@ TEST(Pipeline, ShippedPipelinesLoad) {
   }
   EXPECT_GT(n, 0);
 }
+
+TEST(PipelineRetry, DefaultsAreTheFormerBehaviour) {
+  const PipelineConfig cfg = loadPipeline(writeTemp("no_retry.yaml", "mode: adaptive\n"));
+  EXPECT_EQ(cfg.retry.maxRetries, 2);
+  EXPECT_DOUBLE_EQ(cfg.retry.weightFactor, 10.0);
+  EXPECT_TRUE(cfg.retry.widenMarginOnCollision);
+  const PipelineConfig empty = loadPipeline(writeTemp("empty_retry.yaml", "retry: {}\n"));
+  EXPECT_EQ(empty.retry.maxRetries, 2);
+}
+
+TEST(PipelineRetry, ReadsEveryKey) {
+  const PipelineConfig cfg = loadPipeline(writeTemp(
+      "retry.yaml", "retry: {max_retries: 5, weight_factor: 3.5, widen_margin_on_collision: false}\n"));
+  EXPECT_EQ(cfg.retry.maxRetries, 5);
+  EXPECT_DOUBLE_EQ(cfg.retry.weightFactor, 3.5);
+  EXPECT_FALSE(cfg.retry.widenMarginOnCollision);
+  EXPECT_EQ(loadPipeline(writeTemp("retry0.yaml", "retry: {max_retries: 0}\n")).retry.maxRetries, 0);
+}
+
+TEST(PipelineRetry, BadValuesAndUnknownKeysNameTheKey) {
+  EXPECT_NE(errorOf(writeTemp("r1.yaml", "retry: {max_retry: 1}\n")).find("retry: unknown key(s): max_retry"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r2.yaml", "retry: {max_retries: 11}\n")).find("retry.max_retries"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r3.yaml", "retry: {max_retries: -1}\n")).find("retry.max_retries"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r4.yaml", "retry: {weight_factor: 0.5}\n"))
+                .find("retry.weight_factor: must be >= 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r5.yaml", "retry: {weight_factor: .nan}\n")).find("retry.weight_factor"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r6.yaml", "retry: {widen_margin_on_collision: maybe}\n"))
+                .find("retry.widen_margin_on_collision"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeTemp("r7.yaml", "retry: 3\n")).find("retry"), std::string::npos);
+}
+
+TEST(PipelineRetry, FormerOptimizerKeysSayWhereTheyMoved) {
+  const std::string retries = errorOf(
+      writeTemp("old1.yaml", "optimizer: {type: minco_shape_adaptive, params: {verify_retries: 2}}\n"));
+  EXPECT_NE(retries.find("optimizer.params.verify_retries: moved to the pipeline's retry block"),
+            std::string::npos)
+      << retries;
+  EXPECT_NE(retries.find("max_retries"), std::string::npos) << retries;
+  const std::string factor = errorOf(
+      writeTemp("old2.yaml", "optimizer: {type: minco_shape_adaptive, params: {retry_weight_factor: 10}}\n"));
+  EXPECT_NE(factor.find("optimizer.params.retry_weight_factor: moved"), std::string::npos) << factor;
+  EXPECT_NE(factor.find("weight_factor"), std::string::npos) << factor;
+  EXPECT_EQ(factor.find('\n'), std::string::npos) << "one line";
+}

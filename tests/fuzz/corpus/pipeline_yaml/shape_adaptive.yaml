@@ -6,6 +6,7 @@ limits: {max_vel: 2.0, max_acc: 3.0, max_radius_rate: 0.3, max_radius_acc: 1.0}
 safety_margin_m: 0.05
 body: {n_theta: 16, n_l: 2}
 time_budget_s: {frontend: 1.0, optimizer: 0.5, total: 3.0}
+retry: {max_retries: 2, weight_factor: 10, widen_margin_on_collision: true}
 frontend:
   type: kinodynamic_astar
   params: {}
@@ -27,5 +28,3 @@ optimizer:
     weight_bounds: 10000
     lbfgs_memory: 32
     rel_cost_tolerance: 1.0e-5
-    verify_retries: 2
-    retry_weight_factor: 10
