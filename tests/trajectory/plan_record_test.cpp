@@ -91,9 +91,12 @@ class PlanRecordTest : public ::testing::Test {
 TEST_F(PlanRecordTest, HasTheContractKeys) {
   const json j = toJson(makePlan());
   for (const char* key : {"status", "pipeline", "seed", "scene", "frontend", "metrics", "trajectory",
-                          "radius_mode", "payload", "message"})
+                          "radius_mode", "payload", "message", "attempts", "wall_time_s"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 10u);
+  EXPECT_EQ(j.size(), 12u) << "frontend_only is written only for a --frontend-only plan";
+  PlanRecord frontendOnly = makePlan();
+  frontendOnly.frontendOnly = true;
+  EXPECT_EQ(toJson(frontendOnly)["frontend_only"], true);
   EXPECT_EQ(j["status"], "success");
   EXPECT_EQ(j["scene"]["bounds"]["max"][0], 10.1);
   EXPECT_EQ(j["frontend"]["waypoints"][2].size(), 5u);
