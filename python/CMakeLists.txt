@@ -27,7 +27,9 @@ set(MORPHPLAN_PYTHON_EXECUTABLE ${PYTHON_EXECUTABLE} PARENT_SCOPE)
 # importable with PYTHONPATH=build/python.
 set(_pkg ${PROJECT_BINARY_DIR}/python/morphplan)
 file(GLOB _bindings CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
-pybind11_add_module(morphplan_python ${_bindings})
+# NO_EXTRAS: no -flto (its serial LTRANS note is the only warning the build would print, and the
+# module is a thin binding: link-time optimisation buys nothing here).
+pybind11_add_module(morphplan_python NO_EXTRAS ${_bindings})
 set_target_properties(morphplan_python PROPERTIES OUTPUT_NAME _morphplan LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 target_include_directories(morphplan_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphplan_python PRIVATE morphplan_bench morphplan_pipeline morphplan_warnings)

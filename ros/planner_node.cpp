@@ -169,7 +169,7 @@ nav_msgs::Path PlannerNode::planAndPublish(const std::optional<Eigen::Vector3d>&
       ROS_WARN_STREAM("morphplan: " << toString(run.record.status) << ": " << run.record.message);
     }
     std_msgs::String status;
-    status.data = planSummaryJson(run.record, run.attempts, run.wallTimeS);
+    status.data = planSummaryJson(run.record, run.record.attempts, run.record.wallTimeS);
     status_.publish(status);
     return run.success() ? path : nav_msgs::Path();
   } catch (const InputError& e) {

@@ -26,8 +26,8 @@ struct PyPlanResult {
   std::string json() const {
     nlohmann::json j = toJson(run.record);
     if (frontendOnly) j["frontend_only"] = true;
-    j["attempts"] = run.attempts;
-    j["wall_time_s"] = run.wallTimeS;
+    j["attempts"] = run.record.attempts;
+    j["wall_time_s"] = run.record.wallTimeS;
     return j.dump(1) + "\n";
   }
 };
@@ -122,8 +122,8 @@ void bindPlan(py::module_& m) {
       .def_property_readonly(
           "metrics", [](const PyPlanResult& r) { return r.run.record.metrics; },
           "Metrics by contract name (pce, rce, sorr, total_cost, duration_s, ...)")
-      .def_property_readonly("attempts", [](const PyPlanResult& r) { return r.run.attempts; })
-      .def_property_readonly("wall_time_s", [](const PyPlanResult& r) { return r.run.wallTimeS; })
+      .def_property_readonly("attempts", [](const PyPlanResult& r) { return r.run.record.attempts; })
+      .def_property_readonly("wall_time_s", [](const PyPlanResult& r) { return r.run.record.wallTimeS; })
       .def_property_readonly("radius_mode", [](const PyPlanResult& r) { return r.run.record.radiusMode; })
       .def_property_readonly(
           "samples", [](const PyPlanResult& r) { return samples(r.run.record); },
