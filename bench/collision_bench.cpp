@@ -73,7 +73,9 @@ std::string fmt(double x, int precision) {
 
 }  // namespace
 
-CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std::ostream& progress) {
+namespace {
+
+void validate(const CollisionBenchOptions& options) {
   if (options.samples < 1) throw InputError("--samples", "must be at least 1");
   if (options.nTheta.empty() || options.nL.empty())
     throw InputError("--n-theta/--n-l", "need at least one value");
@@ -83,6 +85,78 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
     if (n < 1) throw InputError("--n-l", "values must be at least 1, got " + std::to_string(n));
   if (!(options.rMin > 0.0 && options.rMax >= options.rMin))
     throw InputError("radius range", "need 0 < r_min <= r_max");
+}
+
+// States with the body origin near an obstacle surface and the whole body inside the
+// bounds (leaving the bounds is a collision for FCL only, which would not be a fair count).
+std::vector<State> nearObstacleStates(const Scene& scene, const DistanceField& field,
+                                      const ShapeClearance& reference, const CollisionBenchOptions& options) {
+  const double bound = reference.boundingRadius(options.rMax);
+  std::vector<State> states;
+  Rng rng(options.seed);
+  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
+  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
+  const long maxAttempts = 2000L * options.samples;
+  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(states.size()) < options.samples;
+       ++attempt) {
+    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                            rng.uniform(lo.z(), hi.z()));
+    const double r = rng.uniform(options.rMin, options.rMax);
+    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double yaw = rng.uniform(-M_PI, M_PI);
+    if (field.distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
+    State s;
+    s.pose.position = p;
+    s.pose.radius = r;
+    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    states.push_back(s);
+  }
+  if (states.empty()) throw InputError("scene", "no state near an obstacle was found");
+  return states;
+}
+
+// One sampling's row: its clearance timed on every state and compared with the FCL verdicts.
+CollisionBenchRow samplingRow(const DistanceFieldPtr& field, const BodyShape& shape, int nTheta, int nL,
+                              const std::vector<State>& states, const std::vector<char>& hit, double fclNs,
+                              std::size_t collisions, const CollisionBenchOptions& options) {
+  std::vector<double> clearance(states.size());
+  BodySampling sampling;
+  sampling.nTheta = nTheta;
+  sampling.nL = nL;
+  const ShapeClearance model(field, shape, sampling);
+  CollisionBenchRow row;
+  row.nTheta = nTheta;
+  row.nL = nL;
+  row.points = model.samples().size();
+  row.states = states.size();
+  row.fclCollisions = collisions;
+  row.fclNs = fclNs;
+  row.clearanceNs = bestPassNs(states.size(), [&] {
+    for (std::size_t i = 0; i < states.size(); ++i)
+      clearance[i] =
+          model.evaluate(states[i].pose.position, states[i].pose.radius, states[i].pose.rotation).clearance;
+  });
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const bool h = hit[i] != 0;
+    if (h && clearance[i] >= 0.0) {
+      ++row.missed;
+      row.worstMissedClearance = std::max(row.worstMissedClearance, clearance[i]);
+    }
+    if (!h && clearance[i] < 0.0) ++row.falseAlarms;
+    if (h && clearance[i] >= options.margin) ++row.missedAtMargin;
+    if (!h && clearance[i] < options.margin) ++row.falseAlarmsAtMargin;
+  }
+  return row;
+}
+
+}  // namespace
+
+CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std::ostream& progress) {
+  validate(options);
 
   Scene scene;
   if (options.scenePath.empty()) {
@@ -104,34 +178,8 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
   shape.payload = options.payload;
   const FclCollisionChecker checker(scene, shape);
   const ShapeClearance reference(field, shape);
-  const double bound = reference.boundingRadius(options.rMax);
 
-  // States with the body origin near an obstacle surface and the whole body inside the
-  // bounds (leaving the bounds is a collision for FCL only, which would not be a fair count).
-  std::vector<State> states;
-  Rng rng(options.seed);
-  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
-  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
-  const long maxAttempts = 2000L * options.samples;
-  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(states.size()) < options.samples;
-       ++attempt) {
-    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
-                            rng.uniform(lo.z(), hi.z()));
-    const double r = rng.uniform(options.rMin, options.rMax);
-    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double yaw = rng.uniform(-M_PI, M_PI);
-    if (field->distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
-    State s;
-    s.pose.position = p;
-    s.pose.radius = r;
-    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
-    states.push_back(s);
-  }
-  if (states.empty()) throw InputError("scene", "no state near an obstacle was found");
+  const std::vector<State> states = nearObstacleStates(scene, *field, reference, options);
   progress << "bench collision: " << states.size() << " states near obstacles\n";
 
   // The exact verdicts, timed.
@@ -142,36 +190,10 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
   std::size_t collisions = 0;
   for (const char h : hit) collisions += h;
 
-  std::vector<double> clearance(states.size());
   for (const int nTheta : options.nTheta) {
     for (const int nL : options.nL) {
-      BodySampling sampling;
-      sampling.nTheta = nTheta;
-      sampling.nL = nL;
-      const ShapeClearance model(field, shape, sampling);
-      CollisionBenchRow row;
-      row.nTheta = nTheta;
-      row.nL = nL;
-      row.points = model.samples().size();
-      row.states = states.size();
-      row.fclCollisions = collisions;
-      row.fclNs = fclNs;
-      row.clearanceNs = bestPassNs(states.size(), [&] {
-        for (std::size_t i = 0; i < states.size(); ++i)
-          clearance[i] =
-              model.evaluate(states[i].pose.position, states[i].pose.radius, states[i].pose.rotation)
-                  .clearance;
-      });
-      for (std::size_t i = 0; i < states.size(); ++i) {
-        const bool h = hit[i] != 0;
-        if (h && clearance[i] >= 0.0) {
-          ++row.missed;
-          row.worstMissedClearance = std::max(row.worstMissedClearance, clearance[i]);
-        }
-        if (!h && clearance[i] < 0.0) ++row.falseAlarms;
-        if (h && clearance[i] >= options.margin) ++row.missedAtMargin;
-        if (!h && clearance[i] < options.margin) ++row.falseAlarmsAtMargin;
-      }
+      const CollisionBenchRow row =
+          samplingRow(field, shape, nTheta, nL, states, hit, fclNs, collisions, options);
       progress << "bench collision: N_theta " << nTheta << " N_l " << nL << ": missed " << row.missed
                << ", false alarms " << row.falseAlarms << ", " << fmt(row.clearanceNs, 0) << " ns/query\n";
       result.rows.push_back(row);

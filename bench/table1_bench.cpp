@@ -95,6 +95,49 @@ std::string table1Markdown(const std::vector<Table1Row>& rows, const Table1Optio
   return md.str();
 }
 
+namespace {
+
+// The row's means over the runs where every mode verified (`sums`: metric -> sum over them),
+// and its planning time over all runs.
+void finishMeans(Table1Row& r, std::map<std::string, double>& sums) {
+  const double n = std::max(1, r.commonRuns);
+  auto mean = [&](const char* key) { return sums[key] / n; };
+  r.pce = mean("pce");
+  r.rce = mean("rce");
+  r.sorr = mean("sorr");
+  r.timeCost = mean("time_cost");
+  r.totalCost = mean("total_cost");
+  r.energyKj = mean("energy_kj");
+  r.planningTimeS = mean("planning_time_s");
+  r.planningTimeAllS /= std::max(1, r.runs);
+}
+
+std::string table1Csv(const std::vector<Table1Row>& rows) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "mode,runs,successes,success_rate,common_runs,pce,rce,sorr,time_cost,total_cost,energy_kj,planning_"
+         "time_s\n";
+  for (const auto& r : rows)
+    csv << r.mode << ',' << r.runs << ',' << r.successes << ',' << double(r.successes) / r.runs << ','
+        << r.commonRuns << ',' << r.pce << ',' << r.rce << ',' << r.sorr << ',' << r.timeCost << ','
+        << r.totalCost << ',' << r.energyKj << ',' << r.planningTimeAllS << '\n';
+  return csv.str();
+}
+
+// Writes dir/name through a temporary file, so a failure leaves no partial file.
+void writeOutput(const std::string& dir, const std::string& name, const std::string& text) {
+  const fs::path p = fs::path(dir) / name;
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    if (!out) throw InputError(p.string(), "cannot write file");
+  }
+  fs::rename(tmp, p);
+}
+
+}  // namespace
+
 std::vector<Table1Row> runTable1(const Table1Options& options) {
   if (options.runs < 1) throw InputError("--runs", "must be at least 1");
   if (options.outDir.empty()) throw InputError("--out", "an output directory is required");
@@ -160,40 +203,10 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
     }
     progressBar(options.progress, k + 1, options.runs);
   }
-  for (int m = 0; m < nModes; ++m) {
-    Table1Row& r = rows[m];
-    const double n = std::max(1, r.commonRuns);
-    auto mean = [&](const char* key) { return sums[m][key] / n; };
-    r.pce = mean("pce");
-    r.rce = mean("rce");
-    r.sorr = mean("sorr");
-    r.timeCost = mean("time_cost");
-    r.totalCost = mean("total_cost");
-    r.energyKj = mean("energy_kj");
-    r.planningTimeS = mean("planning_time_s");
-    r.planningTimeAllS /= std::max(1, r.runs);
-  }
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "mode,runs,successes,success_rate,common_runs,pce,rce,sorr,time_cost,total_cost,energy_kj,planning_"
-         "time_s\n";
-  for (const auto& r : rows)
-    csv << r.mode << ',' << r.runs << ',' << r.successes << ',' << double(r.successes) / r.runs << ','
-        << r.commonRuns << ',' << r.pce << ',' << r.rce << ',' << r.sorr << ',' << r.timeCost << ','
-        << r.totalCost << ',' << r.energyKj << ',' << r.planningTimeAllS << '\n';
-  auto write = [&](const std::string& name, const std::string& text) {
-    const fs::path p = fs::path(options.outDir) / name;
-    const fs::path tmp = p.string() + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc);
-      out << text;
-      if (!out) throw InputError(p.string(), "cannot write file");
-    }
-    fs::rename(tmp, p);
-  };
-  write("table1_runs.csv", runsCsv.str());
-  write("table1.csv", csv.str());
-  write("table1.md", "# Table I (measured)\n\n" + table1Markdown(rows, options));
+  for (int m = 0; m < nModes; ++m) finishMeans(rows[m], sums[m]);
+  writeOutput(options.outDir, "table1_runs.csv", runsCsv.str());
+  writeOutput(options.outDir, "table1.csv", table1Csv(rows));
+  writeOutput(options.outDir, "table1.md", "# Table I (measured)\n\n" + table1Markdown(rows, options));
   return rows;
 }
 

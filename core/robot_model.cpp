@@ -114,56 +114,66 @@ Eigen::Matrix3d linkInertia(const urdf::Inertial& in, const Eigen::Matrix3d& fra
 
 }  // namespace
 
-std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, const std::string& yamlPath) {
-  const urdf::ModelInterfaceSharedPtr urdfModel = parseUrdf(urdfPath);
-  std::shared_ptr<RobotModel> robot(new RobotModel());
+namespace {
 
-  // The actuated joint and the joints that follow it.
-  const urdf::JointConstSharedPtr morph = urdfModel->getJoint("morph");
+// The actuated joint 'morph': prismatic, not a mimic, with finite limits 0 < lower < upper
+// (r_min, r_max).
+void readMorphLimits(const urdf::ModelInterface& model, const std::string& urdfPath, double& rMin,
+                     double& rMax) {
+  const urdf::JointConstSharedPtr morph = model.getJoint("morph");
   if (!morph) throw InputError(urdfPath, "joint 'morph' is missing (the actuated prismatic joint)");
   if (morph->type != urdf::Joint::PRISMATIC) throw InputError(urdfPath, "joint 'morph' must be prismatic");
   if (morph->mimic) throw InputError(urdfPath, "joint 'morph' must not itself be a <mimic>");
   if (!morph->limits) throw InputError(urdfPath, "joint 'morph' has no <limit>");
   requireFinite(morph->limits->lower, urdfPath + ": joint 'morph' limit lower");
   requireFinite(morph->limits->upper, urdfPath + ": joint 'morph' limit upper");
-  robot->rMin_ = morph->limits->lower;
-  robot->rMax_ = morph->limits->upper;
-  if (!(robot->rMin_ > 0.0)) throw InputError(urdfPath, "joint 'morph' limit lower (r_min) must be > 0");
-  if (!(robot->rMin_ < robot->rMax_))
-    throw InputError(urdfPath, "joint 'morph' limits need lower (r_min) < upper (r_max)");
+  rMin = morph->limits->lower;
+  rMax = morph->limits->upper;
+  if (!(rMin > 0.0)) throw InputError(urdfPath, "joint 'morph' limit lower (r_min) must be > 0");
+  if (!(rMin < rMax)) throw InputError(urdfPath, "joint 'morph' limits need lower (r_min) < upper (r_max)");
+}
 
-  // Flatten the tree depth-first from the root so parents precede children.
-  std::map<std::string, int> index;
+// The joint into a link: its origin, and for a prismatic joint (morph or a mimic of it) its
+// axis and the mimic relation; counts the mimics.
+void readParentJoint(const urdf::Joint& joint, const std::string& urdfPath, RobotModel::LinkData& data,
+                     int& mimicCount) {
+  const std::string jwhere = urdfPath + ": joint '" + joint.name + "'";
+  data.jointOrigin = toIsometry(joint.parent_to_joint_origin_transform, jwhere + " origin");
+  if (joint.type == urdf::Joint::PRISMATIC) {
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    for (int i = 0; i < 3; ++i) requireFinite(axis[i], jwhere + " axis");
+    if (axis.norm() < 1e-9) throw InputError(jwhere, "axis must be non-zero");
+    data.axis = axis.normalized();
+    if (joint.name == "morph") {
+      data.multiplier = 1.0;
+    } else if (joint.mimic && joint.mimic->joint_name == "morph") {
+      requireFinite(joint.mimic->multiplier, jwhere + " mimic multiplier");
+      requireFinite(joint.mimic->offset, jwhere + " mimic offset");
+      data.multiplier = joint.mimic->multiplier;
+      data.offset = joint.mimic->offset;
+      ++mimicCount;
+    } else {
+      throw InputError(jwhere, "prismatic joints must be 'morph' or <mimic joint=\"morph\">");
+    }
+  } else if (joint.type != urdf::Joint::FIXED) {
+    throw InputError(jwhere, "only prismatic and fixed joints are supported");
+  }
+}
+
+// The tree flattened depth-first from the root so parents precede children; `index` maps link
+// names to positions. Exactly three joints must mimic 'morph'.
+void flattenLinks(const urdf::ModelInterface& model, const std::string& urdfPath,
+                  std::vector<std::shared_ptr<RobotModel::LinkData>>& links, std::vector<std::string>& names,
+                  std::map<std::string, int>& index) {
   int mimicCount = 0;
   std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link,
                                                                         int parent) {
     const std::string where = urdfPath + ": link '" + link->name + "'";
-    auto data = std::make_shared<LinkData>();
+    auto data = std::make_shared<RobotModel::LinkData>();
     data->name = link->name;
     data->parent = parent;
-    if (const urdf::JointConstSharedPtr joint = link->parent_joint) {
-      const std::string jwhere = urdfPath + ": joint '" + joint->name + "'";
-      data->jointOrigin = toIsometry(joint->parent_to_joint_origin_transform, jwhere + " origin");
-      if (joint->type == urdf::Joint::PRISMATIC) {
-        const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-        for (int i = 0; i < 3; ++i) requireFinite(axis[i], jwhere + " axis");
-        if (axis.norm() < 1e-9) throw InputError(jwhere, "axis must be non-zero");
-        data->axis = axis.normalized();
-        if (joint->name == "morph") {
-          data->multiplier = 1.0;
-        } else if (joint->mimic && joint->mimic->joint_name == "morph") {
-          requireFinite(joint->mimic->multiplier, jwhere + " mimic multiplier");
-          requireFinite(joint->mimic->offset, jwhere + " mimic offset");
-          data->multiplier = joint->mimic->multiplier;
-          data->offset = joint->mimic->offset;
-          ++mimicCount;
-        } else {
-          throw InputError(jwhere, "prismatic joints must be 'morph' or <mimic joint=\"morph\">");
-        }
-      } else if (joint->type != urdf::Joint::FIXED) {
-        throw InputError(jwhere, "only prismatic and fixed joints are supported");
-      }
-    }
+    if (const urdf::JointConstSharedPtr joint = link->parent_joint)
+      readParentJoint(*joint, urdfPath, *data, mimicCount);
     if (!link->inertial) throw InputError(where, "has no <inertial>");
     const urdf::Inertial& in = *link->inertial;
     requireFinite(in.mass, where + " mass");
@@ -173,27 +183,27 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
     data->com = frame.translation();
     data->inertia = linkInertia(in, frame.linear(), where);
 
-    const int self = static_cast<int>(robot->links_.size());
+    const int self = static_cast<int>(links.size());
     index[link->name] = self;
-    robot->links_.push_back(data);
-    robot->linkNames_.push_back(link->name);
+    links.push_back(data);
+    names.push_back(link->name);
     for (const urdf::LinkSharedPtr& child : link->child_links) visit(child, self);
   };
-  if (!urdfModel->getRoot()) throw InputError(urdfPath, "no root link");
-  visit(urdfModel->getRoot(), -1);
+  if (!model.getRoot()) throw InputError(urdfPath, "no root link");
+  visit(model.getRoot(), -1);
   if (mimicCount != 3)
     throw InputError(urdfPath,
                      "expected 3 joints with <mimic joint=\"morph\">, found " + std::to_string(mimicCount));
+}
 
-  // Actuator YAML.
-  const Params yaml(loadYamlFile(yamlPath), yamlPath);
-  // Every figure must be in the file: a forgotten key must not fall back to a built-in value.
+// The actuator figures of the YAML; every one must be in the file (a forgotten key must not
+// fall back to a built-in value).
+void readActuators(const Params& yaml, const std::string& yamlPath, ActuatorParams& a) {
   for (const char* key :
        {"thrust_coefficient_n_per_rpm2", "torque_coefficient_nm_per_rpm2", "motor_time_constant_s",
         "rotor_thrust_min_n", "rotor_thrust_max_n", "servo_time_constant_s", "servo_angle_at_min_radius_rad",
         "servo_angle_at_max_radius_rad", "rotors", "collision_height_m"})
     if (!yaml.has(key)) throw InputError(yamlPath + "." + key, "missing key");
-  ActuatorParams& a = robot->actuators_;
   a.thrustCoefficient = yaml.getPositive("thrust_coefficient_n_per_rpm2", a.thrustCoefficient);
   a.torqueCoefficient = yaml.getPositive("torque_coefficient_nm_per_rpm2", a.torqueCoefficient);
   a.motorTimeConstant = yaml.getPositive("motor_time_constant_s", a.motorTimeConstant);
@@ -208,7 +218,12 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
     throw InputError(yamlPath + ".servo_angle_at_max_radius_rad",
                      "must differ from servo_angle_at_min_radius_rad");
   a.collisionHeight = yaml.getPositive("collision_height_m", a.collisionHeight);
+}
 
+// The four rotors of the YAML (`rotors`: {link, spin}), each a distinct link of the URDF.
+void readRotors(const Params& yaml, const std::string& yamlPath, const std::string& urdfPath,
+                std::map<std::string, int>& index, std::array<std::string, 4>& rotorLinks,
+                std::array<int, 4>& rotorIndex, ActuatorParams& a) {
   const YAML::Node rotors = yaml.raw("rotors");
   if (!rotors || !rotors.IsSequence() || rotors.size() != 4)
     throw InputError(yamlPath + ".rotors", "expected a list of 4 {link, spin} entries");
@@ -218,27 +233,45 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, 
     if (!index.count(link))
       throw InputError(rotor.context() + ".link", "no link '" + link + "' in " + urdfPath);
     for (std::size_t k = 0; k < j; ++k)
-      if (robot->rotorLinks_[k] == link)
+      if (rotorLinks[k] == link)
         throw InputError(rotor.context() + ".link", "rotor '" + link + "' listed twice");
     const int spin = rotor.getInt("spin", 0, -1, 1);
     if (spin == 0) throw InputError(rotor.context() + ".spin", "must be +1 or -1");
     rotor.finish();
-    robot->rotorLinks_[j] = link;
-    robot->rotorIndex_[j] = index[link];
+    rotorLinks[j] = link;
+    rotorIndex[j] = index[link];
     a.spinDirections[j] = spin;
   }
-  yaml.finish();
+}
 
-  // The URDF collision cylinder, when present, must agree with the YAML height.
-  const urdf::LinkConstSharedPtr root = urdfModel->getRoot();
+// The URDF collision cylinder, when present, must agree with the YAML height.
+void checkCollisionHeight(const urdf::ModelInterface& model, const std::string& urdfPath,
+                          const std::string& yamlPath, double collisionHeight) {
+  const urdf::LinkConstSharedPtr root = model.getRoot();
   if (root->collision && root->collision->geometry &&
       root->collision->geometry->type == urdf::Geometry::CYLINDER) {
     const auto* cyl = static_cast<const urdf::Cylinder*>(root->collision->geometry.get());
-    if (std::abs(cyl->length - a.collisionHeight) > 1e-9)
+    if (std::abs(cyl->length - collisionHeight) > 1e-9)
       throw InputError(
           yamlPath + ".collision_height_m",
           "disagrees with the collision cylinder length of link '" + root->name + "' in " + urdfPath);
   }
+}
+
+}  // namespace
+
+std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdfPath, const std::string& yamlPath) {
+  const urdf::ModelInterfaceSharedPtr urdfModel = parseUrdf(urdfPath);
+  std::shared_ptr<RobotModel> robot(new RobotModel());
+  readMorphLimits(*urdfModel, urdfPath, robot->rMin_, robot->rMax_);
+  std::map<std::string, int> index;
+  flattenLinks(*urdfModel, urdfPath, robot->links_, robot->linkNames_, index);
+  const Params yaml(loadYamlFile(yamlPath), yamlPath);
+  ActuatorParams& a = robot->actuators_;
+  readActuators(yaml, yamlPath, a);
+  readRotors(yaml, yamlPath, urdfPath, index, robot->rotorLinks_, robot->rotorIndex_, a);
+  yaml.finish();
+  checkCollisionHeight(*urdfModel, urdfPath, yamlPath, a.collisionHeight);
 
   // Thrust must point along body z, and the layout must be controllable over the whole range.
   for (double r : {robot->rMin_, robot->rMax_}) {

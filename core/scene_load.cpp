@@ -166,6 +166,45 @@ void requireReasonableGrid(const std::vector<Primitive>& prims, const Bounds& bo
     throw InputError(where, "bounds too large for the octree at this resolution");
 }
 
+// The octree of `map.file` (relative to the scene file), which must be a non-empty .bt or .ot;
+// a `map.resolution` given must be the file's.
+void loadMapFile(const Params& map, const std::string& path, std::optional<double> resolution, Scene& scene) {
+  const std::string file = map.getString("file", "");
+  if (file.empty()) throw InputError(map.context() + ".file", "expected a path");
+  fs::path mapPath(file);
+  if (mapPath.is_relative()) mapPath = fs::path(path).parent_path() / mapPath;
+  scene.mapPath = mapPath.lexically_normal().string();
+  if (!hasExtension(file, ".bt") && !hasExtension(file, ".ot"))
+    throw InputError(map.context() + ".file", "expected a .bt or .ot OctoMap file, got '" + file + "'");
+  try {
+    scene.octree = readOctreeFile(scene.mapPath);
+    requireNotEmpty(scene, scene.mapPath);
+  } catch (const InputError& e) {
+    throw InputError(map.context() + ".file", e.what());  // names the scene and the map file
+  }
+  scene.resolution = scene.octree->getResolution();
+  if (resolution && std::abs(*resolution - scene.resolution) > 1e-9) {
+    std::ostringstream os;
+    os << "is " << *resolution << " but the map file's is " << scene.resolution;
+    throw InputError(map.context() + ".resolution", os.str());
+  }
+}
+
+// `grasp_radius_m`: a finite number > 0.
+double parseGraspRadius(const Params& top, const std::string& path) {
+  const YAML::Node n = top.raw("grasp_radius_m");
+  double r = 0.0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+    r = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(path + ": grasp_radius_m", "expected a number");
+  }
+  if (!std::isfinite(r) || r <= 0.0)
+    throw InputError(path + ": grasp_radius_m", "must be a finite number > 0");
+  return r;
+}
+
 ScenePtr loadYamlScene(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   if (!root.IsMap()) throw InputError(path, "expected a mapping with name, map, bounds, start, goal");
@@ -193,25 +232,7 @@ ScenePtr loadYamlScene(const std::string& path) {
   std::optional<Bounds> bounds;
   if (top.has("bounds")) bounds = parseBounds(top);
   if (map.has("file")) {
-    const std::string file = map.getString("file", "");
-    if (file.empty()) throw InputError(map.context() + ".file", "expected a path");
-    fs::path mapPath(file);
-    if (mapPath.is_relative()) mapPath = fs::path(path).parent_path() / mapPath;
-    scene->mapPath = mapPath.lexically_normal().string();
-    if (!hasExtension(file, ".bt") && !hasExtension(file, ".ot"))
-      throw InputError(map.context() + ".file", "expected a .bt or .ot OctoMap file, got '" + file + "'");
-    try {
-      scene->octree = readOctreeFile(scene->mapPath);
-      requireNotEmpty(*scene, scene->mapPath);
-    } catch (const InputError& e) {
-      throw InputError(map.context() + ".file", e.what());  // names the scene and the map file
-    }
-    scene->resolution = scene->octree->getResolution();
-    if (hasResolution && std::abs(resolution - scene->resolution) > 1e-9) {
-      std::ostringstream os;
-      os << "is " << resolution << " but the map file's is " << scene->resolution;
-      throw InputError(map.context() + ".resolution", os.str());
-    }
+    loadMapFile(map, path, hasResolution ? std::optional<double>(resolution) : std::nullopt, *scene);
     scene->bounds = bounds ? *bounds : treeBox(*scene->octree);
   } else {
     if (scene->primitives.empty())
@@ -226,19 +247,7 @@ ScenePtr loadYamlScene(const std::string& path) {
   if (top.has("start")) scene->start = parseEndpoint(top, "start");
   if (top.has("goal")) scene->goal = parseEndpoint(top, "goal");
   if (top.has("payload")) scene->payload = parsePayload(top);
-  if (top.has("grasp_radius_m")) {
-    const YAML::Node n = top.raw("grasp_radius_m");
-    double r = 0.0;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
-      r = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(path + ": grasp_radius_m", "expected a number");
-    }
-    if (!std::isfinite(r) || r <= 0.0)
-      throw InputError(path + ": grasp_radius_m", "must be a finite number > 0");
-    scene->graspRadius = r;
-  }
+  if (top.has("grasp_radius_m")) scene->graspRadius = parseGraspRadius(top, path);
   top.finish();
   for (const auto* which : {"start", "goal"}) {
     const auto& e = std::string(which) == "start" ? scene->start : scene->goal;

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <iomanip>
 #include <sstream>
 
 #include "core/errors.h"
@@ -93,33 +92,6 @@ ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller,
   result.cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;
-}
-
-std::string trackCsv(const ClosedLoopResult& result, const std::string& controllerName) {
-  std::ostringstream os;
-  os << std::setprecision(9);
-  os << "t,controller,p_ref_x,p_ref_y,p_ref_z,p_x,p_y,p_z,v_ref_x,v_ref_y,v_ref_z,v_x,v_y,v_z,"
-        "q_ref_w,q_ref_x,q_ref_y,q_ref_z,q_w,q_x,q_y,q_z,r_ref,r,thrust_1,thrust_2,thrust_3,thrust_4,"
-        "f_ext_est_x,f_ext_est_y,f_ext_est_z,f_dist_x,f_dist_y,f_dist_z,pos_error\n";
-  for (const TrackRow& r : result.rows) {
-    os << r.t << ',' << controllerName;
-    auto v3 = [&](const Eigen::Vector3d& v) { os << ',' << v.x() << ',' << v.y() << ',' << v.z(); };
-    auto q4 = [&](const Eigen::Quaterniond& q) {
-      os << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
-    };
-    v3(r.pRef);
-    v3(r.p);
-    v3(r.vRef);
-    v3(r.v);
-    q4(r.qRef);
-    q4(r.q);
-    os << ',' << r.rRef << ',' << r.r;
-    for (int i = 0; i < 4; ++i) os << ',' << r.thrusts(i);
-    v3(r.forceEstimate);
-    v3(r.forceTrue);
-    os << ',' << (r.p - r.pRef).norm() << '\n';
-  }
-  return os.str();
 }
 
 }  // namespace morphplan

@@ -1,7 +1,8 @@
 #pragma once
 // Closed-loop run of one controller on the simulator along a reference trajectory: the
 // controller at its own rate (100 Hz), the simulator at 1 kHz, the servo tracking r(t).
-// Used by `morphplan track`, `morphplan bench figure8` and the tests.
+// Used by `morphplan track`, `morphplan bench figure8` and the tests; its log is written as the
+// track CSV by track_csv.h.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
@@ -54,8 +55,5 @@ struct ClosedLoopResult {
 ClosedLoopResult runClosedLoop(RobotModelPtr robot, Controller& controller,
                                const PiecewiseTrajectory& reference, const DisturbanceSettings& disturbances,
                                const ClosedLoopOptions& options);
-
-/** The track CSV (docs/CONTRACT.md "Track CSV"), header included. */
-std::string trackCsv(const ClosedLoopResult& result, const std::string& controllerName);
 
 }  // namespace morphplan

@@ -26,7 +26,7 @@ struct VerificationOptions {
   double endpointTolerance = 1e-3;
   /** Yaw for the attitude, rad. */
   double yaw = 0.0;
-  /** Inflations (m, decreasing) of the grouped collision pre-check, see verifyTrajectory;
+  /** Inflations (m, decreasing) of the grouped collision pre-check (grouped_collision_search.h);
    *  empty = one FCL query per pose. Either way the verdict is the per-pose exact one. */
   std::vector<double> windowInflations{0.10, 0.03};
 };
@@ -34,7 +34,8 @@ struct VerificationOptions {
 /** Outcome; on failure names the check and where it failed. */
 struct VerificationResult {
   bool passed = false;
-  /** "collision", "payload_collision", "max_vel", "max_acc", "max_radius_rate", "max_radius_acc",
+  /** The failed check's name, one of verificationCheckNames() (verification_checks.h):
+   *  "collision", "payload_collision", "max_vel", "max_acc", "max_radius_rate", "max_radius_acc",
    *  "radius_range", "endpoint", "empty" (empty when passed). */
   std::string failedCheck;
   /** Time and position of the first failure. */
@@ -50,21 +51,10 @@ struct VerificationResult {
 };
 
 /** Verifies `trajectory` for `problem` with problem.collision.checker (whose shape carries the
- *  payload when the problem has one).
- *
- *  Grouped collision check (exact, not an approximation). Poses j of a window are compared
- *  with the window's reference pose m: every body point p_j + R_j x (x in the cylinder of
- *  radius r_j, or on the payload) lies within
- *    delta_j = |p_j - p_m| + ||R_j - R_m||_F rho_j + max(0, r_j - r_m),
- *    rho_j = max(sqrt(r_j^2 + h^2/4), payload bounding radius),
- *  of the reference body (the Frobenius norm bounds the spectral one; a radius above r_m is
- *  scaled back radially, which moves a point by r_j - r_m). The reference body grown by
- *  delta >= max_j delta_j is contained in the cylinder of radius r_m + delta and height
- *  h + 2 delta, with the payload box (cylinder) grown by delta on every side, all at pose m;
- *  its world AABB contains every pose's AABB. So when FCL finds that inflated shape free of
- *  the octree and inside the bounds, every pose of the window is free; otherwise the window is
- *  split (next inflation) and, at the end, every pose is checked on its own. The first
- *  failure reported is therefore the same pose as with one query per pose. */
+ *  payload when the problem has one): the named checks of verification_checks.h in their
+ *  table's order, the collision checks through the grouped FCL search of
+ *  grouped_collision_search.h (exact: the first colliding pose is the same as with one query
+ *  per pose). */
 VerificationResult verifyTrajectory(const PlanningProblem& problem, const PiecewiseTrajectory& trajectory,
                                     const VerificationOptions& options = {});
 

@@ -11,6 +11,7 @@
 #include "core/robot_model.h"
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/closed_loop.h"
+#include "pipeline/track_csv.h"
 #include "sim/disturbances.h"
 
 namespace morphplan::app {

@@ -52,6 +52,60 @@ const TouchTable& touchTable() {
 
 }  // namespace
 
+namespace {
+
+// The clearance estimate of a cell centred at c from the field value there: when that is below
+// the threshold but within reach of it, the largest stored value among the field voxels within
+// a quarter cell of the centre (at least the nearest one), so a cell is not opened by free space
+// at its border, which would let the grid leak through walls thinner than a cell between two
+// such cells.
+double cellEstimate(const DistanceField& field, const Eigen::Vector3d& c, double cellRes, double threshold,
+                    double cellReach) {
+  double est = field.distance(c);
+  if (!(est < threshold && est + cellReach >= threshold)) return est;
+  const double fres = field.resolution();
+  const Eigen::Vector3d forigin = field.origin();
+  const Eigen::Vector3i fdims = field.dimensions();
+  auto voxelRange = [&](int axis, double mid, int& lo, int& hi) {
+    const double f = (mid - forigin[axis]) / fres, q = 0.25 * cellRes / fres + 1e-9;
+    lo = static_cast<int>(std::ceil(f - q));
+    hi = static_cast<int>(std::floor(f + q));
+    if (lo > hi) lo = hi = static_cast<int>(std::lround(f));
+    lo = std::max(0, lo);
+    hi = std::min(fdims[axis] - 1, hi);
+  };
+  int x0, x1, y0, y1, z0, z1;
+  voxelRange(0, c.x(), x0, x1);
+  voxelRange(1, c.y(), y0, y1);
+  voxelRange(2, c.z(), z0, z1);
+  // voxelRange clamps to the grid, so the box is read directly.
+  const float* vox = field.voxelData();
+  float top = -std::numeric_limits<float>::infinity();
+  for (int vx = x0; vx <= x1; ++vx)
+    for (int vy = y0; vy <= y1; ++vy) {
+      const float* row = vox + field.voxelIndex(vx, vy, 0);
+      for (int vz = z0; vz <= z1; ++vz) top = std::max(top, row[vz]);
+    }
+  return std::max(est, static_cast<double>(top));
+}
+
+// The 26 block offsets (z fastest, (0, 0, 0) skipped) and their Euclidean step lengths.
+void blockSteps(double res, int offs[26][3], float step[26]) {
+  int m = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        offs[m][0] = dx;
+        offs[m][1] = dy;
+        offs[m][2] = dz;
+        step[m] = static_cast<float>(res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)));
+        ++m;
+      }
+}
+
+}  // namespace
+
 void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds, const Eigen::Vector3d& goal,
                                double resolution, double minClearance, double tolerance,
                                const GuideCostModel& costs) {
@@ -75,26 +129,20 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
   mask_.assign(n, 0);
   std::vector<float> factor(n, 1.0f);
   open_ = 0;
-  const double threshold = minClearance - tolerance;
+  openBlocks(field, cells, cellRes, minClearance - tolerance, costs, factor);
+  Eigen::Vector3i g;
+  if (cellOf(goal, g)) propagate(index(g.x(), g.y(), g.z()), factor);
+  buildTimeS_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void GuideDistanceField::openBlocks(const DistanceField& field, const Eigen::Vector3i& cells, double cellRes,
+                                    double threshold, const GuideCostModel& costs,
+                                    std::vector<float>& factor) {
   const double sqrt3 = std::sqrt(3.0);
   // Reach of a cell's estimate above the field at its centre: voxels within a quarter cell of
   // the centre, or the nearest voxel.
   const double cellReach = 0.25 * sqrt3 * cellRes + 0.5 * sqrt3 * field.resolution();
   const double blockHalfDiag = 0.5 * diag_, cellCentreOffset = 0.5 * sqrt3 * cellRes;
-  const double fres = field.resolution();
-  const Eigen::Vector3d forigin = field.origin();
-  const Eigen::Vector3i fdims = field.dimensions();
-  // The voxels whose centres lie within a quarter cell of the cell centre (at least the nearest
-  // one): a cell is not opened by free space at its border, which would let the grid leak
-  // through walls thinner than a cell between two such cells.
-  auto voxelRange = [&](int axis, double mid, int& lo, int& hi) {
-    const double f = (mid - forigin[axis]) / fres, q = 0.25 * cellRes / fres + 1e-9;
-    lo = static_cast<int>(std::ceil(f - q));
-    hi = static_cast<int>(std::floor(f + q));
-    if (lo > hi) lo = hi = static_cast<int>(std::lround(f));
-    lo = std::max(0, lo);
-    hi = std::min(fdims[axis] - 1, hi);
-  };
   const bool penalised = costs.penaltyWeight > 0.0 && costs.rHi > costs.rLo;
   auto stepFactor = [&](double est) {
     if (!penalised) return 1.0;
@@ -132,22 +180,7 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
           const Eigen::Vector3d c =
               origin_ + cellRes * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5, 2 * by + ((l >> 1) & 1) + 0.5,
                                                   2 * bz + (l & 1) + 0.5);
-          double est = field.distance(c);
-          if (est < threshold && est + cellReach >= threshold) {
-            int x0, x1, y0, y1, z0, z1;
-            voxelRange(0, c.x(), x0, x1);
-            voxelRange(1, c.y(), y0, y1);
-            voxelRange(2, c.z(), z0, z1);
-            // voxelRange clamps to the grid, so the box is read directly.
-            const float* vox = field.voxelData();
-            float top = -std::numeric_limits<float>::infinity();
-            for (int vx = x0; vx <= x1; ++vx)
-              for (int vy = y0; vy <= y1; ++vy) {
-                const float* row = vox + field.voxelIndex(vx, vy, 0);
-                for (int vz = z0; vz <= z1; ++vz) top = std::max(top, row[vz]);
-              }
-            est = std::max(est, static_cast<double>(top));
-          }
+          const double est = cellEstimate(field, c, cellRes, threshold, cellReach);
           if (est >= threshold) {
             m |= static_cast<unsigned char>(1 << l);
             best = std::max(best, est);
@@ -160,87 +193,75 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
           factor[bi] = static_cast<float>(stepFactor(best));
         }
       }
+}
+
+void GuideDistanceField::propagate(int gi, std::vector<float>& factor) {
   // The 26 block offsets, their Euclidean step lengths, and which cells of a neighbour in that
   // direction touch (26-adjacency) each mask of cells of this block.
   int offs[26][3];
   float step[26];
+  blockSteps(res_, offs, step);
   const TouchTable& tt = touchTable();
-  int m = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        offs[m][0] = dx;
-        offs[m][1] = dy;
-        offs[m][2] = dz;
-        step[m] = static_cast<float>(res_ * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)));
-        ++m;
-      }
-  Eigen::Vector3i g;
-  if (cellOf(goal, g)) {
-    // Dial's bucket queue with buckets one block wide: every step costs at least one block
-    // (factor >= 1), so a block popped from bucket k can only improve blocks in later buckets,
-    // and each bucket is final when it is reached (exact Dijkstra without a heap).
-    const double invRes = 1.0 / res_;
-    std::vector<std::vector<int>> buckets(1);
-    const int gi = index(g.x(), g.y(), g.z());
-    dist_[static_cast<std::size_t>(gi)] = 0.0f;
-    if (mask_[static_cast<std::size_t>(gi)] == 0) {  // the goal is feasible even if its cells are not
-      mask_[static_cast<std::size_t>(gi)] = 0xFF;
-      factor[static_cast<std::size_t>(gi)] = 1.0f;
-    }
-    buckets[0].push_back(gi);
-    const int nx = dims_.x(), nz = dims_.z(), ny = dims_.y(), nyz = ny * nz;
-    int delta[26];
-    for (int k = 0; k < 26; ++k) delta[k] = (offs[k][0] * ny + offs[k][1]) * nz + offs[k][2];
-    // Raw pointers: the bucket pushes would otherwise make the compiler reload the members.
-    float* dist = dist_.data();
-    const unsigned char* mask = mask_.data();
-    const float* fac = factor.data();
-    std::vector<unsigned char> borderFlags(n, 0);
-    for (int bx = 0; bx < nx; ++bx)
-      for (int by = 0; by < ny; ++by)
-        for (int bz = 0; bz < nz; ++bz)
-          if (bx == 0 || by == 0 || bz == 0 || bx == nx - 1 || by == ny - 1 || bz == nz - 1)
-            borderFlags[static_cast<std::size_t>(index(bx, by, bz))] = 1;
-    const unsigned char* border = borderFlags.data();
-    const unsigned char(*touch)[256] = tt.touch;
-    for (std::size_t b = 0; b < buckets.size(); ++b) {
-      // Indexed, not by reference: a push may grow `buckets` and move its elements.
-      for (std::size_t q = 0; q < buckets[b].size(); ++q) {
-        const int i = buckets[b][q];
-        const float d = dist[i];
-        if (static_cast<std::size_t>(d * invRes) != b) continue;  // stale entry
-        const unsigned char mi = mask[i];
-        // Interior blocks skip the per-neighbour bounds test (and the index divisions).
-        const bool interior = !border[i];
-        int ix = 0, iy = 0, iz = 0;
-        if (!interior) {
-          ix = i / nyz;
-          iy = (i / nz) % ny;
-          iz = i % nz;
-        }
-        for (int k = 0; k < 26; ++k) {
-          if (!interior) {
-            const int jx = ix + offs[k][0], jy = iy + offs[k][1], jz = iz + offs[k][2];
-            if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
-          }
-          const int j = i + delta[k];
-          if (!(touch[k][mi] & mask[j])) continue;
-          const float nd = d + step[k] * fac[j];
-          if (nd < dist[j]) {
-            dist[j] = nd;
-            const std::size_t nb = static_cast<std::size_t>(nd * invRes);
-            // Steps are at most sqrt(3) blocks times the largest factor: a few buckets ahead.
-            if (nb >= buckets.size()) buckets.resize(nb + 1);
-            buckets[nb].push_back(j);
-          }
-        }
-      }
-      std::vector<int>().swap(buckets[b]);
-    }
+  // Dial's bucket queue with buckets one block wide: every step costs at least one block
+  // (factor >= 1), so a block popped from bucket k can only improve blocks in later buckets,
+  // and each bucket is final when it is reached (exact Dijkstra without a heap).
+  const double invRes = 1.0 / res_;
+  std::vector<std::vector<int>> buckets(1);
+  dist_[static_cast<std::size_t>(gi)] = 0.0f;
+  if (mask_[static_cast<std::size_t>(gi)] == 0) {  // the goal is feasible even if its cells are not
+    mask_[static_cast<std::size_t>(gi)] = 0xFF;
+    factor[static_cast<std::size_t>(gi)] = 1.0f;
   }
-  buildTimeS_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  buckets[0].push_back(gi);
+  const int nx = dims_.x(), nz = dims_.z(), ny = dims_.y(), nyz = ny * nz;
+  int delta[26];
+  for (int k = 0; k < 26; ++k) delta[k] = (offs[k][0] * ny + offs[k][1]) * nz + offs[k][2];
+  // Raw pointers: the bucket pushes would otherwise make the compiler reload the members.
+  float* dist = dist_.data();
+  const unsigned char* mask = mask_.data();
+  const float* fac = factor.data();
+  std::vector<unsigned char> borderFlags(dist_.size(), 0);
+  for (int bx = 0; bx < nx; ++bx)
+    for (int by = 0; by < ny; ++by)
+      for (int bz = 0; bz < nz; ++bz)
+        if (bx == 0 || by == 0 || bz == 0 || bx == nx - 1 || by == ny - 1 || bz == nz - 1)
+          borderFlags[static_cast<std::size_t>(index(bx, by, bz))] = 1;
+  const unsigned char* border = borderFlags.data();
+  const unsigned char(*touch)[256] = tt.touch;
+  for (std::size_t b = 0; b < buckets.size(); ++b) {
+    // Indexed, not by reference: a push may grow `buckets` and move its elements.
+    for (std::size_t q = 0; q < buckets[b].size(); ++q) {
+      const int i = buckets[b][q];
+      const float d = dist[i];
+      if (static_cast<std::size_t>(d * invRes) != b) continue;  // stale entry
+      const unsigned char mi = mask[i];
+      // Interior blocks skip the per-neighbour bounds test (and the index divisions).
+      const bool interior = !border[i];
+      int ix = 0, iy = 0, iz = 0;
+      if (!interior) {
+        ix = i / nyz;
+        iy = (i / nz) % ny;
+        iz = i % nz;
+      }
+      for (int k = 0; k < 26; ++k) {
+        if (!interior) {
+          const int jx = ix + offs[k][0], jy = iy + offs[k][1], jz = iz + offs[k][2];
+          if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
+        }
+        const int j = i + delta[k];
+        if (!(touch[k][mi] & mask[j])) continue;
+        const float nd = d + step[k] * fac[j];
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          const std::size_t nb = static_cast<std::size_t>(nd * invRes);
+          // Steps are at most sqrt(3) blocks times the largest factor: a few buckets ahead.
+          if (nb >= buckets.size()) buckets.resize(nb + 1);
+          buckets[nb].push_back(j);
+        }
+      }
+    }
+    std::vector<int>().swap(buckets[b]);
+  }
 }
 
 bool GuideDistanceField::cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) const {

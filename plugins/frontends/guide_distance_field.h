@@ -61,6 +61,12 @@ class GuideDistanceField {
   double resolution() const { return res_; }
 
  private:
+  // Marks each block's open cells (mask_), its clearance estimate (clear_) and step factor;
+  // counts the open cells.
+  void openBlocks(const DistanceField& field, const Eigen::Vector3i& cells, double cellRes, double threshold,
+                  const GuideCostModel& costs, std::vector<float>& factor);
+  // The Dijkstra (Dial's buckets) from block gi over touching open cells into dist_.
+  void propagate(int gi, std::vector<float>& factor);
   int index(int ix, int iy, int iz) const { return (ix * dims_.y() + iy) * dims_.z() + iz; }
   bool cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) const;
   Eigen::Vector3d centre(int i) const;

@@ -173,6 +173,41 @@ OmplGeometricConfig readOmplGeometricConfig(const std::string& planner, const Pa
   return c;
 }
 
+namespace {
+
+// Solves within `ptc`; the work-limited roadmap planners also stop at a roadmap size
+// (`roadmapSamples`, <= 0: their default), so their result does not depend on the clock.
+ob::PlannerStatus solveWithin(ob::Planner& planner, const ob::PlannerTerminationCondition& ptc,
+                              int roadmapSamples) {
+  auto samples = [roadmapSamples](int fallback) {
+    return static_cast<std::size_t>(roadmapSamples > 0 ? roadmapSamples : fallback);
+  };
+  if (auto* prm = dynamic_cast<WorkLimitedPrm*>(&planner))
+    return prm->solveWithin(ptc, samples(kDefaultPrmMilestones));
+  if (auto* lazy = dynamic_cast<WorkLimitedLazyPrm*>(&planner))
+    return lazy->solveWithin(ptc, samples(kDefaultLazyPrmSamples));
+  return planner.solve(ptc);
+}
+
+// Up to three rounds of vertex reduction and shortcutting; the planner's path when the result
+// is invalid or costlier (simplification may only make things better).
+og::PathGeometric simplifiedPath(const ob::SpaceInformationPtr& si, const ob::ProblemDefinition& pdef,
+                                 const ob::OptimizationObjectivePtr& objective,
+                                 const og::PathGeometric& path) {
+  og::PathGeometric simplified(path);
+  og::PathSimplifier simplifier(si, pdef.getGoal(), objective);
+  for (int round = 0; round < 3; ++round) {
+    const bool a = simplifier.reduceVertices(simplified);
+    const bool b = simplifier.shortcutPath(simplified);
+    if (!a && !b) break;
+  }
+  if (!simplified.check() || objective->isCostBetterThan(path.cost(objective), simplified.cost(objective)))
+    return path;
+  return simplified;
+}
+
+}  // namespace
+
 OmplGeometricFrontEnd::OmplGeometricFrontEnd(OmplGeometricConfig config, std::string name)
     : config_(std::move(config)), name_(std::move(name)) {}
 
@@ -222,35 +257,14 @@ FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   const ob::PlannerTerminationCondition ptc = budgetTermination(
       run.remainingBudget(), [checker] { return checker->evaluations(); },
       static_cast<std::size_t>(config_.maxStateChecks));
-  auto roadmapSamples = [this](int fallback) {
-    return static_cast<std::size_t>(config_.roadmapSamples > 0 ? config_.roadmapSamples : fallback);
-  };
-  ob::PlannerStatus status;
-  if (auto* prm = dynamic_cast<WorkLimitedPrm*>(planner.get())) {
-    status = prm->solveWithin(ptc, roadmapSamples(kDefaultPrmMilestones));
-  } else if (auto* lazy = dynamic_cast<WorkLimitedLazyPrm*>(planner.get())) {
-    status = lazy->solveWithin(ptc, roadmapSamples(kDefaultLazyPrmSamples));
-  } else {
-    status = planner->solve(ptc);
-  }
+  const ob::PlannerStatus status = solveWithin(*planner, ptc, config_.roadmapSamples);
   // OMPL's PlannerData copy of a PRM roadmap can take longer than the search itself, so the
   // node statistic is the number of full-shape clearance evaluations (states and sweeps).
   res.stats.expandedNodes = checker->evaluations();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
     return run.fail(std::string("OMPL ") + config_.planner + ": " + status.asString());
-  auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-  og::PathGeometric simplified(*path);
-  if (config_.simplify) {
-    og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
-    for (int round = 0; round < 3; ++round) {
-      const bool a = simplifier.reduceVertices(simplified);
-      const bool b = simplifier.shortcutPath(simplified);
-      if (!a && !b) break;
-    }
-    // Simplification may only make things better; keep the planner's path otherwise.
-    if (!simplified.check() || objective->isCostBetterThan(path->cost(objective), simplified.cost(objective)))
-      simplified = *path;
-  }
+  const auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+  const og::PathGeometric simplified = config_.simplify ? simplifiedPath(si, *pdef, objective, *path) : *path;
   std::vector<Eigen::Vector4d> vertices;
   for (std::size_t i = 0; i < simplified.getStateCount(); ++i) {
     const auto* s = simplified.getState(i)->as<PositionRadiusStateSpace::StateType>();

@@ -183,6 +183,174 @@ class LeakFreeSst : public oc::SST {
   }
 };
 
+// What the SST space and the goal connection share: the body's clearance, extent and bounds, the
+// limits and the mode's radius range.
+struct SstContext {
+  const PlanningProblem& problem;
+  const ShapeClearance& clr;
+  BodyExtent extent;
+  double lo, hi;
+  bool fixedRadius;
+};
+
+// The control space information: the 8-D double integrator bounded by the scene, the radius
+// range and the speed limits; controls in the acceleration ball; states valid within the limits
+// and keeping the margin; exact propagation swept for collision. `checks` counts validity calls.
+oc::SpaceInformationPtr makeSpaceInformation(const SstContext& ctx, const OmplSstConfig& config,
+                                             const std::shared_ptr<std::atomic<std::size_t>>& checks) {
+  const Bounds& bounds = ctx.problem.scene->bounds;
+  const DynamicLimits& L = ctx.problem.limits;
+  const double lo = ctx.lo, hi = ctx.hi;
+  const bool fixedRadius = ctx.fixedRadius;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(8);
+  ob::RealVectorBounds sb(8);
+  for (int i = 0; i < 3; ++i) {
+    sb.setLow(i, bounds.min[i]);
+    sb.setHigh(i, bounds.max[i]);
+    sb.setLow(4 + i, -L.maxVel);
+    sb.setHigh(4 + i, L.maxVel);
+  }
+  sb.setLow(3, lo);
+  sb.setHigh(3, std::max(hi, lo + 1e-9));
+  sb.setLow(7, fixedRadius ? -1e-9 : -L.maxRadiusRate);
+  sb.setHigh(7, fixedRadius ? 1e-9 : L.maxRadiusRate);
+  space->setBounds(sb);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 4);
+  ob::RealVectorBounds cb(4);
+  for (int i = 0; i < 3; ++i) {
+    cb.setLow(i, -L.maxAcc);
+    cb.setHigh(i, L.maxAcc);
+  }
+  cb.setLow(3, fixedRadius ? -1e-9 : -L.maxRadiusAcc);
+  cb.setHigh(3, fixedRadius ? 1e-9 : L.maxRadiusAcc);
+  cspace->setBounds(cb);
+  const double maxAcc = L.maxAcc, maxRadiusAcc = L.maxRadiusAcc;
+  cspace->setControlSamplerAllocator([=](const oc::ControlSpace* s) {
+    return std::make_shared<BallControlSampler>(s, maxAcc, maxRadiusAcc, fixedRadius);
+  });
+  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
+  const double margin = ctx.problem.safetyMargin;
+  const BodyExtent extent = ctx.extent;
+  const ShapeClearance& clr = ctx.clr;
+  si->setStateValidityChecker([=, &clr](const ob::State* s) {
+    ++*checks;
+    const X8 x = read(s);
+    if (!x.p.allFinite()) return false;
+    if (x.v.head<3>().norm() > L.maxVel || std::abs(x.v[3]) > L.maxRadiusRate + 1e-9) return false;
+    if (x.p[3] < lo - 1e-9 || x.p[3] > hi + 1e-9) return false;
+    return extent.inside(bounds, x.p.head<3>(), x.p[3]) && clr.clearance(x.p.head<3>(), x.p[3]) >= margin;
+  });
+  si->setStatePropagator(
+      std::make_shared<DoubleIntegratorPropagator>(si, clr, margin, extent, bounds, lo, hi));
+  si->setPropagationStepSize(config.propagationStep);
+  si->setMinMaxControlDuration(static_cast<unsigned>(config.minControlSteps),
+                               static_cast<unsigned>(config.maxControlSteps));
+  si->setup();
+  return si;
+}
+
+// The solution's controls sampled every output_dt into res.waypoints; adds their length and
+// control effort.
+void appendPathWaypoints(const oc::PathControl& path, double outputDt, FrontEndResult& res, double& length,
+                         double& effort) {
+  const auto waypoint = kinodynamicWaypoint;
+  double t = 0.0;
+  X8 x = read(path.getState(0));
+  res.waypoints.push_back(waypoint(0.0, x.p, x.v));
+  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+    const Vec4 u = control(path.getControl(i));
+    const double d = path.getControlDuration(i);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(d / outputDt - 1e-9)));
+    effort += u.squaredNorm() * d;
+    Eigen::Vector3d prev = x.p.head<3>();
+    for (int k = 1; k <= pieces; ++k) {
+      const double s = d * k / pieces;
+      const Vec4 p = x.p + x.v * s + 0.5 * u * s * s, v = x.v + u * s;
+      length += (p.head<3>() - prev).norm();
+      prev = p.head<3>();
+      res.waypoints.push_back(waypoint(t + s, p, v));
+    }
+    t += d;
+    x = read(path.getState(i + 1));
+  }
+}
+
+// The OBVP cubic from (p0, v0) to the goal at rest inside every limit and collision-free, over
+// stretched optimum durations; T = 0 when already there.
+bool goalShot(const SstContext& ctx, double wTime, const Vec4& p0, const Vec4& v0, const Vec4& goalP,
+              double& T, Vec4& c2, Vec4& c3) {
+  const DynamicLimits& L = ctx.problem.limits;
+  const Bounds& bounds = ctx.problem.scene->bounds;
+  const ObvpSolution sol =
+      solveObvp(p0, v0, goalP, wTime, minimumDuration(p0, goalP, L.maxVel, L.maxRadiusRate));
+  if (sol.duration <= 0.0) {
+    T = 0.0;
+    return true;
+  }
+  for (const double scale : {1.0, 1.3, 1.7, 2.2, 3.0, 4.0, 6.0}) {
+    T = sol.duration * scale;
+    if (!shotWithinLimits(p0, v0, goalP, T, L, ctx.lo, ctx.hi)) continue;
+    obvpCoefficients(p0, v0, goalP, Vec4::Zero(), T, c2, c3);
+    const SweepResult sw = sweepClearance(
+        ctx.clr, ctx.problem.safetyMargin, (L.maxVel + L.maxRadiusRate) * T, 2, -1.0,
+        [&](double s, Eigen::Vector3d& p, double& r) {
+          const double tt = s * T;
+          const Vec4 q = p0 + v0 * tt + c2 * tt * tt + c3 * tt * tt * tt;
+          p = q.head<3>();
+          r = q[3];
+        },
+        [&](const Eigen::Vector3d& p, double r) { return ctx.extent.slack(bounds, p, r); });
+    if (sw.valid) return true;
+  }
+  return false;
+}
+
+// Connects the sampled path to the goal at rest with goalShot: from the reached state, or when
+// that fails (overshoot of the radius range, braking beyond a_max) from one of the 200 waypoints
+// before it, the path then cut there (its length and effort recounted). Fills the shot's
+// waypoints and the total time t; false when no waypoint connects.
+bool connectToGoal(const SstContext& ctx, const OmplSstConfig& config, const Vec4& goalP, FrontEndResult& res,
+                   double& length, double& effort, double& t) {
+  const std::size_t last = res.waypoints.size() - 1;
+  for (std::size_t k = last + 1; k-- > 0 && last - k < 200;) {
+    const Waypoint& w = res.waypoints[k];
+    Vec4 p0, v0, c2, c3;
+    p0 << w.p, w.r;
+    v0 << w.v, w.vr;
+    double T = 0.0;
+    if (!goalShot(ctx, config.wTime, p0, v0, goalP, T, c2, c3)) continue;
+    // Drop what follows waypoint k (its length and effort no longer count).
+    for (std::size_t j = last; j > k; --j) length -= (res.waypoints[j].p - res.waypoints[j - 1].p).norm();
+    res.waypoints.resize(k + 1);
+    t = w.t;
+    effort = 0.0;
+    for (std::size_t j = 1; j <= k; ++j) {
+      const Waypoint &a = res.waypoints[j - 1], &b = res.waypoints[j];
+      Vec4 dv;
+      dv << b.v - a.v, b.vr - a.vr;
+      const double dt = b.t - a.t;
+      if (dt > 0.0) effort += dv.squaredNorm() / dt;  // constant acceleration within each step
+    }
+    if (T > 0.0) {
+      const int pieces = std::max(1, static_cast<int>(std::ceil(T / config.outputDt - 1e-9)));
+      Eigen::Vector3d prev = p0.head<3>();
+      for (int i = 1; i <= pieces; ++i) {
+        const double s = T * i / pieces;
+        const Vec4 p = p0 + v0 * s + c2 * s * s + c3 * s * s * s;
+        const Vec4 v = v0 + 2.0 * c2 * s + 3.0 * c3 * s * s;
+        length += (p.head<3>() - prev).norm();
+        prev = p.head<3>();
+        res.waypoints.push_back(i == pieces ? kinodynamicWaypoint(t + T, goalP, Vec4::Zero())
+                                            : kinodynamicWaypoint(t + s, p, v));
+      }
+      for (int a = 0; a < 4; ++a) effort += obvpAxisEffort(p0[a], v0[a], goalP[a], 0.0, T);
+      t += T;
+    }
+    return true;
+  }
+  return false;
+}
+
 std::set<std::string> ownKeys() {
   return {"propagation_step_s",   "min_control_steps", "max_control_steps", "goal_tolerance_m",
           "velocity_goal_weight", "max_state_checks",  "output_dt",         "w_time",
@@ -220,13 +388,11 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   FrontEndRun run(problem, name_);
   FrontEndResult& res = run.result();
   const ShapeClearance& clr = *problem.collision.clearance;
-  const BodyExtent extent = BodyExtent::of(clr);
-  const Bounds& bounds = problem.scene->bounds;
-  const DynamicLimits& L = problem.limits;
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
-  const bool fixedRadius = hi - lo < 1e-9;
+  const SstContext ctx{problem, clr, BodyExtent::of(clr), lo, hi, hi - lo < 1e-9};
+  const Bounds& bounds = problem.scene->bounds;
   auto freeAt = [&](const Vec4& p) {
-    return extent.inside(bounds, p.head<3>(), p[3]) &&
+    return ctx.extent.inside(bounds, p.head<3>(), p[3]) &&
            clr.clearance(p.head<3>(), p[3]) >= problem.safetyMargin;
   };
   const Vec4 startP(problem.startPosition.x(), problem.startPosition.y(), problem.startPosition.z(),
@@ -244,51 +410,9 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   goalP[3] = *goalRadius;
 
   seedOmpl(problem.seed);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(8);
-  ob::RealVectorBounds sb(8);
-  for (int i = 0; i < 3; ++i) {
-    sb.setLow(i, bounds.min[i]);
-    sb.setHigh(i, bounds.max[i]);
-    sb.setLow(4 + i, -L.maxVel);
-    sb.setHigh(4 + i, L.maxVel);
-  }
-  sb.setLow(3, lo);
-  sb.setHigh(3, std::max(hi, lo + 1e-9));
-  sb.setLow(7, fixedRadius ? -1e-9 : -L.maxRadiusRate);
-  sb.setHigh(7, fixedRadius ? 1e-9 : L.maxRadiusRate);
-  space->setBounds(sb);
-  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 4);
-  ob::RealVectorBounds cb(4);
-  for (int i = 0; i < 3; ++i) {
-    cb.setLow(i, -L.maxAcc);
-    cb.setHigh(i, L.maxAcc);
-  }
-  cb.setLow(3, fixedRadius ? -1e-9 : -L.maxRadiusAcc);
-  cb.setHigh(3, fixedRadius ? 1e-9 : L.maxRadiusAcc);
-  cspace->setBounds(cb);
-  const double maxAcc = L.maxAcc, maxRadiusAcc = L.maxRadiusAcc;
-  cspace->setControlSamplerAllocator([=](const oc::ControlSpace* s) {
-    return std::make_shared<BallControlSampler>(s, maxAcc, maxRadiusAcc, fixedRadius);
-  });
-  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   auto checks = std::make_shared<std::atomic<std::size_t>>(0);
-  const double margin = problem.safetyMargin;
-  si->setStateValidityChecker([=, &clr](const ob::State* s) {
-    ++*checks;
-    const X8 x = read(s);
-    if (!x.p.allFinite()) return false;
-    if (x.v.head<3>().norm() > L.maxVel || std::abs(x.v[3]) > L.maxRadiusRate + 1e-9) return false;
-    if (x.p[3] < lo - 1e-9 || x.p[3] > hi + 1e-9) return false;
-    return extent.inside(bounds, x.p.head<3>(), x.p[3]) && clr.clearance(x.p.head<3>(), x.p[3]) >= margin;
-  });
-  si->setStatePropagator(
-      std::make_shared<DoubleIntegratorPropagator>(si, clr, margin, extent, bounds, lo, hi));
-  si->setPropagationStepSize(config_.propagationStep);
-  si->setMinMaxControlDuration(static_cast<unsigned>(config_.minControlSteps),
-                               static_cast<unsigned>(config_.maxControlSteps));
-  si->setup();
-
-  ob::ScopedState<> start(space);
+  const oc::SpaceInformationPtr si = makeSpaceInformation(ctx, config_, checks);
+  ob::ScopedState<> start(si->getStateSpace());
   write(start.get(), startP,
         Vec4(problem.startVelocity.x(), problem.startVelocity.y(), problem.startVelocity.z(), 0.0));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -309,93 +433,9 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
     return run.fail(std::string("OMPL SST: ") + status.asString());
 
-  auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
-  const auto waypoint = kinodynamicWaypoint;
   double t = 0.0, length = 0.0, effort = 0.0;
-  X8 x = read(path.getState(0));
-  res.waypoints.push_back(waypoint(0.0, x.p, x.v));
-  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
-    const Vec4 u = control(path.getControl(i));
-    const double d = path.getControlDuration(i);
-    const int pieces = std::max(1, static_cast<int>(std::ceil(d / config_.outputDt - 1e-9)));
-    effort += u.squaredNorm() * d;
-    Eigen::Vector3d prev = x.p.head<3>();
-    for (int k = 1; k <= pieces; ++k) {
-      const double s = d * k / pieces;
-      const Vec4 p = x.p + x.v * s + 0.5 * u * s * s, v = x.v + u * s;
-      length += (p.head<3>() - prev).norm();
-      prev = p.head<3>();
-      res.waypoints.push_back(waypoint(t + s, p, v));
-    }
-    t += d;
-    x = read(path.getState(i + 1));
-  }
-  // Connect to the goal at rest with an OBVP cubic inside every limit: from the reached state, or
-  // when that fails (overshoot of the radius range, braking beyond a_max) from an earlier
-  // waypoint of the path, which is then cut there.
-  auto connect = [&](const Vec4& p0, const Vec4& v0, double& T, Vec4& c2, Vec4& c3) {
-    const ObvpSolution sol =
-        solveObvp(p0, v0, goalP, config_.wTime, minimumDuration(p0, goalP, L.maxVel, L.maxRadiusRate));
-    if (sol.duration <= 0.0) {
-      T = 0.0;
-      return true;
-    }
-    for (const double scale : {1.0, 1.3, 1.7, 2.2, 3.0, 4.0, 6.0}) {
-      T = sol.duration * scale;
-      if (!shotWithinLimits(p0, v0, goalP, T, L, lo, hi)) continue;
-      obvpCoefficients(p0, v0, goalP, Vec4::Zero(), T, c2, c3);
-      const SweepResult sw = sweepClearance(
-          clr, margin, (L.maxVel + L.maxRadiusRate) * T, 2, -1.0,
-          [&](double s, Eigen::Vector3d& p, double& r) {
-            const double tt = s * T;
-            const Vec4 q = p0 + v0 * tt + c2 * tt * tt + c3 * tt * tt * tt;
-            p = q.head<3>();
-            r = q[3];
-          },
-          [&](const Eigen::Vector3d& p, double r) { return extent.slack(bounds, p, r); });
-      if (sw.valid) return true;
-    }
-    return false;
-  };
-  bool connected = false;
-  const std::size_t last = res.waypoints.size() - 1;
-  for (std::size_t k = last + 1; k-- > 0 && last - k < 200;) {
-    const Waypoint& w = res.waypoints[k];
-    Vec4 p0, v0, c2, c3;
-    p0 << w.p, w.r;
-    v0 << w.v, w.vr;
-    double T = 0.0;
-    if (!connect(p0, v0, T, c2, c3)) continue;
-    // Drop what follows waypoint k (its length and effort no longer count).
-    for (std::size_t j = last; j > k; --j) length -= (res.waypoints[j].p - res.waypoints[j - 1].p).norm();
-    res.waypoints.resize(k + 1);
-    t = w.t;
-    effort = 0.0;
-    for (std::size_t j = 1; j <= k; ++j) {
-      const Waypoint &a = res.waypoints[j - 1], &b = res.waypoints[j];
-      Vec4 dv;
-      dv << b.v - a.v, b.vr - a.vr;
-      const double dt = b.t - a.t;
-      if (dt > 0.0) effort += dv.squaredNorm() / dt;  // constant acceleration within each step
-    }
-    if (T > 0.0) {
-      const int pieces = std::max(1, static_cast<int>(std::ceil(T / config_.outputDt - 1e-9)));
-      Eigen::Vector3d prev = p0.head<3>();
-      for (int i = 1; i <= pieces; ++i) {
-        const double s = T * i / pieces;
-        const Vec4 p = p0 + v0 * s + c2 * s * s + c3 * s * s * s;
-        const Vec4 v = v0 + 2.0 * c2 * s + 3.0 * c3 * s * s;
-        length += (p.head<3>() - prev).norm();
-        prev = p.head<3>();
-        res.waypoints.push_back(i == pieces ? waypoint(t + T, goalP, Vec4::Zero()) : waypoint(t + s, p, v));
-      }
-      for (int a = 0; a < 4; ++a) effort += obvpAxisEffort(p0[a], v0[a], goalP[a], 0.0, T);
-      t += T;
-    }
-    connected = true;
-    break;
-  }
-  if (!connected) {
+  appendPathWaypoints(*pdef->getSolutionPath()->as<oc::PathControl>(), config_.outputDt, res, length, effort);
+  if (!connectToGoal(ctx, config_, goalP, res, length, effort, t)) {
     res.waypoints.clear();
     return run.finish(PlanStatus::NoPath,
                       "OMPL SST reached the goal region but no feasible connection to the goal at rest");

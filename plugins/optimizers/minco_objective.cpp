@@ -47,6 +47,91 @@ void MincoObjective::unpack(const double* x, Eigen::Matrix4Xd& waypoints, Eigen:
   }
 }
 
+namespace {
+
+// SORR a int ((r - r_ref) / r_ref)^2 dt, exact per piece (r is a quintic); adds its gradients
+// to the coefficient and time partials and returns it.
+double exactSorr(const Eigen::MatrixX4d& coeffs, const Eigen::VectorXd& durations, double a, double ref,
+                 Eigen::MatrixX4d& partialCoeffs, Eigen::VectorXd& partialTimes) {
+  double sorrCost = 0.0;
+  for (int i = 0; i < durations.size(); ++i) {
+    const double T = durations(i);
+    double d[6], tp[12];
+    for (int k = 0; k < 6; ++k) d[k] = coeffs(6 * i + k, 3) / ref;
+    d[0] -= 1.0;
+    tp[0] = 1.0;
+    for (int k = 1; k < 12; ++k) tp[k] = tp[k - 1] * T;
+    double value = 0.0, atT = 0.0;
+    for (int j = 0; j < 6; ++j) {
+      double row = 0.0;
+      for (int k = 0; k < 6; ++k) row += d[k] * tp[j + k + 1] / (j + k + 1);
+      value += d[j] * row;
+      partialCoeffs(6 * i + j, 3) += 2.0 * a * row / ref;
+      atT += d[j] * tp[j];
+    }
+    sorrCost += a * value;
+    partialTimes(i) += a * atT * atT;
+  }
+  return sorrCost;
+}
+
+// The sampled penalties of one piece (coefficients c, duration T; K + 1 samples with trapezoid
+// weights) added to `cost` (and to `samples` when given); their gradients by the piece's
+// coefficients and duration added to gc and gT.
+void samplePiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>& c, double T, int K,
+                 PenaltyBreakdown* samples, double& cost, Eigen::Matrix<double, 6, 4>& gc, double& gT) {
+  FlatState s, g;
+  // Coefficients of sigma and of its first three derivatives (rows: powers of t), so that
+  // each sample is a few short Horner chains per column; the basis vectors are only formed
+  // for samples whose penalty is active.
+  Eigen::Matrix<double, 5, 4> cv;
+  Eigen::Matrix<double, 4, 4> ca;
+  Eigen::Matrix<double, 3, 4> cj;
+  for (int k = 0; k < 5; ++k) cv.row(k) = (k + 1.0) * c.row(k + 1);
+  for (int k = 0; k < 4; ++k) ca.row(k) = (k + 1.0) * cv.row(k + 1);
+  for (int k = 0; k < 3; ++k) cj.row(k) = (k + 1.0) * ca.row(k + 1);
+  const double h = T / K;
+  for (int j = 0; j <= K; ++j) {
+    const double t = j * h;
+    s.pos = c.row(5).transpose();
+    for (int k = 4; k >= 0; --k) s.pos = s.pos * t + c.row(k).transpose();
+    s.vel = cv.row(4).transpose();
+    for (int k = 3; k >= 0; --k) s.vel = s.vel * t + cv.row(k).transpose();
+    s.acc = ca.row(3).transpose();
+    for (int k = 2; k >= 0; --k) s.acc = s.acc * t + ca.row(k).transpose();
+    g.pos.setZero();
+    g.vel.setZero();
+    g.acc.setZero();
+    PenaltyBreakdown local;
+    bool active = false;
+    const double value = penalty.evaluate(s, g, samples ? &local : nullptr, &active);
+    const double trap = (j == 0 || j == K) ? 0.5 : 1.0;
+    const double omega = trap * h;
+    if (samples) {
+      samples->dynamics += omega * local.dynamics;
+      samples->radius += omega * local.radius;
+      samples->sorr += omega * local.sorr;
+      samples->safety += omega * local.safety;
+      samples->bounds += omega * local.bounds;
+      samples->bodyQueries += local.bodyQueries;
+    }
+    if (!active) continue;
+    cost += omega * value;
+    const double t2 = t * t, t3 = t2 * t, t4 = t2 * t2, t5 = t4 * t;
+    Eigen::Matrix<double, 6, 1> b0, b1, b2;
+    b0 << 1.0, t, t2, t3, t4, t5;
+    b1 << 0.0, 1.0, 2.0 * t, 3.0 * t2, 4.0 * t3, 5.0 * t4;
+    b2 << 0.0, 0.0, 2.0, 6.0 * t, 12.0 * t2, 20.0 * t3;
+    gc.noalias() += omega * (b0 * g.pos.transpose() + b1 * g.vel.transpose() + b2 * g.acc.transpose());
+    const Eigen::Vector4d jerk = (cj.row(0) + t * cj.row(1) + t2 * cj.row(2)).transpose();
+    // The sample sits at t = (j / K) T: it moves with T, and so does its weight.
+    gT +=
+        trap / K * value + omega * (double(j) / K) * (g.pos.dot(s.vel) + g.vel.dot(s.acc) + g.acc.dot(jerk));
+  }
+}
+
+}  // namespace
+
 double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdown* breakdown) {
   unpack(x, waypoints_, durations_);
   minco_.setParameters(waypoints_, durations_);
@@ -64,87 +149,21 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
   cost += wT * durations_.sum();
   partialTimes_.array() += wT;
 
-  // SORR a int ((r - r_ref) / r_ref)^2 dt, exact per piece (r is a quintic).
   double sorrCost = 0.0;
   const double a = settings_.penalty.sampledSorr ? 0.0 : settings_.penalty.weights.sorr;
   if (a > 0.0) {
-    const double ref = settings_.penalty.sorrReference;
-    for (int i = 0; i < pieces_; ++i) {
-      const double T = durations_(i);
-      double d[6], tp[12];
-      for (int k = 0; k < 6; ++k) d[k] = minco_.coefficients()(6 * i + k, 3) / ref;
-      d[0] -= 1.0;
-      tp[0] = 1.0;
-      for (int k = 1; k < 12; ++k) tp[k] = tp[k - 1] * T;
-      double value = 0.0, atT = 0.0;
-      for (int j = 0; j < 6; ++j) {
-        double row = 0.0;
-        for (int k = 0; k < 6; ++k) row += d[k] * tp[j + k + 1] / (j + k + 1);
-        value += d[j] * row;
-        partialCoeffs_(6 * i + j, 3) += 2.0 * a * row / ref;
-        atT += d[j] * tp[j];
-      }
-      sorrCost += a * value;
-      partialTimes_(i) += a * atT * atT;
-    }
+    sorrCost = exactSorr(minco_.coefficients(), durations_, a, settings_.penalty.sorrReference,
+                         partialCoeffs_, partialTimes_);
     cost += sorrCost;
   }
 
   const int K = settings_.samplesPerPiece;
   const Eigen::MatrixX4d& coeffs = minco_.coefficients();
   PenaltyBreakdown* samples = breakdown ? &breakdown->samples : nullptr;
-  FlatState s, g;
   for (int i = 0; i < pieces_; ++i) {
-    // Coefficients of sigma and of its first three derivatives (rows: powers of t), so that
-    // each sample is a few short Horner chains per column; the basis vectors are only formed
-    // for samples whose penalty is active.
-    const Eigen::Matrix<double, 6, 4> c = coeffs.middleRows<6>(6 * i);
-    Eigen::Matrix<double, 5, 4> cv;
-    Eigen::Matrix<double, 4, 4> ca;
-    Eigen::Matrix<double, 3, 4> cj;
-    for (int k = 0; k < 5; ++k) cv.row(k) = (k + 1.0) * c.row(k + 1);
-    for (int k = 0; k < 4; ++k) ca.row(k) = (k + 1.0) * cv.row(k + 1);
-    for (int k = 0; k < 3; ++k) cj.row(k) = (k + 1.0) * ca.row(k + 1);
-    const double T = durations_(i), h = T / K;
     Eigen::Matrix<double, 6, 4> gc = Eigen::Matrix<double, 6, 4>::Zero();
     double gT = 0.0;
-    for (int j = 0; j <= K; ++j) {
-      const double t = j * h;
-      s.pos = c.row(5).transpose();
-      for (int k = 4; k >= 0; --k) s.pos = s.pos * t + c.row(k).transpose();
-      s.vel = cv.row(4).transpose();
-      for (int k = 3; k >= 0; --k) s.vel = s.vel * t + cv.row(k).transpose();
-      s.acc = ca.row(3).transpose();
-      for (int k = 2; k >= 0; --k) s.acc = s.acc * t + ca.row(k).transpose();
-      g.pos.setZero();
-      g.vel.setZero();
-      g.acc.setZero();
-      PenaltyBreakdown local;
-      bool active = false;
-      const double value = settings_.penalty.evaluate(s, g, samples ? &local : nullptr, &active);
-      const double trap = (j == 0 || j == K) ? 0.5 : 1.0;
-      const double omega = trap * h;
-      if (samples) {
-        samples->dynamics += omega * local.dynamics;
-        samples->radius += omega * local.radius;
-        samples->sorr += omega * local.sorr;
-        samples->safety += omega * local.safety;
-        samples->bounds += omega * local.bounds;
-        samples->bodyQueries += local.bodyQueries;
-      }
-      if (!active) continue;
-      cost += omega * value;
-      const double t2 = t * t, t3 = t2 * t, t4 = t2 * t2, t5 = t4 * t;
-      Eigen::Matrix<double, 6, 1> b0, b1, b2;
-      b0 << 1.0, t, t2, t3, t4, t5;
-      b1 << 0.0, 1.0, 2.0 * t, 3.0 * t2, 4.0 * t3, 5.0 * t4;
-      b2 << 0.0, 0.0, 2.0, 6.0 * t, 12.0 * t2, 20.0 * t3;
-      gc.noalias() += omega * (b0 * g.pos.transpose() + b1 * g.vel.transpose() + b2 * g.acc.transpose());
-      const Eigen::Vector4d jerk = (cj.row(0) + t * cj.row(1) + t2 * cj.row(2)).transpose();
-      // The sample sits at t = (j / K) T: it moves with T, and so does its weight.
-      gT += trap / K * value +
-            omega * (double(j) / K) * (g.pos.dot(s.vel) + g.vel.dot(s.acc) + g.acc.dot(jerk));
-    }
+    samplePiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples, cost, gc, gT);
     partialCoeffs_.middleRows<6>(6 * i) += gc;
     partialTimes_(i) += gT;
   }
