@@ -29,7 +29,9 @@ ctest --test-dir build --output-on-failure -j"$JOBS" --timeout 900
 # seed corpus through the scene, octree, pipeline, robot and plan JSON loaders), bad_inputs (the
 # sanitized CLI on the whole bad-input corpus), robot, trajectory, registry, collision,
 # frontends (every front-end), optimizer and control (every controller). Timing-based areas
-# (budgets, determinism) stay in stage 1: sanitizers slow code down unevenly.
+# (budgets, determinism) stay in stage 1: sanitizers slow code down unevenly. The registry-driven
+# grids (label grid, tests/grid/) stay in stage 1 too: minutes under ASan, while every plugin
+# they run is already exercised here by frontends, optimizer and control.
 SANITIZE_LABELS=${SANITIZE_LABELS:-"^(fuzz|bad_inputs|robot|trajectory|registry|collision|frontends|optimizer|control|scene)$"}
 SANITIZE_TARGETS=${SANITIZE_TARGETS:-"morphplan_cli test_fuzz_regressions test_bad_inputs test_robot test_trajectory test_scene test_registry test_collision test_frontends test_optimizer test_control"}
 

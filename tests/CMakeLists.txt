@@ -21,7 +21,7 @@ foreach(_area ${_children})
   endif()
   # An area may name the libraries it needs in libraries.txt (one target per line), so it can
   # link before unrelated parts of the tree are complete; by default it links everything.
-  set(_libs morphplan_bench morphplan_pipeline)
+  set(_libs morphplan_bench morphplan_pipeline morphplan_test_factory)
   set(_needs_cli ON)
   if(EXISTS ${_dir}/libraries.txt)
     file(STRINGS ${_dir}/libraries.txt _libs)

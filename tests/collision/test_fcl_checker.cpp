@@ -94,7 +94,7 @@ TEST(FclChecker, OccupancyThresholdAgreesWithTheField) {
     // Two lone voxels, one at p = 0.6 and one at p = 0.4.
     tree->setNodeValue(octomap::point3d(1.05, 1.05, 1.05), octomap::logodds(0.6f));
     tree->setNodeValue(octomap::point3d(2.55, 1.05, 1.05), octomap::logodds(0.4f));
-    const Scene scene = test::makeScene(tree, {0, 0, 0}, {4, 4, 2});
+    const Scene scene = test::octreeScene(tree, {0, 0, 0}, {4, 4, 2});
     const auto field = DistanceField::fromScene(scene);
     const FclCollisionChecker checker(scene, BodyShape{});
     const bool sixOccupied = 0.6 >= threshold, fourOccupied = 0.4 >= threshold;

@@ -20,7 +20,7 @@ class Geb079 : public ::testing::Test {
     double x0, y0, z0, x1, y1, z1;
     tree->getMetricMin(x0, y0, z0);
     tree->getMetricMax(x1, y1, z1);
-    scene_ = new Scene(test::makeScene(tree, {x0, y0, z0}, {x1, y1, z1}));
+    scene_ = new Scene(test::octreeScene(tree, {x0, y0, z0}, {x1, y1, z1}));
     scene_->name = "geb079";
     field_ = new DistanceFieldPtr(DistanceField::fromScene(*scene_));
   }

@@ -7,7 +7,7 @@ find_library(MORPHPLAN_IPOPT_LIB ipopt HINTS ${IPOPT_PC_LIBRARY_DIRS} REQUIRED)
 
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_control ${_tests})
-target_link_libraries(test_control PRIVATE morphplan_bench morphplan_pipeline ${MORPHPLAN_IPOPT_LIB}
+target_link_libraries(test_control PRIVATE morphplan_bench morphplan_pipeline morphplan_test_factory ${MORPHPLAN_IPOPT_LIB}
   GTest::gtest GTest::gmock GTest::gtest_main morphplan_warnings)
 target_include_directories(test_control PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(test_control SYSTEM PRIVATE ${MORPHPLAN_IPOPT_INC})

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "bench/figure8_bench.h"
 #include "core/errors.h"
@@ -26,9 +30,13 @@ PiecewiseTrajectory hover(const Eigen::Vector3d& p, double r, double duration) {
   return PiecewiseTrajectory({piece});
 }
 
+const PluginRegistry& registry() {
+  static const PluginRegistry r = makeBuiltinRegistry();
+  return r;
+}
+
 ControllerPtr make(const std::string& name, const std::string& yaml = "{}") {
-  static const PluginRegistry registry = makeBuiltinRegistry();
-  return registry.makeController(name, Params(YAML::Load(yaml), name));
+  return registry().makeController(name, Params(YAML::Load(yaml), name));
 }
 
 double attitudeError(const TrackRow& row) {
@@ -114,7 +122,7 @@ TEST(Controllers, EachTracksAGentleMorphingFigureEightUnderDisturbances) {
   ClosedLoopOptions o;
   o.duration = 0.5 * ref.duration();
   std::map<std::string, double> rmse;
-  for (const std::string name : {"nmpc", "nmpc_enhanced", "geometric"}) {
+  for (const std::string& name : registry().controllerNames()) {
     ControllerPtr c = make(name);
     const ClosedLoopResult r = runClosedLoop(robot, *c, ref, d, o);
     EXPECT_FALSE(r.diverged) << name << ": " << r.divergence;
@@ -150,18 +158,27 @@ TEST(Controllers, BadParametersAreInputErrors) {
   EXPECT_NO_THROW(make("nmpc", "{horizon: 10, step_s: 0.1, q_p: 100}"));
 }
 
+// Every file in configs/controllers/ is the parameter file of the registered controller it is
+// named after, and that controller accepts it.
 TEST(Controllers, ShippedParameterFilesAreAccepted) {
-  const PluginRegistry registry = makeBuiltinRegistry();
-  for (const char* name : {"nmpc", "nmpc_enhanced", "geometric"}) {
-    const std::string path = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/controllers/" + name + ".yaml";
-    EXPECT_NO_THROW(registry.makeController(name, Params(loadYamlFile(path), path))) << name;
+  const std::vector<std::string> names = registry().controllerNames();
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/controllers")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const std::string name = entry.path().stem().string(), path = entry.path().string();
+    ASSERT_NE(std::find(names.begin(), names.end(), name), names.end())
+        << path << " names no registered controller";
+    EXPECT_NO_THROW(registry().makeController(name, Params(loadYamlFile(path), path))) << name;
   }
+  EXPECT_GT(files, 0);
 }
 
 TEST(Controllers, RegisteredWithDescriptions) {
-  const PluginRegistry registry = makeBuiltinRegistry();
-  for (const char* name : {"nmpc", "nmpc_enhanced", "geometric"}) {
-    EXPECT_FALSE(registry.describe(name).empty()) << name;
-    EXPECT_NEAR(make(name)->period(), 0.01, 1e-12);
+  ASSERT_FALSE(registry().controllerNames().empty());
+  for (const std::string& name : registry().controllerNames()) {
+    EXPECT_FALSE(registry().describe(name).empty()) << name;
+    EXPECT_NEAR(make(name)->period(), 0.01, 1e-12) << name;
   }
 }

@@ -1,7 +1,6 @@
 #pragma once
-// Shared scenes, problems and the independent path verification of the front-end tests.
-#include <octomap/OcTree.h>
-
+// The independent path verification of the front-end tests (scenes, the robot and problems
+// come from tests/factory/).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -10,101 +9,16 @@
 #include "core/frontend_result.h"
 #include "core/robot_model.h"
 #include "core/scene.h"
-#include "pipeline/planning_query.h"
 #include "plugins/api/planning_problem.h"
+#include "tests/factory/built_scenes.h"
+#include "tests/factory/presets.h"
+#include "tests/factory/problems.h"
 
 namespace morphplan::test {
-
-/** Width (and height) of the square wall gap: between 2 (r_min + margin) and 2 (r_max + margin). */
-constexpr double kGapSize = 0.40;
 
 /** A free stretch of the corridor along y = 0 of configs/maps/geb079.bt (z = 1 m). */
 inline const Eigen::Vector3d kGebStart(-6.0, 0.0, 1.0);
 inline const Eigen::Vector3d kGebGoal(8.0, 0.0, 1.0);
-
-/** A scene from primitives inside `bounds` at `resolution`. */
-inline ScenePtr makeScene(const std::string& name, const std::vector<Primitive>& prims, const Bounds& bounds,
-                          double resolution) {
-  auto scene = std::make_shared<Scene>();
-  scene->name = name;
-  scene->bounds = bounds;
-  scene->resolution = resolution;
-  scene->primitives = prims;
-  scene->octree = rasterisePrimitives(prims, bounds, resolution);
-  return scene;
-}
-
-inline Primitive box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
-  Primitive p;
-  p.kind = Primitive::Kind::Box;
-  p.centre = centre;
-  p.size = size;
-  return p;
-}
-
-/** Bounds [0,6] x [-3,3] x [0,2]. */
-inline Bounds wallBounds() {
-  Bounds b;
-  b.min = Eigen::Vector3d(0, -3, 0);
-  b.max = Eigen::Vector3d(6, 3, 2);
-  return b;
-}
-
-/** A small obstacle in a corner only (an empty map is not a scene). */
-inline ScenePtr openScene() {
-  return makeScene("open", {box({5.7, 2.7, 0.2}, {0.2, 0.2, 0.2})}, wallBounds(), 0.05);
-}
-
-/** A wall at x = 3 over y in [-2, 2], full height, with one square gap of kGapSize at (3, 0, 1);
- *  the wall can be bypassed around its ends (|y| > 2). */
-inline ScenePtr wallScene() {
-  Primitive wall;
-  wall.kind = Primitive::Kind::Wall;
-  wall.centre = Eigen::Vector3d(3.0, 0.0, 1.0);
-  wall.size = Eigen::Vector3d(0.2, 4.0, 2.0);
-  Primitive::Gap gap;
-  gap.centre = Eigen::Vector3d(3.0, 0.0, 1.0);
-  gap.width = kGapSize;
-  gap.height = kGapSize;
-  wall.gaps.push_back(gap);
-  return makeScene("wall_gap", {wall}, wallBounds(), 0.05);
-}
-
-/** The goal (5, 0, 1) sealed in a hollow box. */
-inline ScenePtr sealedGoalScene() {
-  const Eigen::Vector3d c(5.0, 0.0, 1.0);
-  const double s = 1.2, t = 0.1;
-  std::vector<Primitive> prims = {
-      box(c + Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}),
-      box(c - Eigen::Vector3d(0.5 * s, 0, 0), {t, s + t, s + t}),
-      box(c + Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}),
-      box(c - Eigen::Vector3d(0, 0.5 * s, 0), {s + t, t, s + t}),
-      box(c + Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}),
-      box(c - Eigen::Vector3d(0, 0, 0.5 * s), {s + t, s + t, t}),
-  };
-  return makeScene("sealed_goal", prims, wallBounds(), 0.05);
-}
-
-/** The shipped robot, loaded once. */
-inline RobotModelPtr robot() {
-  static RobotModelPtr r = RobotModel::loadDefault();
-  return r;
-}
-
-/** A query on `scene` from start to goal in the given mode (pipeline defaults otherwise). */
-inline PlanningProblem makeProblem(const ScenePtr& scene, const Eigen::Vector3d& start,
-                                   const Eigen::Vector3d& goal, RadiusMode mode, double budgetS,
-                                   std::uint64_t seed = 1) {
-  PipelineConfig cfg;
-  cfg.path = "test";
-  cfg.radiusMode = mode;
-  cfg.frontendTimeBudgetS = budgetS;
-  QueryOverrides o;
-  o.start = start;
-  o.goal = goal;
-  o.seed = seed;
-  return makePlanningProblem(scene, robot(), cfg, o);
-}
 
 /** Position, radius, velocity and acceleration at time t of a waypoint path: cubic Hermite
  *  between waypoints with known velocities (exact for the A*'s constant-acceleration primitives

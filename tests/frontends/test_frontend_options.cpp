@@ -137,7 +137,7 @@ TEST(KinodynamicAStar, FixedModeHoldsTheGivenRadius) {
   QueryOverrides o;
   o.start = Eigen::Vector3d(1, 0, 1);
   o.goal = Eigen::Vector3d(5, 0, 1);
-  const auto pb = makePlanningProblem(scene, test::robot(), cfg, o);
+  const auto pb = makePlanningProblem(scene, test::testRobot(), cfg, o);
   const FrontEndResult res = make("kinodynamic_astar")->plan(pb);
   ASSERT_TRUE(res.success()) << res.message;
   for (const auto& w : res.waypoints) {
@@ -156,14 +156,14 @@ TEST(KinodynamicAStar, CarriesThePayloadThroughTheCollisionModel) {
   QueryOverrides o;
   o.start = Eigen::Vector3d(1, 0, 0.25);
   o.goal = Eigen::Vector3d(4, 0, 1.2);
-  const auto withPayload = makePlanningProblem(scene, test::robot(), cfg, o);
+  const auto withPayload = makePlanningProblem(scene, test::testRobot(), cfg, o);
   EXPECT_EQ(make("kinodynamic_astar")->plan(withPayload).status, PlanStatus::StartInCollision);
   cfg.usePayload = false;
-  const auto without = makePlanningProblem(scene, test::robot(), cfg, o);
+  const auto without = makePlanningProblem(scene, test::testRobot(), cfg, o);
   EXPECT_TRUE(make("kinodynamic_astar")->plan(without).success());
   o.start = Eigen::Vector3d(1, 0, 1.0);
   cfg.usePayload = true;
-  const auto ok = makePlanningProblem(scene, test::robot(), cfg, o);
+  const auto ok = makePlanningProblem(scene, test::testRobot(), cfg, o);
   const FrontEndResult res = make("kinodynamic_astar")->plan(ok);
   ASSERT_TRUE(res.success());
   EXPECT_TRUE(test::verifyPath(ok, res.waypoints).collisionFree);
@@ -190,7 +190,7 @@ TEST(KinodynamicAStar, PillarsFixedSizePathsAreFreeAndWithinLimits) {
     PipelineConfig cfg;
     cfg.radiusMode = RadiusMode::MaxSize;
     cfg.frontendTimeBudgetS = 5.0;
-    const auto pb = makePlanningProblem(scene, test::robot(), cfg, {});
+    const auto pb = makePlanningProblem(scene, test::testRobot(), cfg, {});
     const FrontEndResult res = make("kinodynamic_astar")->plan(pb);
     ASSERT_TRUE(res.success()) << "seed " << seed << ": " << toString(res.status) << " " << res.message;
     const auto v = test::verifyPath(pb, res.waypoints);

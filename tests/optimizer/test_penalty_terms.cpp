@@ -10,6 +10,7 @@
 #include "core/scene_generator.h"
 #include "pipeline/planning_query.h"
 #include "plugins/optimizers/penalty_terms.h"
+#include "tests/factory/presets.h"
 
 namespace morphplan {
 namespace {
@@ -98,18 +99,14 @@ TEST(SamplePenalty, BoundsTermGradient) {
 // A 16 m x 5 m narrow-gap field with two walls (seed 7), and its planning problem with or
 // without the payload in the collision model.
 ScenePtr twoWallScene() {
-  SceneGeneratorOptions o;
-  o.length = 16.0;
-  o.width = 5.0;
-  o.wallCount = 2;
-  return std::make_shared<Scene>(generateScene("narrow_gaps", 7, o));
+  return std::make_shared<Scene>(generateScene("narrow_gaps", 7, test::smallPresetOptions("narrow_gaps")));
 }
 
 PlanningProblem twoWallProblem(const ScenePtr& scene, bool payload) {
   PipelineConfig cfg;
   cfg.path = "test";
   cfg.usePayload = payload;
-  return makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+  return makePlanningProblem(scene, test::testRobot(), cfg);
 }
 
 TEST(SamplePenalty, SafetyTermGradientThroughAttitude) {

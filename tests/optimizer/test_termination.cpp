@@ -13,13 +13,13 @@
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/plan_pipeline.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
-#include "tests/optimizer/optimizer_test_scenes.h"
+#include "tests/factory/presets.h"
+#include "tests/factory/problems.h"
 
 namespace morphplan {
 namespace {
 
 using test::shippedPipeline;
-using test::smallNarrowGaps;
 
 // A fixed warm start (no front-end involved): start -> a point beside the line -> goal.
 FrontEndResult fixedWarmStart(const PlanningProblem& p) {
@@ -60,7 +60,7 @@ ShapeAdaptiveOptions shippedOptions() {
 
 TEST(Termination, ShippedSettingsStopOnTheToleranceNotTheClock) {
   PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+  PlanningProblem p = makePlanningProblem(test::presetScene("narrow_gaps"), test::testRobot(), cfg);
   // A generous clock: whatever ends the run, it is not the budget.
   p.timeBudgetS = 30.0;
   const ShapeAdaptiveOptions options = shippedOptions();
@@ -79,7 +79,7 @@ TEST(Termination, ShippedSettingsStopOnTheToleranceNotTheClock) {
 
 TEST(Termination, IterationCapEndsTheRunDeterministically) {
   PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+  PlanningProblem p = makePlanningProblem(test::presetScene("narrow_gaps"), test::testRobot(), cfg);
   p.timeBudgetS = 30.0;
   ShapeAdaptiveOptions options = shippedOptions();
   options.maxIterations = 7;
@@ -95,7 +95,7 @@ TEST(Termination, IterationCapEndsTheRunDeterministically) {
 
 TEST(Termination, WallClockCapIsReportedAsTimeout) {
   PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+  PlanningProblem p = makePlanningProblem(test::presetScene("narrow_gaps"), test::testRobot(), cfg);
   p.timeBudgetS = 1e-6;  // below one iteration's work
   ShapeAdaptiveOptimizer optimizer(shippedOptions());
   const OptimizerResult r = optimizer.optimize(p, fixedWarmStart(p));
@@ -109,7 +109,7 @@ TEST(Termination, WallClockCapIsReportedAsTimeout) {
 TEST(Termination, PipelineTurnsAnOptimizerTimeoutIntoATimeoutPlan) {
   PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
   cfg.optimizerTimeBudgetS = 1e-6;
-  const PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+  const PlanningProblem p = makePlanningProblem(test::presetScene("narrow_gaps"), test::testRobot(), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
   options.frontendType = "ompl_rrtconnect";
@@ -125,7 +125,7 @@ TEST(Termination, PipelineTurnsAnOptimizerTimeoutIntoATimeoutPlan) {
 // objective at a point is the same; and a different scale still converges on the tolerance.
 TEST(Termination, RadiusScalingConvergesForOtherScales) {
   PipelineConfig cfg = shippedPipeline("shape_adaptive.yaml");
-  PlanningProblem p = makePlanningProblem(smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+  PlanningProblem p = makePlanningProblem(test::presetScene("narrow_gaps"), test::testRobot(), cfg);
   p.timeBudgetS = 30.0;
   const FrontEndResult fe = fixedWarmStart(p);
   for (double scale : {1.0, 0.1}) {

@@ -9,17 +9,17 @@
 #include "core/scene_generator.h"
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/plan_pipeline.h"
-#include "tests/optimizer/optimizer_test_scenes.h"
+#include "tests/factory/presets.h"
+#include "tests/factory/problems.h"
+#include "tests/factory/trajectory_recheck.h"
 
 namespace morphplan {
 namespace {
 
 ScenePtr slotRoomScene();
 
-using test::smallNarrowGaps;
-
 PlanningProblem problemFor(ScenePtr scene, const PipelineConfig& cfg) {
-  return makePlanningProblem(scene, RobotModel::loadDefault(), cfg);
+  return makePlanningProblem(scene, test::testRobot(), cfg);
 }
 
 // A single rest-to-rest quintic from start to goal in `duration` s at constant radius.
@@ -39,7 +39,7 @@ PiecewiseTrajectory straightQuintic(const PlanningProblem& p, double duration, d
 TEST(Verification, CatchesACollidingTrajectory) {
   PipelineConfig cfg;
   cfg.path = "test";
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   const PiecewiseTrajectory traj = straightQuintic(p, 30.0, 0.211);
   const VerificationResult v = verifyTrajectory(p, traj);
   ASSERT_FALSE(v.passed);
@@ -57,7 +57,7 @@ TEST(Verification, CatchesACollidingTrajectory) {
 TEST(Verification, CatchesASpeedViolation) {
   PipelineConfig cfg;
   cfg.path = "test";
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   // 16 m in 4 s peaks at 1.875 * 4 m/s: far above v_max = 2 m/s, long before any wall.
   const VerificationResult v = verifyTrajectory(p, straightQuintic(p, 4.0, 0.211));
   ASSERT_FALSE(v.passed);
@@ -68,7 +68,7 @@ TEST(Verification, CatchesARadiusOutsideTheMode) {
   PipelineConfig cfg;
   cfg.path = "test";
   cfg.radiusMode = RadiusMode::MinSize;
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   const VerificationResult v = verifyTrajectory(p, straightQuintic(p, 30.0, 0.2));
   ASSERT_FALSE(v.passed);
   EXPECT_EQ(v.failedCheck, "radius_range");
@@ -92,7 +92,7 @@ void expectSameVerdict(const PlanningProblem& p, const PiecewiseTrajectory& traj
 
 TEST(Verification, GroupedCollisionCheckGivesTheSingleQueryVerdict) {
   PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   // Straight lines through the walls at several radii and speeds: colliding.
   for (double r : {0.131, 0.17, 0.211})
     for (double T : {20.0, 30.0}) expectSameVerdict(p, straightQuintic(p, T, r), "straight");
@@ -136,26 +136,15 @@ TEST(Verification, GroupedCollisionCheckWithPayload) {
   EXPECT_GT(payloadHits, 0) << "no payload collision: the comparison would not cover one";
 }
 
-// Dense independent re-check of a returned plan: every 2 ms, FCL and the limits.
+// Dense independent re-check of a returned plan (tests/factory/trajectory_recheck.h).
 void recheck(const PlanningProblem& p, const PiecewiseTrajectory& traj) {
-  const double T = traj.duration();
-  for (double t = 0.0; t <= T; t += 0.002) {
-    const Eigen::Vector4d s = traj.evaluate(t), v = traj.evaluate(t, 1), a = traj.evaluate(t, 2);
-    BodyPose pose;
-    pose.position = s.head<3>();
-    pose.radius = s(3);
-    pose.rotation = attitudeFromAcceleration(a.head<3>(), 0.0);
-    ASSERT_FALSE(p.collision.checker->inCollision(pose)) << "t = " << t;
-    ASSERT_LE(v.head<3>().norm(), p.limits.maxVel * 1.05) << "t = " << t;
-    ASSERT_LE(a.head<3>().norm(), p.limits.maxAcc * 1.05) << "t = " << t;
-    ASSERT_GE(s(3), p.lowerRadius() - 1e-3);
-    ASSERT_LE(s(3), p.upperRadius() + 1e-3);
-  }
+  const test::RecheckResult r = test::recheckTrajectory(p, traj);
+  EXPECT_TRUE(r.passed) << r.failure;
 }
 
 TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
   const PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
   options.frontendType = "ompl_rrtconnect";
@@ -173,7 +162,7 @@ TEST(PlanPipeline, AdaptivePlanOnNarrowGapsVerifies) {
 
 TEST(PlanPipeline, MaxSizeHoldsTheRadius) {
   const PipelineConfig cfg = test::shippedPipeline("max_size.yaml");
-  const PlanningProblem p = problemFor(smallNarrowGaps(), cfg);
+  const PlanningProblem p = problemFor(test::presetScene("narrow_gaps"), cfg);
   PluginRegistry registry = makeBuiltinRegistry();
   PlanRunOptions options;
   options.frontendType = "ompl_rrtconnect";

@@ -1,44 +1,21 @@
 #pragma once
-// Helpers shared by the scene tests: voxel grids read back from an octree, free runs measured
-// on it, and a breadth-first search for a disc robot.
+// Helpers of the scene tests: voxel grids read back from an octree, free runs measured on it,
+// and a breadth-first search for a disc robot (files and scenes come from tests/factory/).
 #include <octomap/OcTree.h>
 
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <queue>
 #include <set>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "core/scene.h"
+#include "tests/factory/files.h"
 
 namespace morphplan::test {
-
-inline std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-inline void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-}
-
-/** A fresh scratch directory under the build tree. */
-inline std::string scratchDir(const std::string& name) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
 
 /** Every occupied voxel at the finest depth, as OctoMap keys (pruned leaves expanded). */
 inline std::set<std::array<std::uint16_t, 3>> occupiedKeys(const octomap::OcTree& tree) {

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGeb = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/maps/geb079.bt";
+const std::string kGeb = test::geb079Path();
 
 // Expects an InputError whose message names the file and contains `fragment`.
 void expectInputError(const std::string& path, const std::string& fragment) {

@@ -1,0 +1,31 @@
+#include "tests/factory/problems.h"
+
+#include "tests/factory/files.h"
+#include "tests/factory/presets.h"
+
+namespace morphplan::test {
+
+PipelineConfig shippedPipeline(const std::string& fileName) {
+  return loadPipeline(sourcePath("configs/pipelines/" + fileName));
+}
+
+PlanningProblem makeProblem(const ScenePtr& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                            RadiusMode mode, double budgetS, std::uint64_t seed) {
+  PipelineConfig cfg;
+  cfg.path = "test";
+  cfg.radiusMode = mode;
+  cfg.frontendTimeBudgetS = budgetS;
+  QueryOverrides o;
+  o.start = start;
+  o.goal = goal;
+  o.seed = seed;
+  return makePlanningProblem(scene, testRobot(), cfg, o);
+}
+
+PlanningProblem makeProblem(const ScenePtr& scene, const PipelineConfig& pipeline, std::uint64_t seed) {
+  QueryOverrides o;
+  o.seed = seed;
+  return makePlanningProblem(scene, testRobot(), pipeline, o);
+}
+
+}  // namespace morphplan::test
