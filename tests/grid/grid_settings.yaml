@@ -1,7 +1,8 @@
 # Settings of the plan grid (test_plan_grid.cpp): every registered front-end x every registered
 # optimizer x every scene preset (tests/factory/presets.h, small sizes) x every radius mode runs
 # through runPlanPipeline with the pipeline below. A plugin not named under frontend_params /
-# optimizer_params runs with its defaults ({}), so a new plugin is in the grid without an edit here.
+# optimizer_params runs with its defaults ({}), so a new plugin is in the grid without an edit here;
+# if its defaults stop it by the clock only, the grid says so and asks for a work limit here.
 #
 # Reproducibility: the time budgets are only safety caps, far above what a run needs on a loaded
 # 2-core machine; every run is ended by work limits instead (A* node pool, OMPL state-check and
@@ -17,7 +18,10 @@ pipeline:
   limits: {max_vel: 2.0, max_acc: 3.0, max_radius_rate: 0.3, max_radius_acc: 1.0}
   safety_margin_m: 0.05
   body: {n_theta: 16, n_l: 2}
-  time_budget_s: {frontend: 30.0, optimizer: 30.0, total: 90.0}
+  # Safety caps only: the slowest run (ompl_sst on grasp_transport, about 2 s of CPU) took more
+  # than 15 s of wall time on this 2-core machine under a parallel build, so the caps are far
+  # above that. A run they stop ends in `timeout`, which the grid rejects as not reproducible.
+  time_budget_s: {frontend: 120.0, optimizer: 60.0, total: 300.0}
 # Keys replaced in `pipeline` for one scene preset. grasp_transport is post-grasp planning as in
 # configs/pipelines/grasp_transport.yaml: payload in the collision model, a margin below the
 # scene's 4 cm per-side slack, the shipped transport limits.

@@ -137,6 +137,11 @@ TEST_P(PlanGrid, VerifiedSuccessOrTheRecordedFailure) {
   } else {
     EXPECT_TRUE(run.record.trajectory.empty()) << c.key() << ": a failed plan must not carry a trajectory";
   }
+  // The clock is only a safety cap (grid_settings.yaml): a run it stops cannot be reproduced.
+  EXPECT_NE(run.record.status, PlanStatus::Timeout)
+      << c.key() << " was stopped by the wall-clock cap, so its outcome is not reproducible: give "
+      << c.frontend << " (or " << c.optimizer << ") a work limit under frontend_params / optimizer_params in "
+      << gridFile("grid_settings.yaml");
   if (referenceUpdateRequested()) {
     const std::lock_guard<std::mutex> lock(observedMutex);
     observed[c.key()] = seen;
