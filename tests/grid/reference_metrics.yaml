@@ -2,6 +2,8 @@
 # front-end/optimizer/scene preset/radius mode. Written by
 #   MORPHPLAN_UPDATE_REFERENCES=1 build/tests/grid/test_grid --gtest_filter='Registered/PlanGrid.*'
 # and reviewed in the diff. An expected failure needs a `reason:` written by a person.
+# Every run is seeded and ended by work limits, so one build reproduces these bit for bit; the
+# tolerance only absorbs last-digit differences between compilers and CPUs.
 
 tolerance: {relative: 1e-06, absolute: 1e-09}
 combinations:
