@@ -16,6 +16,7 @@
 #include "core/robot_model.h"
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/closed_loop.h"
+#include "pipeline/track_csv.h"
 
 extern char** environ;
 

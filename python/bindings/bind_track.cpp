@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/closed_loop.h"
+#include "pipeline/track_csv.h"
 #include "python/bindings/bindings.h"
 #include "sim/disturbances.h"
 

@@ -55,7 +55,7 @@ class ReferenceWriter : public ::testing::Environment {
 ReferenceEntry observe(const PlanRunResult& run) {
   ReferenceEntry e;
   e.expect = toString(run.record.status);
-  e.attempts = run.attempts;
+  e.attempts = run.record.attempts;
   if (!run.success()) {
     e.observed = run.record.message;
     return e;
@@ -123,11 +123,11 @@ TEST_P(PlanGrid, VerifiedSuccessOrTheRecordedFailure) {
   };
   std::printf("[ plan     ] %-66s %-18s front-end %.2f s, optimizer %.2f s (%d), verify %.2f s\n",
               c.key().c_str(), seen.expect.c_str(), timeOf("frontend_time_s"), timeOf("optimizer_time_s"),
-              run.attempts, timeOf("verify_time_s"));
+              run.record.attempts, timeOf("verify_time_s"));
   if (run.success()) {
     // A success is only what the independent exact check confirms, whatever the pipeline said.
-    const RecheckResult recheck = recheckTrajectory(problem, run.record.trajectory, checkerFor(problem),
-                                                    metricOptionsFor(pipeline).yaw);
+    const RecheckResult recheck =
+        recheckTrajectory(problem, run.record.trajectory, checkerFor(problem), run.record.yaw);
     ASSERT_TRUE(recheck.passed) << c.key() << ": " << recheck.failure;
     if (problem.radiusMode != RadiusMode::Adaptive) {
       for (double t = 0.0; t <= run.record.trajectory.duration(); t += 0.05)

@@ -9,7 +9,8 @@
 #include "core/robot_model.h"
 #include "pipeline/plan_pipeline.h"
 #include "plugins/optimizers/shape_adaptive_optimizer.h"
-#include "tests/optimizer/optimizer_test_scenes.h"
+#include "tests/factory/presets.h"
+#include "tests/factory/problems.h"
 
 namespace morphplan {
 namespace {
@@ -37,7 +38,7 @@ FrontEndResult straightThroughWalls(const PlanningProblem& p) {
 TEST(OptimizerInterface, RaisedCopyMultipliesEveryPenaltyAndNothingElse) {
   const PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
   const PlanningProblem problem =
-      makePlanningProblem(test::smallNarrowGaps(), RobotModel::loadDefault(), cfg);
+      makePlanningProblem(test::presetScene("narrow_gaps"), RobotModel::loadDefault(), cfg);
   const ShapeAdaptiveOptimizer base = shippedOptimizer(cfg);
   const double factor = 7.0;
   const TrajectoryOptimizerPtr raisedPtr = base.withPenaltiesRaised(factor);
