@@ -54,6 +54,7 @@ double threadCpuSeconds() {
 // passes and 50 ms of CPU), so that cache-cold first passes do not land in the figure.
 template <class Pass>
 double bestPassNs(std::size_t states, Pass&& pass) {
+  if (states == 0) return 0.0;
   double best = std::numeric_limits<double>::infinity(), total = 0.0;
   for (int k = 0; k < 5 || (total < 0.05 && k < 1000); ++k) {
     const double t0 = threadCpuSeconds();
@@ -132,7 +133,12 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
     states.push_back(s);
   }
   if (states.empty()) throw InputError("scene", "no state near an obstacle was found");
-  progress << "bench collision: " << states.size() << " states near obstacles\n";
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (options.shard.owns(k)) states[kept++] = states[k];
+  states.resize(kept);
+  progress << "bench collision: " << states.size() << " states near obstacles"
+           << (options.shard.count > 1 ? " in shard " + options.shard.text() : std::string()) << "\n";
 
   // The exact verdicts, timed.
   std::vector<char> hit(states.size());
@@ -210,6 +216,9 @@ std::string collisionBenchMarkdown(const CollisionBenchResult& result, const Col
            "largest "
            "clearance the model reported for a state FCL finds in collision. Times are thread CPU time per "
            "query (best of several passes).\n\n";
+  if (options.shard.count > 1)
+    out << "Shard " << options.shard.text() << " only: states k (in draw order) with k mod "
+        << options.shard.count << " = " << options.shard.index - 1 << ".\n\n";
   out << "| N_theta | N_l | points | missed (<0) | false alarms (<0) | missed (<margin) | false alarms "
          "(<margin) | "
          "worst missed (m) | clearance ns/query | FCL ns/query |\n";
@@ -223,6 +232,13 @@ std::string collisionBenchMarkdown(const CollisionBenchResult& result, const Col
         << " |\n";
   }
   return out.str();
+}
+
+std::vector<BenchFile> collisionBenchOutputs(const CollisionBenchResult& result,
+                                             const CollisionBenchOptions& options) {
+  return {{"collision.csv", collisionBenchCsv(result)},
+          {"collision.md", collisionBenchMarkdown(result, options)},
+          {kShardFileName, shardFileText(collisionBenchShardFile(result, options))}};
 }
 
 }  // namespace morphplan

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_shard.h"
 #include "core/payload.h"
 #include "core/scene.h"
 
@@ -38,6 +39,9 @@ struct CollisionBenchOptions {
   double rMin = 0.131, rMax = 0.211;
   /** Cylinder height, m. */
   double height = 0.10;
+  /** The states this process evaluates: state k (in draw order) belongs to shard k mod N + 1;
+   *  every shard draws the same states. */
+  Shard shard;
 };
 
 /** One resolution's figures. */
@@ -74,5 +78,15 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
 std::string collisionBenchCsv(const CollisionBenchResult& result);
 /** Markdown table with the options used. */
 std::string collisionBenchMarkdown(const CollisionBenchResult& result, const CollisionBenchOptions& options);
+
+/** collision.csv, collision.md and shard.yaml. */
+std::vector<BenchFile> collisionBenchOutputs(const CollisionBenchResult& result,
+                                             const CollisionBenchOptions& options);
+/** The shard file of the result (options and every row's counts, exact). */
+ShardFile collisionBenchShardFile(const CollisionBenchResult& result, const CollisionBenchOptions& options);
+/** The outputs of the union of complete, matching shard files: counts summed, the worst missed
+ *  clearance the largest, CPU times per query the state-weighted means, the field build time the
+ *  longest (see bench_merge.h). */
+std::vector<BenchFile> mergeCollisionBench(const std::vector<ShardFile>& shards);
 
 }  // namespace morphplan

@@ -55,18 +55,28 @@ std::vector<Figure8Result> runFigure8Bench(const Figure8Options& options, std::o
   const RobotModelPtr robot = RobotModel::loadDefault();
   const PluginRegistry registry = makeBuiltinRegistry();
   std::vector<Figure8Result> results;
+  std::size_t k = 0;
   for (double speed : options.speeds) {
+    // The reference is fitted only when one of this speed's runs is ours.
+    bool ours = false;
+    for (std::size_t c = 0; c < options.controllers.size(); ++c) ours = ours || options.shard.owns(k + c);
+    if (!ours) {
+      k += options.controllers.size();
+      continue;
+    }
     // One lap more than is flown, so the horizon never sees the path end.
     const PiecewiseTrajectory ref =
         makeFigureEight(speed, options.laps + 1, robot->minRadius(), robot->maxRadius(), options.amplitude);
     const double lapTime = ref.duration() / (options.laps + 1);
     for (const std::string& name : options.controllers) {
+      if (!options.shard.owns(k++)) continue;
       ControllerPtr controller = registry.makeController(name, Params("controller " + name));
       ClosedLoopOptions loop;
       loop.seed = options.seed;
       loop.duration = lapTime * options.laps;
       const ClosedLoopResult r = runClosedLoop(robot, *controller, ref, options.disturbances, loop);
       Figure8Result out;
+      out.run = k - 1;
       out.controller = name;
       out.speed = speed;
       out.rmse = r.rmse;
@@ -100,6 +110,9 @@ std::string figure8Markdown(const std::vector<Figure8Result>& results, const Fig
   os << "# Figure-eight tracking\n\n"
      << "Disturbances: `" << options.disturbanceSource << "`; " << options.laps << " laps, amplitude "
      << options.amplitude << " m, seed " << options.seed << ".\n\n";
+  if (options.shard.count > 1)
+    os << "Shard " << options.shard.text() << " only: runs k (speed index x controllers + controller index) "
+       << "with k mod " << options.shard.count << " = " << options.shard.index - 1 << ".\n\n";
   os << "| speed (m/s) | controller | RMSE (m) | max error (m) | diverged |\n|---|---|---|---|---|\n";
   std::map<double, std::map<std::string, double>> rmse;
   for (const auto& r : results) {
@@ -116,6 +129,13 @@ std::string figure8Markdown(const std::vector<Figure8Result>& results, const Fig
        << "% |\n";
   }
   return os.str();
+}
+
+std::vector<BenchFile> figure8Outputs(const std::vector<Figure8Result>& results,
+                                      const Figure8Options& options) {
+  return {{"figure8.csv", figure8Csv(results)},
+          {"figure8.md", figure8Markdown(results, options)},
+          {kShardFileName, shardFileText(figure8ShardFile(results, options))}};
 }
 
 }  // namespace morphplan

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_shard.h"
 #include "core/trajectory.h"
 #include "sim/disturbances.h"
 
@@ -27,10 +28,15 @@ struct Figure8Options {
   DisturbanceSettings disturbances;
   std::string disturbanceSource = "none";
   std::uint64_t seed = 1;
+  /** The runs this process flies: run k = speed index * controllers + controller index belongs to
+   *  shard k mod N + 1. */
+  Shard shard;
 };
 
 /** One controller at one speed. */
 struct Figure8Result {
+  /** Run index k (speed index * controllers + controller index). */
+  std::size_t run = 0;
   std::string controller;
   double speed = 0.0;
   double rmse = 0.0, maxError = 0.0;
@@ -38,11 +44,19 @@ struct Figure8Result {
   double simulatedSeconds = 0.0, wallSeconds = 0.0;
 };
 
-/** Runs every controller at every speed (progress lines on `progress`). */
+/** Runs every controller at every speed of the shard (progress lines on `progress`). */
 std::vector<Figure8Result> runFigure8Bench(const Figure8Options& options, std::ostream& progress);
 /** CSV of the results (header included). */
 std::string figure8Csv(const std::vector<Figure8Result>& results);
 /** Markdown table with the reduction of nmpc_enhanced against nmpc per speed. */
 std::string figure8Markdown(const std::vector<Figure8Result>& results, const Figure8Options& options);
+
+/** figure8.csv, figure8.md and shard.yaml. */
+std::vector<BenchFile> figure8Outputs(const std::vector<Figure8Result>& results,
+                                      const Figure8Options& options);
+/** The shard file of the results (options and every run, exact). */
+ShardFile figure8ShardFile(const std::vector<Figure8Result>& results, const Figure8Options& options);
+/** The outputs of the union of complete, matching shard files (see bench_merge.h). */
+std::vector<BenchFile> mergeFigure8Bench(const std::vector<ShardFile>& shards);
 
 }  // namespace morphplan

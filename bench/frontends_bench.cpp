@@ -114,6 +114,9 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
     char buf[64];
     std::strftime(buf, sizeof buf, "%a %b %d %H:%M:%S %Y", std::gmtime(&now));
     result.startedAt = buf;
+    char host[256] = "unknown";
+    gethostname(host, sizeof host - 1);
+    result.host = host;
   }
   const auto t0 = std::chrono::steady_clock::now();
   const RobotModelPtr robot = RobotModel::loadDefault();
@@ -121,9 +124,11 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
   sceneOptions.length = options.length;
   sceneOptions.rMin = robot->minRadius();
   sceneOptions.rMax = robot->maxRadius();
-  const std::size_t total = static_cast<std::size_t>(options.runs) * result.frontends.size();
-  std::size_t done = 0;
+  std::size_t mine = 0, done = 0;
+  for (int i = 0; i < options.runs; ++i) mine += options.shard.owns(i) ? 1 : 0;
+  const std::size_t total = mine * result.frontends.size();
   for (int i = 0; i < options.runs; ++i) {
+    if (!options.shard.owns(i)) continue;
     const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(i);
     auto scene = std::make_shared<Scene>(generateScene(options.preset, seed, sceneOptions));
     PipelineConfig cfg;
@@ -144,6 +149,7 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
       const FrontEndResult res = fe->plan(problem);
       FrontendsBenchRun run;
       run.frontend = name;
+      run.run = static_cast<std::size_t>(i);
       run.seed = seed;
       run.status = res.status;
       run.timeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -178,8 +184,8 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
 
 std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const FrontendsBenchOptions& options) {
   std::ostringstream o;
-  char host[256] = "unknown";
-  gethostname(host, sizeof host - 1);
+  std::size_t runsPerPlanner = 0;
+  for (const auto& r : result.runs) runsPerPlanner += r.frontend == result.frontends.front() ? 1 : 0;
   // The Debian build leaves OMPL_VERSION empty; the numeric parts are reliable.
   o << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION
     << "\n";
@@ -188,7 +194,7 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
   o << "2 experiment properties\n";
   o << "field_length REAL = " << num(options.length) << "\n";
   o << "first_seed INTEGER = " << options.seed << "\n";
-  o << "Running on " << host << "\n";
+  o << "Running on " << result.host << "\n";
   o << "Starting at " << result.startedAt << "\n";
   o << "<<<|\n"
     << "morphplan bench frontends: preset " << options.preset << ", mode " << toString(options.mode)
@@ -199,7 +205,7 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
   o << options.seed << " is the random seed\n";
   o << num(options.budgetS) << " seconds per run\n";
   o << "0 MB per run\n";
-  o << options.runs << " runs per planner\n";
+  o << runsPerPlanner << " runs per planner\n";
   o << num(result.totalTimeS) << " seconds spent to collect the data\n";
   o << "1 enum type\n";
   o << "status";
@@ -255,6 +261,9 @@ std::string frontendsBenchMarkdown(const FrontendsBenchResult& result, const Fro
   o << "# Front-end benchmark: " << options.preset << " (" << options.length << " m), mode "
     << toString(options.mode) << ", " << options.runs << " seeds from " << options.seed << ", budget "
     << options.budgetS << " s\n\n";
+  if (options.shard.count > 1)
+    o << "Shard " << options.shard.text() << " only: scenes i with i mod " << options.shard.count << " = "
+      << options.shard.index - 1 << ".\n\n";
   o << "| front-end | success | median time (s) | median time solved (s) | median length (m) | mean min "
        "radius (m) | "
        "mean mean radius (m) | median nodes | FCL-verified | within limits |\n";
@@ -289,6 +298,14 @@ std::string frontendsBenchMarkdown(const FrontendsBenchResult& result, const Fro
        "their whole budget. `within limits` only means something for front-ends that report velocities "
        "(kinodynamic_astar, ompl_sst); geometric paths are time-allocated rest-to-rest.\n";
   return o.str();
+}
+
+std::vector<BenchFile> frontendsBenchOutputs(const FrontendsBenchResult& result,
+                                             const FrontendsBenchOptions& options) {
+  return {{"frontends.log", frontendsBenchOmplLog(result, options)},
+          {"frontends.csv", frontendsBenchCsv(result)},
+          {"frontends.md", frontendsBenchMarkdown(result, options)},
+          {kShardFileName, shardFileText(frontendsBenchShardFile(result, options))}};
 }
 
 }  // namespace morphplan

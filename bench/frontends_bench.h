@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_shard.h"
 #include "core/frontend_result.h"
 #include "plugins/api/planning_problem.h"
 
@@ -27,11 +28,15 @@ struct FrontendsBenchOptions {
   RadiusMode mode = RadiusMode::Adaptive;
   /** Draw a progress bar on the progress stream. */
   bool progress = true;
+  /** The scenes this process runs: scene i belongs to shard i mod N + 1. */
+  Shard shard;
 };
 
 /** One run. */
 struct FrontendsBenchRun {
   std::string frontend;
+  /** Scene index i (seed = first seed + i). */
+  std::size_t run = 0;
   std::uint64_t seed = 0;
   PlanStatus status = PlanStatus::NoPath;
   double timeS = 0.0, length = 0.0, cost = 0.0;
@@ -48,6 +53,8 @@ struct FrontendsBenchResult {
   std::vector<std::string> frontends;
   double totalTimeS = 0.0;
   std::string startedAt;
+  /** Host the runs ran on (of the first shard, after a merge). */
+  std::string host;
 };
 
 /** Re-checks a waypoint path (Hermite between waypoints with velocities, linear otherwise) with
@@ -65,5 +72,13 @@ std::string frontendsBenchOmplLog(const FrontendsBenchResult& result, const Fron
 std::string frontendsBenchCsv(const FrontendsBenchResult& result);
 /** Markdown summary per front-end. */
 std::string frontendsBenchMarkdown(const FrontendsBenchResult& result, const FrontendsBenchOptions& options);
+
+/** frontends.log, frontends.csv, frontends.md and shard.yaml. */
+std::vector<BenchFile> frontendsBenchOutputs(const FrontendsBenchResult& result,
+                                             const FrontendsBenchOptions& options);
+/** The shard file of the result (options and every run, exact). */
+ShardFile frontendsBenchShardFile(const FrontendsBenchResult& result, const FrontendsBenchOptions& options);
+/** The outputs of the union of complete, matching shard files (see bench_merge.h). */
+std::vector<BenchFile> mergeFrontendsBench(const std::vector<ShardFile>& shards);
 
 }  // namespace morphplan

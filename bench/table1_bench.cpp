@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -95,13 +94,8 @@ std::string table1Markdown(const std::vector<Table1Row>& rows, const Table1Optio
   return md.str();
 }
 
-std::vector<Table1Row> runTable1(const Table1Options& options) {
+Table1Runs runTable1Scenes(const Table1Options& options) {
   if (options.runs < 1) throw InputError("--runs", "must be at least 1");
-  if (options.outDir.empty()) throw InputError("--out", "an output directory is required");
-  std::error_code ec;
-  fs::create_directories(options.outDir, ec);
-  if (!fs::is_directory(options.outDir))
-    throw InputError("--out", "cannot create directory '" + options.outDir + "'");
   std::vector<PipelineConfig> configs;
   for (const char* mode : kModes)
     configs.push_back(loadPipeline((fs::path(options.pipelineDir) / (std::string(mode) + ".yaml")).string()));
@@ -113,54 +107,59 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
       throw InputError("--frontend", "unknown front-end '" + *options.frontend + "'");
   }
   const RobotModelPtr robot = RobotModel::loadDefault();
-
-  std::ostringstream runsCsv;
-  runsCsv.precision(10);
-  runsCsv << "run,seed,mode,status,planning_time_s";
-  for (const char* k : kMetricKeys) runsCsv << ',' << k;
-  runsCsv << '\n';
-
-  const int nModes = 3;
-  std::vector<Table1Row> rows(nModes);
-  std::vector<std::map<std::string, double>> sums(nModes);
-  for (int m = 0; m < nModes; ++m) rows[m].mode = configs[m].name;
+  Table1Runs out;
+  for (const auto& c : configs) out.modes.push_back(c.name);
   PlanRunOptions runOptions;
   runOptions.frontendType = options.frontend;
-  progressBar(options.progress, 0, options.runs);
+  int mine = 0, done = 0;
+  for (int k = 0; k < options.runs; ++k) mine += options.shard.owns(k) ? 1 : 0;
+  progressBar(options.progress, 0, mine);
   for (int k = 0; k < options.runs; ++k) {
-    const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(k);
-    const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", seed));
+    if (!options.shard.owns(k)) continue;
+    Table1SceneRun scene;
+    scene.run = static_cast<std::size_t>(k);
+    scene.seed = options.seed + static_cast<std::uint64_t>(k);
+    const ScenePtr map = std::make_shared<Scene>(generateScene("narrow_gaps", scene.seed));
     QueryOverrides overrides;
-    overrides.seed = seed;
-    const PlanningProblem base = makePlanningProblem(scene, robot, configs[0], overrides);
-    std::vector<PlanRunResult> results;
-    for (int m = 0; m < nModes; ++m) {
-      results.push_back(runPlanPipeline(forMode(base, configs[m]), configs[m], registry, runOptions));
-      const PlanRunResult& r = results.back();
-      rows[m].runs++;
-      rows[m].planningTimeAllS += r.wallTimeS;
-      if (r.success()) rows[m].successes++;
-      runsCsv << k << ',' << seed << ',' << rows[m].mode << ',' << toString(r.record.status) << ','
-              << r.wallTimeS;
-      for (const char* key : kMetricKeys) {
-        const auto it = r.record.metrics.find(key);
-        runsCsv << ',';
-        if (it != r.record.metrics.end()) runsCsv << it->second;
-      }
-      runsCsv << '\n';
+    overrides.seed = scene.seed;
+    const PlanningProblem base = makePlanningProblem(map, robot, configs[0], overrides);
+    for (const auto& config : configs) {
+      const PlanRunResult r = runPlanPipeline(forMode(base, config), config, registry, runOptions);
+      Table1ModeRun mode;
+      mode.status = toString(r.record.status);
+      mode.success = r.success();
+      mode.planningTimeS = r.wallTimeS;
+      mode.metrics = r.record.metrics;
+      scene.modes.push_back(std::move(mode));
     }
-    const bool all =
-        std::all_of(results.begin(), results.end(), [](const PlanRunResult& r) { return r.success(); });
-    if (all) {
-      for (int m = 0; m < nModes; ++m) {
-        rows[m].commonRuns++;
-        for (const auto& [key, value] : results[m].record.metrics) sums[m][key] += value;
-        sums[m]["planning_time_s"] += results[m].wallTimeS;
-      }
-    }
-    progressBar(options.progress, k + 1, options.runs);
+    out.scenes.push_back(std::move(scene));
+    progressBar(options.progress, ++done, mine);
   }
-  for (int m = 0; m < nModes; ++m) {
+  return out;
+}
+
+std::vector<Table1Row> table1Rows(const Table1Runs& runs) {
+  const std::size_t nModes = runs.modes.size();
+  std::vector<Table1Row> rows(nModes);
+  std::vector<std::map<std::string, double>> sums(nModes);
+  for (std::size_t m = 0; m < nModes; ++m) rows[m].mode = runs.modes[m];
+  for (const Table1SceneRun& scene : runs.scenes) {
+    bool all = true;
+    for (std::size_t m = 0; m < nModes; ++m) {
+      const Table1ModeRun& r = scene.modes.at(m);
+      rows[m].runs++;
+      rows[m].planningTimeAllS += r.planningTimeS;
+      if (r.success) rows[m].successes++;
+      all = all && r.success;
+    }
+    if (!all) continue;
+    for (std::size_t m = 0; m < nModes; ++m) {
+      rows[m].commonRuns++;
+      for (const auto& [key, value] : scene.modes[m].metrics) sums[m][key] += value;
+      sums[m]["planning_time_s"] += scene.modes[m].planningTimeS;
+    }
+  }
+  for (std::size_t m = 0; m < nModes; ++m) {
     Table1Row& r = rows[m];
     const double n = std::max(1, r.commonRuns);
     auto mean = [&](const char* key) { return sums[m][key] / n; };
@@ -173,6 +172,32 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
     r.planningTimeS = mean("planning_time_s");
     r.planningTimeAllS /= std::max(1, r.runs);
   }
+  return rows;
+}
+
+std::string table1RunsCsv(const Table1Runs& runs) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "run,seed,mode,status,planning_time_s";
+  for (const char* k : kMetricKeys) csv << ',' << k;
+  csv << '\n';
+  for (const Table1SceneRun& scene : runs.scenes) {
+    for (std::size_t m = 0; m < scene.modes.size(); ++m) {
+      const Table1ModeRun& r = scene.modes[m];
+      csv << scene.run << ',' << scene.seed << ',' << runs.modes[m] << ',' << r.status << ','
+          << r.planningTimeS;
+      for (const char* key : kMetricKeys) {
+        const auto it = r.metrics.find(key);
+        csv << ',';
+        if (it != r.metrics.end()) csv << it->second;
+      }
+      csv << '\n';
+    }
+  }
+  return csv.str();
+}
+
+std::string table1Csv(const std::vector<Table1Row>& rows) {
   std::ostringstream csv;
   csv.precision(10);
   csv << "mode,runs,successes,success_rate,common_runs,pce,rce,sorr,time_cost,total_cost,energy_kj,planning_"
@@ -181,20 +206,19 @@ std::vector<Table1Row> runTable1(const Table1Options& options) {
     csv << r.mode << ',' << r.runs << ',' << r.successes << ',' << double(r.successes) / r.runs << ','
         << r.commonRuns << ',' << r.pce << ',' << r.rce << ',' << r.sorr << ',' << r.timeCost << ','
         << r.totalCost << ',' << r.energyKj << ',' << r.planningTimeAllS << '\n';
-  auto write = [&](const std::string& name, const std::string& text) {
-    const fs::path p = fs::path(options.outDir) / name;
-    const fs::path tmp = p.string() + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc);
-      out << text;
-      if (!out) throw InputError(p.string(), "cannot write file");
-    }
-    fs::rename(tmp, p);
-  };
-  write("table1_runs.csv", runsCsv.str());
-  write("table1.csv", csv.str());
-  write("table1.md", "# Table I (measured)\n\n" + table1Markdown(rows, options));
-  return rows;
+  return csv.str();
+}
+
+std::vector<BenchFile> table1Outputs(const Table1Options& options, const Table1Runs& runs) {
+  const std::vector<Table1Row> rows = table1Rows(runs);
+  std::string md = "# Table I (measured)\n\n" + table1Markdown(rows, options);
+  if (options.shard.count > 1)
+    md += "\nShard " + options.shard.text() + " only: scenes k with k mod " +
+          std::to_string(options.shard.count) + " = " + std::to_string(options.shard.index - 1) + ".\n";
+  return {{"table1_runs.csv", table1RunsCsv(runs)},
+          {"table1.csv", table1Csv(rows)},
+          {"table1.md", md},
+          {kShardFileName, shardFileText(table1ShardFile(options, runs))}};
 }
 
 }  // namespace morphplan

@@ -4,9 +4,12 @@
 // PCE, RCE, SORR, time cost, total cost, energy, success rate and planning time per mode.
 #include <cstdint>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "bench/bench_shard.h"
 
 namespace morphplan {
 
@@ -14,14 +17,37 @@ namespace morphplan {
 struct Table1Options {
   int runs = 100;
   std::uint64_t seed = 1;
-  /** Output directory (must exist or be creatable). */
-  std::string outDir;
   /** Directory holding shape_adaptive.yaml, max_size.yaml, min_size.yaml. */
   std::string pipelineDir;
   /** Front-end override for all three modes. */
   std::optional<std::string> frontend;
   /** Progress bar on the given stream (null: none). */
   std::ostream* progress = nullptr;
+  /** The scenes this process runs: scene k belongs to shard k mod N + 1. */
+  Shard shard;
+};
+
+/** One mode's outcome on one scene (what the tables are computed from). */
+struct Table1ModeRun {
+  std::string status;
+  bool success = false;
+  /** Front-end + optimizer + verification wall time, s. */
+  double planningTimeS = 0.0;
+  /** The plan record's metrics. */
+  std::map<std::string, double> metrics;
+};
+
+/** One scene: index k, seed (first seed + k) and the three modes' outcomes. */
+struct Table1SceneRun {
+  std::size_t run = 0;
+  std::uint64_t seed = 0;
+  std::vector<Table1ModeRun> modes;
+};
+
+/** The scenes a (shard of the) benchmark ran, in scene order, with the modes' names. */
+struct Table1Runs {
+  std::vector<std::string> modes;
+  std::vector<Table1SceneRun> scenes;
 };
 
 /** Means of one mode. */
@@ -35,9 +61,20 @@ struct Table1Row {
   double planningTimeAllS = 0;
 };
 
-/** Runs the benchmark, writes DIR/table1_runs.csv, DIR/table1.csv and DIR/table1.md, and
- *  returns the rows (adaptive, max_size, min_size). */
-std::vector<Table1Row> runTable1(const Table1Options& options);
+/** Runs the scenes of `options.shard`. InputError on bad options. */
+Table1Runs runTable1Scenes(const Table1Options& options);
+
+/** The rows (adaptive, max_size, min_size) of the scenes, summed in scene order. */
+std::vector<Table1Row> table1Rows(const Table1Runs& runs);
+
+/** table1_runs.csv, table1.csv, table1.md and shard.yaml of the scenes. */
+std::vector<BenchFile> table1Outputs(const Table1Options& options, const Table1Runs& runs);
+
+/** The shard file of the scenes (options, every mode's outcome, exact). */
+ShardFile table1ShardFile(const Table1Options& options, const Table1Runs& runs);
+
+/** The outputs of the union of complete, matching shard files (see bench_merge.h). */
+std::vector<BenchFile> mergeTable1(const std::vector<ShardFile>& shards);
 
 /** configs/pipelines of the source tree when present, else of the install tree. */
 std::string defaultPipelineDir();

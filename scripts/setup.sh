@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev ccache
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang libclang-rt-14-dev clang-format
+  parallel slurm-wlm munge ompl-demos python3-matplotlib sqlite3
   chromium
 )
 

@@ -5,14 +5,13 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/commands/bench_output.h"
 #include "bench/collision_bench.h"
 #include "core/errors.h"
 #include "core/robot_model.h"
 
 namespace morphplan::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct BenchArgs {
   std::string payload = "none";
@@ -24,6 +23,7 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   double margin = 0.05;
   std::string out;
+  std::string shard = "1/1";
 };
 
 int run(const BenchArgs& args) {
@@ -47,15 +47,12 @@ int run(const BenchArgs& args) {
   options.rMin = robot->minRadius();
   options.rMax = robot->maxRadius();
   options.height = robot->height();
-
-  std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (!fs::is_directory(args.out, ec)) throw InputError(args.out, "cannot create output directory");
+  options.shard = parseShard(args.shard);
+  makeOutputDir(args.out);
   const CollisionBenchResult result = runCollisionBench(options, std::cerr);
-  writeFileAtomically((fs::path(args.out) / "collision.csv").string(), collisionBenchCsv(result));
-  writeFileAtomically((fs::path(args.out) / "collision.md").string(),
-                      collisionBenchMarkdown(result, options));
-  std::cout << collisionBenchMarkdown(result, options);
+  const std::vector<BenchFile> files = collisionBenchOutputs(result, options);
+  writeBenchFiles(args.out, files);
+  std::cout << benchFile(files, "collision.md");
   return 0;
 }
 
@@ -78,6 +75,7 @@ CommandRegistrar reg(
        cmd.add_option("--margin", args->margin, "D_margin for the '< margin' columns (m)")
            ->capture_default_str();
        cmd.add_option("--out", args->out, "Output directory (collision.csv, collision.md)")->required();
+       addShardOption(cmd, args->shard);
        return std::function<int()>([args] { return run(*args); });
      }});
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/commands/bench_output.h"
 #include "bench/figure8_bench.h"
 #include "core/errors.h"
 
@@ -15,7 +16,7 @@ namespace {
 
 struct Figure8Args {
   std::string speeds = "1.5,2.0,2.5", disturbances, controllers = "nmpc,nmpc_enhanced,geometric", seed = "1",
-              out;
+              out, shard = "1/1";
   int laps = 3;
 };
 
@@ -52,15 +53,12 @@ int runFigure8(const Figure8Args& a) {
     o.disturbances = loadDisturbances(a.disturbances);
     o.disturbanceSource = a.disturbances;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec || !std::filesystem::is_directory(a.out))
-    throw InputError("--out", "cannot create directory '" + a.out + "'");
+  o.shard = parseShard(a.shard);
+  makeOutputDir(a.out);
   const std::vector<Figure8Result> results = runFigure8Bench(o, std::cerr);
-  const std::string md = figure8Markdown(results, o);
-  writeFileAtomically((std::filesystem::path(a.out) / "figure8.csv").string(), figure8Csv(results));
-  writeFileAtomically((std::filesystem::path(a.out) / "figure8.md").string(), md);
-  std::cout << md;
+  const std::vector<BenchFile> files = figure8Outputs(results, o);
+  writeBenchFiles(a.out, files);
+  std::cout << benchFile(files, "figure8.md");
   return 0;
 }
 
@@ -75,6 +73,7 @@ static CommandRegistrar reg({"bench", "figure8",
                                               "Controllers (comma-separated)");
                                cmd.add_option("--seed", a->seed, "Seed for gusts and sensor noise");
                                cmd.add_option("--out", a->out, "Output directory")->required();
+                               addShardOption(cmd, a->shard);
                                return std::function<int()>([a] { return runFigure8(*a); });
                              }});
 

@@ -6,13 +6,12 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/commands/bench_output.h"
 #include "bench/frontends_bench.h"
 #include "core/errors.h"
 
 namespace morphplan::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct BenchArgs {
   int runs = 10;
@@ -23,6 +22,7 @@ struct BenchArgs {
   double length = 40.0;
   std::string mode = "adaptive";
   std::string out;
+  std::string shard = "1/1";
 };
 
 int run(const BenchArgs& args) {
@@ -34,19 +34,15 @@ int run(const BenchArgs& args) {
   if (!(args.length > 0.0)) throw InputError("--length", "must be positive");
   options.length = args.length;
   options.mode = parseRadiusMode(args.mode, "--mode");
+  options.shard = parseShard(args.shard);
   std::stringstream list(args.frontends);
   for (std::string item; std::getline(list, item, ',');)
     if (!item.empty()) options.frontends.push_back(item);
-  std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (!fs::is_directory(args.out, ec)) throw InputError(args.out, "cannot create output directory");
+  makeOutputDir(args.out);
   const FrontendsBenchResult result = runFrontendsBench(options, std::cerr);
-  writeFileAtomically((fs::path(args.out) / "frontends.log").string(),
-                      frontendsBenchOmplLog(result, options));
-  writeFileAtomically((fs::path(args.out) / "frontends.csv").string(), frontendsBenchCsv(result));
-  const std::string md = frontendsBenchMarkdown(result, options);
-  writeFileAtomically((fs::path(args.out) / "frontends.md").string(), md);
-  std::cout << md;
+  const std::vector<BenchFile> files = frontendsBenchOutputs(result, options);
+  writeBenchFiles(args.out, files);
+  std::cout << benchFile(files, "frontends.md");
   return 0;
 }
 
@@ -66,6 +62,7 @@ CommandRegistrar reg(
            ->capture_default_str();
        cmd.add_option("--out", args->out, "Output directory (frontends.log, frontends.csv, frontends.md)")
            ->required();
+       addShardOption(cmd, args->shard);
        return std::function<int()>([args] { return run(*args); });
      }});
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/commands/bench_output.h"
 #include "bench/table1_bench.h"
 #include "core/errors.h"
 
@@ -13,7 +14,7 @@ namespace {
 
 struct Table1Args {
   int runs = 100;
-  std::string seed = "1", out, frontend, pipelines;
+  std::string seed = "1", out, frontend, pipelines, shard = "1/1";
 };
 
 int runTable1Command(const Table1Args& a) {
@@ -25,12 +26,14 @@ int runTable1Command(const Table1Args& a) {
   errno = 0;
   o.seed = std::strtoull(a.seed.c_str(), nullptr, 10);
   if (errno == ERANGE) throw InputError("--seed", "out of range");
-  o.outDir = a.out;
+  o.shard = parseShard(a.shard);
   o.pipelineDir = a.pipelines.empty() ? defaultPipelineDir() : a.pipelines;
   if (!a.frontend.empty()) o.frontend = a.frontend;
   o.progress = &std::cerr;
-  const auto rows = runTable1(o);
-  std::cout << table1Markdown(rows, o);
+  makeOutputDir(a.out);
+  const Table1Runs runs = runTable1Scenes(o);
+  writeBenchFiles(a.out, table1Outputs(o, runs));
+  std::cout << table1Markdown(table1Rows(runs), o);
   return 0;
 }
 
@@ -43,6 +46,7 @@ static CommandRegistrar reg(
        cmd.add_option("--frontend", a->frontend, "Front-end type for all modes");
        cmd.add_option("--pipelines", a->pipelines,
                       "Directory with shape_adaptive.yaml, max_size.yaml, min_size.yaml");
+       addShardOption(cmd, a->shard);
        return std::function<int()>([a] { return runTable1Command(*a); });
      }});
 

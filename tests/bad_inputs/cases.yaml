@@ -221,6 +221,11 @@ cases:
   - {name: bench_figure8_bad_speeds, args: [bench, figure8, --speeds, "fast", --out, "{tmp}/b"], stderr: "--speeds"}
   - {name: bench_collision_zero_theta, args: [bench, collision, --n-theta, "0", --out, "{tmp}/b"], stderr: "--n-theta"}
   - {name: bench_unknown, args: [bench, everything, --out, "{tmp}/b"], stderr: "everything"}
+  - {name: bench_table1_shard_zero, args: [bench, table1, --shard, "0/4", --out, "{tmp}/b"], stderr: "--shard"}
+  - {name: bench_collision_shard_past_count, args: [bench, collision, --shard, "5/4", --out, "{tmp}/b"], stderr: "--shard"}
+  - {name: bench_frontends_shard_not_a_fraction, args: [bench, frontends, --shard, "x", --out, "{tmp}/b"], stderr: "--shard"}
+  - {name: bench_merge_not_a_bench_folder, args: [bench, merge, "{tmp}", --out, "{tmp}/m"], stderr: "shard.yaml", no_output: ["{tmp}/m"]}
+  - {name: bench_merge_malformed_shard_file, files: {shard.yaml: "bench: [1,"}, args: [bench, merge, "{tmp}", --out, "{tmp}/m"], stderr: "shard.yaml", no_output: ["{tmp}/m"]}
   # ---- view
   - {name: view_missing_json, args: [view, "{tmp}/a.json", --out, "{tmp}/v.html"], stderr: "{tmp}/a.json", no_output: ["{tmp}/v.html"]}
   - {name: view_malformed_json, files: {a.json: "[1, 2,"}, args: [view, "{tmp}/a.json", --out, "{tmp}/v.html"], stderr: "{tmp}/a.json", no_output: ["{tmp}/v.html"]}
