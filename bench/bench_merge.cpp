@@ -60,11 +60,11 @@ std::vector<YAML::Node> recordsInRunOrder(const std::vector<ShardFile>& shards) 
   // Filled by emplace (construction), never by YAML::Node assignment (see checkedShards).
   std::vector<std::optional<YAML::Node>> slots(runs);
   for (const ShardFile& f : shards) {
-    const std::string where = "shard " + f.shard.text();
     for (const YAML::Node& record : f.records) {
-      const std::uint64_t k = readCount(record["run"], where + ": run");
+      const std::uint64_t k = readCount(record["run"], f.dir + ": run");
       if (k >= runs || !f.shard.owns(k) || slots[k])
-        throw InputError(where, "holds run " + std::to_string(k) + ", which is not its own");
+        throw InputError(
+            f.dir, "shard " + f.shard.text() + " holds run " + std::to_string(k) + ", which is not its own");
       slots[k].emplace(record);
     }
   }
@@ -72,8 +72,8 @@ std::vector<YAML::Node> recordsInRunOrder(const std::vector<ShardFile>& shards) 
   out.reserve(runs);
   for (std::size_t k = 0; k < runs; ++k) {
     if (!slots[k])
-      throw InputError("shard " + std::to_string(k % shards.front().shard.count + 1),
-                       "run " + std::to_string(k) + " is missing");
+      throw InputError(shards[k % shards.size()].dir, "shard " + shards[k % shards.size()].shard.text() +
+                                                          " lacks its run " + std::to_string(k));
     out.push_back(*slots[k]);
   }
   return out;

@@ -93,6 +93,7 @@ ShardFile readShardFile(const std::string& dir) {
   if (!root.IsMap()) throw InputError(path.string(), "not a shard file");
   const std::string where = path.string();
   ShardFile file;
+  file.dir = dir;
   file.bench = readText(root["bench"], where + ": bench");
   file.shard = parseShard(readText(root["shard"], where + ": shard"), where + ": shard");
   file.runs = readCount(root["runs"], where + ": runs");

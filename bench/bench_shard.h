@@ -48,6 +48,8 @@ struct ShardFile {
   YAML::Node records;
   /** Bench-wide context (host, start time, timings). */
   YAML::Node context;
+  /** The folder it was read from (empty when not read), for error messages. */
+  std::string dir;
 };
 
 /** The shard file's name inside an output folder. */

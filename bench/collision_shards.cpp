@@ -96,10 +96,10 @@ std::vector<BenchFile> mergeCollisionBench(const std::vector<ShardFile>& shards)
   options.nearDistance = readNumber(o["near_distance_m"], where + ": near_distance_m");
   CollisionBenchResult result;
   const YAML::Node& first = shards.front().context;
-  result.sceneName = readText(first["scene_name"], "shard 1: scene_name");
-  result.resolution = readNumber(first["resolution_m"], "shard 1: resolution_m");
+  result.sceneName = readText(first["scene_name"], shards.front().dir + ": context.scene_name");
+  result.resolution = readNumber(first["resolution_m"], shards.front().dir + ": context.resolution_m");
   for (const ShardFile& s : shards) {
-    const std::string at = "collision shard " + s.shard.text();
+    const std::string& at = s.dir;
     result.fieldBuildS =
         std::max(result.fieldBuildS, readNumber(s.context["field_build_s"], at + ": field_build_s"));
     if (s.shard.index == 1) result.rows.resize(s.records.size());

@@ -88,11 +88,11 @@ std::vector<BenchFile> mergeFrontendsBench(const std::vector<ShardFile>& shards)
   for (const YAML::Node& f : o["frontends"]) result.frontends.push_back(readText(f, where + ": frontends"));
   options.frontends = result.frontends;
   const YAML::Node& first = shards.front().context;
-  result.startedAt = readText(first["started_at"], "shard 1: started_at");
-  result.host = readText(first["host"], "shard 1: host");
+  result.startedAt = readText(first["started_at"], shards.front().dir + ": context.started_at");
+  result.host = readText(first["host"], shards.front().dir + ": context.host");
   // The CPU time the campaign spent, summed over the shards.
   for (const ShardFile& s : shards)
-    result.totalTimeS += readNumber(s.context["total_time_s"], "shard " + s.shard.text() + ": total_time_s");
+    result.totalTimeS += readNumber(s.context["total_time_s"], s.dir + ": context.total_time_s");
   for (const YAML::Node& scene : recordsInRunOrder(shards)) {
     const std::size_t run = readCount(scene["run"], "frontends record: run");
     const std::string at = "frontends record " + std::to_string(run);
