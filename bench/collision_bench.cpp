@@ -72,6 +72,40 @@ std::string fmt(double x, int precision) {
   return buf;
 }
 
+// States with the body origin near an obstacle surface and the whole body inside the bounds
+// (leaving the bounds is a collision for FCL only, which would not be a fair count), drawn from
+// one stream; the shard keeps state k when it owns k, so every shard sees the same states.
+std::vector<State> drawShardStates(const Scene& scene, const DistanceField& field,
+                                   const ShapeClearance& reference, const CollisionBenchOptions& options) {
+  const double bound = reference.boundingRadius(options.rMax);
+  std::vector<State> states;
+  Rng rng(options.seed);
+  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
+  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
+  const long maxAttempts = 2000L * options.samples;
+  std::size_t drawn = 0;
+  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(drawn) < options.samples; ++attempt) {
+    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                            rng.uniform(lo.z(), hi.z()));
+    const double r = rng.uniform(options.rMin, options.rMax);
+    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double yaw = rng.uniform(-M_PI, M_PI);
+    if (field.distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
+    if (!options.shard.owns(drawn++)) continue;
+    State s;
+    s.pose.position = p;
+    s.pose.radius = r;
+    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    states.push_back(s);
+  }
+  if (drawn == 0) throw InputError("scene", "no state near an obstacle was found");
+  return states;
+}
+
 }  // namespace
 
 CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std::ostream& progress) {
@@ -105,38 +139,8 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
   shape.payload = options.payload;
   const FclCollisionChecker checker(scene, shape);
   const ShapeClearance reference(field, shape);
-  const double bound = reference.boundingRadius(options.rMax);
 
-  // States with the body origin near an obstacle surface and the whole body inside the
-  // bounds (leaving the bounds is a collision for FCL only, which would not be a fair count).
-  std::vector<State> states;
-  Rng rng(options.seed);
-  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
-  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
-  const long maxAttempts = 2000L * options.samples;
-  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(states.size()) < options.samples;
-       ++attempt) {
-    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
-                            rng.uniform(lo.z(), hi.z()));
-    const double r = rng.uniform(options.rMin, options.rMax);
-    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double yaw = rng.uniform(-M_PI, M_PI);
-    if (field->distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
-    State s;
-    s.pose.position = p;
-    s.pose.radius = r;
-    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
-    states.push_back(s);
-  }
-  if (states.empty()) throw InputError("scene", "no state near an obstacle was found");
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < states.size(); ++k)
-    if (options.shard.owns(k)) states[kept++] = states[k];
-  states.resize(kept);
+  const std::vector<State> states = drawShardStates(scene, *field, reference, options);
   progress << "bench collision: " << states.size() << " states near obstacles"
            << (options.shard.count > 1 ? " in shard " + options.shard.text() : std::string()) << "\n";
 

@@ -68,6 +68,21 @@ int statusIndex(PlanStatus s) {
   return 0;
 }
 
+// Smallest radius along the path and its time-weighted mean (trapezoids between waypoints).
+void radiusSummary(const std::vector<Waypoint>& wps, FrontendsBenchRun& run) {
+  double minR = 1e9, area = 0.0, duration = 0.0;
+  for (std::size_t k = 0; k < wps.size(); ++k) {
+    minR = std::min(minR, wps[k].r);
+    if (k > 0) {
+      const double dt = wps[k].t - wps[k - 1].t;
+      area += 0.5 * dt * (wps[k].r + wps[k - 1].r);
+      duration += dt;
+    }
+  }
+  run.minRadius = minR;
+  run.meanRadius = duration > 0.0 ? area / duration : minR;
+}
+
 }  // namespace
 
 bool verifyFrontEndPath(const PlanningProblem& problem, const std::vector<Waypoint>& wps, double stepM,
@@ -158,17 +173,7 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
         run.length = res.stats.pathLength;
         run.cost = res.stats.cost;
         run.waypoints = res.waypoints.size();
-        double minR = 1e9, area = 0.0, duration = 0.0;
-        for (std::size_t k = 0; k < res.waypoints.size(); ++k) {
-          minR = std::min(minR, res.waypoints[k].r);
-          if (k > 0) {
-            const double dt = res.waypoints[k].t - res.waypoints[k - 1].t;
-            area += 0.5 * dt * (res.waypoints[k].r + res.waypoints[k - 1].r);
-            duration += dt;
-          }
-        }
-        run.minRadius = minR;
-        run.meanRadius = duration > 0.0 ? area / duration : minR;
+        radiusSummary(res.waypoints, run);
         run.verified = verifyFrontEndPath(problem, res.waypoints, 0.02, run.withinLimits);
       }
       result.runs.push_back(run);
