@@ -61,6 +61,11 @@ else
 fi
 parallel "${opts[@]}" "mkdir -p $dir && $cmd --shard {}/$shards --out $dir >$dir/bench.stdout 2>$dir/bench.stderr" \
   ::: $(seq 1 "$shards")
+if [ "$transfer" = 1 ] && [ -d "$out/morphplan-campaign" ]; then
+  # Jobs that ran on this machine (":") ran in the work folder here, and --return skips them.
+  for d in "$out"/morphplan-campaign/shard-*; do [ -d "$d" ] && rm -rf "$out/${d##*/}" && mv "$d" "$out/"; done
+  rmdir "$out/morphplan-campaign" 2>/dev/null || true
+fi
 dirs=()
 for i in $(seq 1 "$shards"); do dirs+=("$out/shard-$i"); done
 "$morphplan" bench merge "${dirs[@]}" --out "$out/merged"
