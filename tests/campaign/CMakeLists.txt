@@ -2,6 +2,11 @@
 # GNU parallel over 4 local shards, a real single-node Slurm cluster (skipped with its reason,
 # exit 77, when it cannot be brought up) and OMPL's own benchmark statistics on our logs.
 set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
+# The shard split and the shard file, in process.
+add_executable(test_campaign ${_dir}/test_shards.cpp)
+target_link_libraries(test_campaign PRIVATE morphplan_bench GTest::gtest GTest::gtest_main morphplan_warnings)
+target_include_directories(test_campaign PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(test_campaign DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS campaign)
 set(_cli $<TARGET_FILE:morphplan_cli>)
 set(_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(_tests)
