@@ -54,6 +54,7 @@ double threadCpuSeconds() {
 // passes and 50 ms of CPU), so that cache-cold first passes do not land in the figure.
 template <class Pass>
 double bestPassNs(std::size_t states, Pass&& pass) {
+  if (states == 0) return 0.0;
   double best = std::numeric_limits<double>::infinity(), total = 0.0;
   for (int k = 0; k < 5 || (total < 0.05 && k < 1000); ++k) {
     const double t0 = threadCpuSeconds();
@@ -71,9 +72,39 @@ std::string fmt(double x, int precision) {
   return buf;
 }
 
-}  // namespace
-
-namespace {
+// States with the body origin near an obstacle surface and the whole body inside the bounds
+// (leaving the bounds is a collision for FCL only, which would not be a fair count), drawn from
+// one stream; the shard keeps state k when it owns k, so every shard sees the same states.
+std::vector<State> drawShardStates(const Scene& scene, const DistanceField& field,
+                                   const ShapeClearance& reference, const CollisionBenchOptions& options) {
+  const double bound = reference.boundingRadius(options.rMax);
+  std::vector<State> states;
+  Rng rng(options.seed);
+  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
+  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
+  const long maxAttempts = 2000L * options.samples;
+  std::size_t drawn = 0;
+  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(drawn) < options.samples; ++attempt) {
+    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                            rng.uniform(lo.z(), hi.z()));
+    const double r = rng.uniform(options.rMin, options.rMax);
+    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
+    const double yaw = rng.uniform(-M_PI, M_PI);
+    if (field.distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
+    if (!options.shard.owns(drawn++)) continue;
+    State s;
+    s.pose.position = p;
+    s.pose.radius = r;
+    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    states.push_back(s);
+  }
+  if (drawn == 0) throw InputError("scene", "no state near an obstacle was found");
+  return states;
+}
 
 void validate(const CollisionBenchOptions& options) {
   if (options.samples < 1) throw InputError("--samples", "must be at least 1");
@@ -85,38 +116,6 @@ void validate(const CollisionBenchOptions& options) {
     if (n < 1) throw InputError("--n-l", "values must be at least 1, got " + std::to_string(n));
   if (!(options.rMin > 0.0 && options.rMax >= options.rMin))
     throw InputError("radius range", "need 0 < r_min <= r_max");
-}
-
-// States with the body origin near an obstacle surface and the whole body inside the
-// bounds (leaving the bounds is a collision for FCL only, which would not be a fair count).
-std::vector<State> nearObstacleStates(const Scene& scene, const DistanceField& field,
-                                      const ShapeClearance& reference, const CollisionBenchOptions& options) {
-  const double bound = reference.boundingRadius(options.rMax);
-  std::vector<State> states;
-  Rng rng(options.seed);
-  const Eigen::Vector3d lo = scene.bounds.min.array() + bound, hi = scene.bounds.max.array() - bound;
-  if (!(hi.array() > lo.array()).all()) throw InputError("scene", "bounds are too small for the body");
-  const long maxAttempts = 2000L * options.samples;
-  for (long attempt = 0; attempt < maxAttempts && static_cast<int>(states.size()) < options.samples;
-       ++attempt) {
-    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
-                            rng.uniform(lo.z(), hi.z()));
-    const double r = rng.uniform(options.rMin, options.rMax);
-    const double roll = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double pitch = rng.uniform(-options.maxTilt, options.maxTilt);
-    const double yaw = rng.uniform(-M_PI, M_PI);
-    if (field.distance(p) >= reference.boundingRadius(r) + options.nearDistance) continue;
-    State s;
-    s.pose.position = p;
-    s.pose.radius = r;
-    s.pose.rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
-    states.push_back(s);
-  }
-  if (states.empty()) throw InputError("scene", "no state near an obstacle was found");
-  return states;
 }
 
 // One sampling's row: its clearance timed on every state and compared with the FCL verdicts.
@@ -179,8 +178,9 @@ CollisionBenchResult runCollisionBench(const CollisionBenchOptions& options, std
   const FclCollisionChecker checker(scene, shape);
   const ShapeClearance reference(field, shape);
 
-  const std::vector<State> states = nearObstacleStates(scene, *field, reference, options);
-  progress << "bench collision: " << states.size() << " states near obstacles\n";
+  const std::vector<State> states = drawShardStates(scene, *field, reference, options);
+  progress << "bench collision: " << states.size() << " states near obstacles"
+           << (options.shard.count > 1 ? " in shard " + options.shard.text() : std::string()) << "\n";
 
   // The exact verdicts, timed.
   std::vector<char> hit(states.size());
@@ -232,6 +232,9 @@ std::string collisionBenchMarkdown(const CollisionBenchResult& result, const Col
            "largest "
            "clearance the model reported for a state FCL finds in collision. Times are thread CPU time per "
            "query (best of several passes).\n\n";
+  if (options.shard.count > 1)
+    out << "Shard " << options.shard.text() << " only: states k (in draw order) with k mod "
+        << options.shard.count << " = " << options.shard.index - 1 << ".\n\n";
   out << "| N_theta | N_l | points | missed (<0) | false alarms (<0) | missed (<margin) | false alarms "
          "(<margin) | "
          "worst missed (m) | clearance ns/query | FCL ns/query |\n";
@@ -245,6 +248,13 @@ std::string collisionBenchMarkdown(const CollisionBenchResult& result, const Col
         << " |\n";
   }
   return out.str();
+}
+
+std::vector<BenchFile> collisionBenchOutputs(const CollisionBenchResult& result,
+                                             const CollisionBenchOptions& options) {
+  return {{"collision.csv", collisionBenchCsv(result)},
+          {"collision.md", collisionBenchMarkdown(result, options)},
+          {kShardFileName, shardFileText(collisionBenchShardFile(result, options))}};
 }
 
 }  // namespace morphplan
