@@ -60,10 +60,14 @@ def mask_log(text):
 
 
 MASKS = {".csv": mask_csv, ".md": mask_md, ".log": mask_log}
+# Figure inputs, not tables: an unsharded `bench figure8` flies every controller once more for
+# its track figures (bench/bench_plots.h); shards and merges do not, so they have no such file.
+FIGURE_INPUTS = {"figure8_tracks.csv"}
 
 
 def tables(folder):
-    return sorted(f for f in os.listdir(folder) if os.path.splitext(f)[1] in MASKS)
+    return sorted(f for f in os.listdir(folder)
+                  if os.path.splitext(f)[1] in MASKS and f not in FIGURE_INPUTS)
 
 
 def main(argv):
