@@ -3,6 +3,7 @@
 // noise (the machine is shared), with a failure status or its best result so far. This checks
 // that budgets are honoured at all, not how fast anything is.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -54,7 +55,11 @@ std::string clutteredScene(bool enclosedGoal) {
 }
 
 morphplan::PlanningProblem makeProblem(const std::string& name, bool enclosedGoal) {
-  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("budgets_" + name);
+  // One folder per test process: ctest -j runs each parametrised case in its own process, and a
+  // shared scene.yaml was read by one case while another truncated it (the 0.03 s failure of
+  // UnreachableGoalReturnsWithinBudget/ompl_informed_rrtstar).
+  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" /
+                       ("budgets_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path scenePath = dir / "scene.yaml";
   std::ofstream(scenePath) << clutteredScene(enclosedGoal);
