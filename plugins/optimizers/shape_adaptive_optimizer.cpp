@@ -165,6 +165,45 @@ int progressCallback(void* instance, const lbfgsfloatval_t*, const lbfgsfloatval
   return 0;
 }
 
+lbfgs_parameter_t solverParameters(const ShapeAdaptiveOptions& options) {
+  lbfgs_parameter_t param;
+  lbfgs_parameter_init(&param);
+  param.m = options.memory;
+  param.epsilon = 1e-8;
+  param.past = options.past;
+  param.delta = options.relCostTolerance;
+  param.max_iterations = options.maxIterations;
+  param.max_linesearch = 64;
+  param.linesearch = options.lineSearch;
+  return param;
+}
+
+// Every exit except bad input leaves x at the last accepted iterate (libLBFGS reverts failed
+// line searches); verification decides whether it is good enough.
+bool isUsableExit(int ret) {
+  return ret >= 0 || ret == LBFGSERR_CANCELED || ret == LBFGSERR_MAXIMUMITERATION ||
+         ret == LBFGSERR_ROUNDING_ERROR || ret == LBFGSERR_MINIMUMSTEP || ret == LBFGSERR_MAXIMUMSTEP ||
+         ret == LBFGSERR_MAXIMUMLINESEARCH || ret == LBFGSERR_WIDTHTOOSMALL ||
+         ret == LBFGSERR_INCORRECT_TMINMAX || ret == LBFGSERR_OUTOFINTERVAL ||
+         ret == LBFGSERR_INCREASEGRADIENT;
+}
+
+// The run's one-line account: solver exit, work done, the cost and its parts.
+void describeRun(std::ostream& msg, int ret, const SolverContext& ctx, const MincoObjective& objective,
+                 const ObjectiveBreakdown& breakdown, double cost, const ShapeAdaptiveOptions& options) {
+  msg << "lbfgs status " << ret << " after " << ctx.iterations << " iterations (" << ctx.evaluations
+      << " evaluations); pieces " << objective.pieceCount() << "; cost " << cost << " (energy "
+      << breakdown.positionEnergy + breakdown.radiusEnergy << ", time " << breakdown.timeCost << ", sorr "
+      << breakdown.samples.sorr << ", penalties dynamics " << breakdown.samples.dynamics << " radius "
+      << breakdown.samples.radius << " safety " << breakdown.samples.safety << " bounds "
+      << breakdown.samples.bounds << "); body points read at " << breakdown.samples.bodyQueries << " of "
+      << objective.pieceCount() * (options.samplesPerPiece + 1) << " samples";
+  if (ret == LBFGS_STOP || ret == LBFGS_SUCCESS || ret == LBFGS_ALREADY_MINIMIZED)
+    msg << "; converged (tolerance)";
+  else if (ret == LBFGSERR_MAXIMUMITERATION)
+    msg << "; stopped at the iteration cap " << options.maxIterations;
+}
+
 }  // namespace
 
 void scaleTimes(MincoObjective& objective, Eigen::VectorXd& x) {
@@ -233,15 +272,7 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
 
   if (options_.timeScaling) scaleTimes(objective, x0);
 
-  lbfgs_parameter_t param;
-  lbfgs_parameter_init(&param);
-  param.m = options_.memory;
-  param.epsilon = 1e-8;
-  param.past = options_.past;
-  param.delta = options_.relCostTolerance;
-  param.max_iterations = options_.maxIterations;
-  param.max_linesearch = 64;
-  param.linesearch = options_.lineSearch;
+  lbfgs_parameter_t param = solverParameters(options_);
 
   lbfgsfloatval_t* x = lbfgs_malloc(n);
   if (!x) {
@@ -263,28 +294,12 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
   lbfgsfloatval_t fx = 0.0;
   const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
 
-  // Every exit except bad input leaves x at the last accepted iterate (libLBFGS reverts failed
-  // line searches); verification decides whether it is good enough.
-  const bool usable = ret >= 0 || ret == LBFGSERR_CANCELED || ret == LBFGSERR_MAXIMUMITERATION ||
-                      ret == LBFGSERR_ROUNDING_ERROR || ret == LBFGSERR_MINIMUMSTEP ||
-                      ret == LBFGSERR_MAXIMUMSTEP || ret == LBFGSERR_MAXIMUMLINESEARCH ||
-                      ret == LBFGSERR_WIDTHTOOSMALL || ret == LBFGSERR_INCORRECT_TMINMAX ||
-                      ret == LBFGSERR_OUTOFINTERVAL || ret == LBFGSERR_INCREASEGRADIENT;
+  const bool usable = isUsableExit(ret);
   for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
   ObjectiveBreakdown breakdown;
   const double cost = objective.evaluate(x, nullptr, &breakdown);
   std::ostringstream msg;
-  msg << "lbfgs status " << ret << " after " << ctx.iterations << " iterations (" << ctx.evaluations
-      << " evaluations); pieces " << objective.pieceCount() << "; cost " << cost << " (energy "
-      << breakdown.positionEnergy + breakdown.radiusEnergy << ", time " << breakdown.timeCost << ", sorr "
-      << breakdown.samples.sorr << ", penalties dynamics " << breakdown.samples.dynamics << " radius "
-      << breakdown.samples.radius << " safety " << breakdown.samples.safety << " bounds "
-      << breakdown.samples.bounds << "); body points read at " << breakdown.samples.bodyQueries << " of "
-      << objective.pieceCount() * (options_.samplesPerPiece + 1) << " samples";
-  if (ret == LBFGS_STOP || ret == LBFGS_SUCCESS || ret == LBFGS_ALREADY_MINIMIZED)
-    msg << "; converged (tolerance)";
-  else if (ret == LBFGSERR_MAXIMUMITERATION)
-    msg << "; stopped at the iteration cap " << options_.maxIterations;
+  describeRun(msg, ret, ctx, objective, breakdown, cost, options_);
   result.iterations = ctx.iterations;
   result.cost = cost;
   if (!usable || !std::isfinite(cost) || ctx.nonFinite) {
