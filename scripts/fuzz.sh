@@ -13,8 +13,9 @@ RUNS=${RUNS:-20000}
 FUZZ_SECONDS=${FUZZ_SECONDS:-0}
 BUILD=${BUILD:-build/fuzz}
 read -r -a TARGETS <<<"${FUZZ_TARGETS:-scene_yaml pipeline_yaml robot_model octree_file plan_json}"
+# Warnings are judged by the g++ build of test.sh stage 1; clang's instrumented build only fuzzes.
 CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMORPHPLAN_FUZZ=ON \
-  -DMORPHPLAN_SANITIZE=address,undefined -DMORPHPLAN_BUILD_BENCHMARKS=OFF >&2
+  -DMORPHPLAN_SANITIZE=address,undefined -DMORPHPLAN_BUILD_BENCHMARKS=OFF -DMORPHPLAN_WERROR=OFF >&2
 cmake --build "$BUILD" -j"$(nproc)" --target "${TARGETS[@]/#/fuzz_}" >&2
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

@@ -38,8 +38,11 @@ SANITIZE_TARGETS=${SANITIZE_TARGETS:-"morphplan_cli test_fuzz_regressions test_b
 if [ "${SKIP_SANITIZE:-0}" != "1" ]; then
   echo "== sanitizer build (address,undefined) and tests" >&2
   start=$(date +%s)
+  # Warnings are errors in stage 1; here they are not: g++ 12 with ASan instrumentation reports
+  # -Wmaybe-uninitialized inside libstdc++'s std::regex/std::function (a known false positive of
+  # instrumented builds), and this stage exists to run the sanitizers, not to judge warnings.
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMORPHPLAN_SANITIZE=address,undefined \
-    -DMORPHPLAN_BUILD_BENCHMARKS=OFF >&2
+    -DMORPHPLAN_BUILD_BENCHMARKS=OFF -DMORPHPLAN_WERROR=OFF >&2
   targets=()
   # The target list is read once: piping it into `grep -q` under pipefail fails the pipe.
   known_targets=$(cmake --build build-sanitize --target help)
