@@ -142,13 +142,22 @@ TEST_P(FrontEndTest, UnreachableGoalEndsWithinTheBudget) {
   EXPECT_TRUE(res.waypoints.empty());
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kInstrumentedSlowdown = 4.0;
+#else
+constexpr double kInstrumentedSlowdown = 1.0;
+#endif
+
 TEST_P(FrontEndTest, CorridorOnGeb079) {
   // The map's distance field and FCL tree are built once for every front-end.
   static const PlanningProblem shared =
       makeProblem(loadScene(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/maps/geb079.bt"), test::kGebStart,
                   test::kGebGoal, RadiusMode::Adaptive, 1.0);
   PlanningProblem pb = shared;
-  pb.timeBudgetS = isKinodynamicSearch(GetParam()) || GetParam() == "ompl_sst" ? 3.0 : 1.0;
+  // SST is anytime and stops on this wall-clock budget, sized for a Release build; under
+  // AddressSanitizer the same search runs 3-5x slower (the sanitizer stage timed it out at 3 s).
+  pb.timeBudgetS =
+      (isKinodynamicSearch(GetParam()) || GetParam() == "ompl_sst" ? 3.0 : 1.0) * kInstrumentedSlowdown;
   const FrontEndResult res = make(GetParam())->plan(pb);
   expectVerified(pb, res);
 }
