@@ -13,6 +13,34 @@ std::string toString(RadiusKnowledge k) {
   return "actual";
 }
 
+namespace {
+
+// The sections of sim/imu_errors.h: accelerometer bias and rotor vibration.
+void readImuErrors(const Params& p, DisturbanceSettings& d) {
+  if (p.has("accelerometer_bias")) {
+    const Params c = p.child("accelerometer_bias");
+    d.accelBiasEnabled = c.getBool("enabled", true);
+    d.accelBiasInitial = c.getVector3("initial_mps2", Eigen::Vector3d::Zero());
+    d.accelBiasRandomWalk = c.getPositive("random_walk_mps2_per_sqrt_s", 0.0, true);
+    c.finish();
+  }
+  if (p.has("vibration")) {
+    const Params c = p.child("vibration");
+    d.vibrationEnabled = c.getBool("enabled", true);
+    d.vibrationFrequency = c.has("frequency_hz") ? c.getPositive("frequency_hz", 0.0) : 0.0;
+    d.vibrationBandwidth = c.getPositive("bandwidth_hz", d.vibrationBandwidth);
+    d.vibrationAccelStd = c.getPositive("accelerometer_std_mps2", 0.0, true);
+    d.vibrationGyroStd = c.getPositive("gyro_std_radps", 0.0, true);
+    d.accelLowpass = c.getPositive("accelerometer_lowpass_hz", 0.0, true);
+    d.gyroLowpass = c.getPositive("gyro_lowpass_hz", 0.0, true);
+    if (d.vibrationFrequency > 0.0 && d.vibrationBandwidth >= 2.0 * d.vibrationFrequency)
+      throw InputError(c.context() + ".bandwidth_hz", "must be below twice frequency_hz");
+    c.finish();
+  }
+}
+
+}  // namespace
+
 DisturbanceSettings disturbancesFromParams(const Params& p) {
   DisturbanceSettings d;
   if (p.has("drag")) {
@@ -38,6 +66,13 @@ DisturbanceSettings disturbancesFromParams(const Params& p) {
   if (p.has("rotors")) {
     const Params c = p.child("rotors");
     d.thrustScale = c.getPositive("thrust_scale", 1.0);
+    d.rotorTimeConstantScale = c.getPositive("time_constant_scale", 1.0);
+    c.finish();
+  }
+  if (p.has("actuation")) {
+    const Params c = p.child("actuation");
+    d.actuationDelay = c.getPositive("delay_s", 0.0, true);
+    if (d.actuationDelay > 1.0) throw InputError(c.context() + ".delay_s", "must be at most 1 s");
     c.finish();
   }
   if (p.has("payload")) {
@@ -80,6 +115,7 @@ DisturbanceSettings disturbancesFromParams(const Params& p) {
     d.angularAccelerationNoise = c.getPositive("angular_acceleration_std_radps2", 0.0, true);
     c.finish();
   }
+  readImuErrors(p, d);
   p.finish();
   return d;
 }

@@ -39,6 +39,10 @@ struct DisturbanceSettings {
 
   // Actual rotor thrust = thrustScale * nominal (thrust-coefficient mismatch).
   double thrustScale = 1.0;
+  /** True motor time constant = this times the identified one (the robot's motor_time_constant_s). */
+  double rotorTimeConstantScale = 1.0;
+  /** Rotor commands take effect this long after they are given, s (rounded to whole steps). */
+  double actuationDelay = 0.0;
 
   // Payload grasped at graspTime (mass and inertia join the true model).
   bool payloadEnabled = false;
@@ -66,6 +70,20 @@ struct DisturbanceSettings {
   double gyroNoise = 0.0;                 ///< rad/s
   double accelerometerNoise = 0.0;        ///< m/s^2
   double angularAccelerationNoise = 0.0;  ///< rad/s^2
+
+  // Accelerometer bias (body frame, on the reading only): initial value plus a random walk.
+  bool accelBiasEnabled = false;
+  Eigen::Vector3d accelBiasInitial = Eigen::Vector3d::Zero();  ///< m/s^2
+  double accelBiasRandomWalk = 0.0;                            ///< m/s^2 per sqrt(s)
+
+  // Rotor vibration on the IMU readings (body frame): band-passed white noise, then the IMU low-pass.
+  bool vibrationEnabled = false;
+  double vibrationFrequency = 0.0;   ///< band centre, Hz; 0 = the rotor frequency at hover
+  double vibrationBandwidth = 80.0;  ///< -3 dB width, Hz
+  double vibrationAccelStd = 0.0;    ///< stationary std before the low-pass, m/s^2
+  double vibrationGyroStd = 0.0;     ///< stationary std before the low-pass, rad/s
+  double accelLowpass = 0.0;         ///< IMU low-pass cut-off on the accelerometer, Hz; 0 = none
+  double gyroLowpass = 0.0;          ///< IMU low-pass cut-off on the gyro, Hz; 0 = none
 };
 
 /** Reads the settings from a Params mapping (unknown keys are errors via finish()). */

@@ -25,13 +25,19 @@ QuadrotorSimulator::QuadrotorSimulator(RobotModelPtr robot, DisturbanceSettings 
                                        std::uint64_t seed)
     : robot_(std::move(robot)),
       dist_(std::move(disturbances)),
-      rotorModel_(robot_->actuators().motorTimeConstant, robot_->actuators().minRotorThrust,
+      rotorModel_(robot_->actuators().motorTimeConstant * dist_.rotorTimeConstantScale,
+                  robot_->actuators().minRotorThrust,
                   robot_->actuators().maxRotorThrust),
       servo_(robot_->actuators().servoTimeConstant),
       dt_(dt),
       gustRng_(splitmix(seed)),
-      noiseRng_(splitmix(seed ^ 0x5A5A5A5A5A5A5A5AULL)) {
+      noiseRng_(splitmix(seed ^ 0x5A5A5A5A5A5A5A5AULL)),
+      imu_(dist_,
+           hoverRotorFrequency(robot_->massProperties(robot_->maxRadius()).mass,
+                               robot_->actuators().thrustCoefficient),
+           dt, seed) {
   if (!(dt_ > 0.0) || dt_ > 0.01) throw InputError("simulator", "integration step must be in (0, 0.01] s");
+  delaySteps_ = std::lround(dist_.actuationDelay / dt_);
   reset(VehicleState{}, robot_->maxRadius(), Eigen::Vector4d::Zero());
 }
 
@@ -59,10 +65,25 @@ void QuadrotorSimulator::reset(const VehicleState& state, double radius,
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
     for (int i = 0; i < 3; ++i) gust_(i) = dist_.gustStd * gaussian(gustRng_);
   }
+  stepCount_ = 0;
+  pendingCommands_.clear();
+  imu_.reset();
+  lastMeasureTime_ = -1.0;
 }
 
 void QuadrotorSimulator::setRotorCommand(const Eigen::Vector4d& thrusts) {
-  command_ = rotorModel_.clampCommand(thrusts);
+  if (delaySteps_ == 0) {
+    command_ = rotorModel_.clampCommand(thrusts);
+    return;
+  }
+  pendingCommands_.emplace_back(stepCount_ + delaySteps_, rotorModel_.clampCommand(thrusts));
+}
+
+void QuadrotorSimulator::applyDueCommands() {
+  while (!pendingCommands_.empty() && pendingCommands_.front().first <= stepCount_) {
+    command_ = pendingCommands_.front().second;
+    pendingCommands_.pop_front();
+  }
 }
 
 void QuadrotorSimulator::setRadiusReference(double radius) {
@@ -154,6 +175,7 @@ Eigen::Vector3d QuadrotorSimulator::disturbanceForce() const {
 }
 
 void QuadrotorSimulator::step() {
+  applyDueCommands();
   const double r = radius();
   const Frozen f = freeze(r);
   if (lastJRadius_ >= 0.0 && lastJAttached_ == payloadAttached())
@@ -173,6 +195,8 @@ void QuadrotorSimulator::step() {
   const Full k4 = derivative(x + dt_ * k3, fj);
   unpack(x + (dt_ / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
   t_ += dt_;
+  ++stepCount_;
+  if (imu_.active()) imu_.step();
   const double lo =
       std::min(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
   const double hi =
@@ -230,7 +254,21 @@ ControllerInput QuadrotorSimulator::measure() {
     in.measuredAcceleration += noise3(dist_.accelerometerNoise);
     in.measuredAngularAcceleration += noise3(dist_.angularAccelerationNoise);
   }
+  if (imu_.active()) addImuErrors(in);
   return in;
+}
+
+void QuadrotorSimulator::addImuErrors(ControllerInput& in) {
+  // Body-frame sensor errors; the controllers' acceleration is in the world frame.
+  in.measuredAcceleration += state_.q * imu_.accelerometerError();
+  const Eigen::Vector3d g = imu_.gyroError();
+  in.state.omega += g;
+  // The angular acceleration is a differentiated gyro: it sees the gyro error's change since the
+  // last reading.
+  if (lastMeasureTime_ >= 0.0 && t_ > lastMeasureTime_)
+    in.measuredAngularAcceleration += (g - lastGyroError_) / (t_ - lastMeasureTime_);
+  lastGyroError_ = g;
+  lastMeasureTime_ = t_;
 }
 
 }  // namespace morphplan

@@ -5,6 +5,7 @@
 // sim/disturbances.h. Fixed-step RK4; deterministic for a seed.
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <random>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/robot_model.h"
 #include "core/vehicle_state.h"
 #include "sim/disturbances.h"
+#include "sim/imu_errors.h"
 #include "sim/rotor_model.h"
 #include "sim/servo_model.h"
 
@@ -27,7 +29,8 @@ class QuadrotorSimulator {
 
   /** Puts the robot in a state, at a radius (servo settled there), with the given rotor thrusts. */
   void reset(const VehicleState& state, double radius, const Eigen::Vector4d& rotorThrusts);
-  /** Rotor thrust commands, N (clamped to the rotor limits). */
+  /** Rotor thrust commands, N (clamped to the rotor limits); with an actuation delay they take
+   *  effect that many steps later. */
   void setRotorCommand(const Eigen::Vector4d& thrusts);
   /** Radius the servo controller drives to, m (clamped into [r_min, r_max]). */
   void setRadiusReference(double radius);
@@ -58,6 +61,10 @@ class QuadrotorSimulator {
   std::optional<Payload> controllerPayload() const;
   /** The disturbance settings in force. */
   const DisturbanceSettings& disturbances() const { return dist_; }
+  /** The rotor command acting now (after the actuation delay), N. */
+  const Eigen::Vector4d& appliedRotorCommand() const { return command_; }
+  /** Accelerometer bias and vibration (what measure() adds beyond white noise). */
+  const ImuErrors& imuErrors() const { return imu_; }
 
  private:
   using Full = Eigen::Matrix<double, 18, 1>;  // p, v, q, omega, rotor thrusts, servo angle
@@ -73,6 +80,8 @@ class QuadrotorSimulator {
   Full pack() const;
   void unpack(const Full& x);
   double gaussian(std::mt19937_64& rng);
+  void applyDueCommands();
+  void addImuErrors(ControllerInput& in);
 
   RobotModelPtr robot_;
   DisturbanceSettings dist_;
@@ -91,6 +100,11 @@ class QuadrotorSimulator {
   Eigen::Matrix3d jdot_ = Eigen::Matrix3d::Zero();
   std::vector<std::pair<double, double>> radiusHistory_;
   std::mt19937_64 gustRng_, noiseRng_;
+  ImuErrors imu_;
+  long delaySteps_ = 0, stepCount_ = 0;
+  std::deque<std::pair<long, Eigen::Vector4d>> pendingCommands_;  // (step it acts from, command)
+  Eigen::Vector3d lastGyroError_ = Eigen::Vector3d::Zero();
+  double lastMeasureTime_ = -1.0;
 };
 
 }  // namespace morphplan
