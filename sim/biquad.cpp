@@ -34,18 +34,19 @@ void Biquad::clear() {
   z2_.setZero();
 }
 
-double Biquad::whiteNoiseGain() const {
+double Biquad::whiteNoiseGain(std::vector<Biquad> cascade) {
   // The poles are inside the unit circle, so the impulse response decays geometrically; sum it
   // until the tail is negligible.
-  Biquad f = *this;
-  f.clear();
+  for (Biquad& f : cascade) f.clear();
   double energy = 0.0;
   Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   for (int n = 0; n < 1000000; ++n) {
-    const double h = f.update(x).x();
+    for (Biquad& f : cascade) x = f.update(x);
+    energy += x.x() * x.x();
     x.setZero();
-    energy += h * h;
-    if (n > 16 && f.z1_.norm() + f.z2_.norm() < 1e-15 * std::sqrt(energy)) break;
+    double state = 0.0;
+    for (const Biquad& f : cascade) state += f.z1_.norm() + f.z2_.norm();
+    if (n > 16 && state < 1e-15 * std::sqrt(energy)) break;
   }
   return std::sqrt(energy);
 }

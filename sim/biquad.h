@@ -4,6 +4,7 @@
 // vibration model: the band-pass that shapes rotor vibration and the flight controller's IMU
 // low-pass that follows it.
 #include <Eigen/Core>
+#include <vector>
 
 namespace morphplan {
 
@@ -21,8 +22,9 @@ class Biquad {
   Eigen::Vector3d update(const Eigen::Vector3d& x);
   /** Zeroes the filter state. */
   void clear();
-  /** Root of the sum of the squared impulse response: output std per unit white-noise input std. */
-  double whiteNoiseGain() const;
+  /** Root of the sum of the squared impulse response of a cascade (sections applied in order):
+   *  its output std per unit white-noise input std. */
+  static double whiteNoiseGain(std::vector<Biquad> cascade);
   /** Magnitude of the frequency response at f Hz. */
   double gainAt(double frequencyHz) const;
 

@@ -21,6 +21,11 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+Eigen::Vector3d filter(std::vector<Biquad>& cascade, Eigen::Vector3d x) {
+  for (Biquad& f : cascade) x = f.update(x);
+  return x;
+}
+
 void checkBelowNyquist(double hz, double fs, const std::string& key) {
   if (!(hz < 0.5 * fs)) {
     throw InputError("disturbances: " + key,
@@ -45,10 +50,12 @@ ImuErrors::ImuErrors(const DisturbanceSettings& settings, double hoverFrequencyH
     checkBelowNyquist(centreHz_ + 0.5 * d_.vibrationBandwidth, fs, "vibration.frequency_hz + bandwidth_hz / 2");
     if (d_.vibrationBandwidth >= 2.0 * centreHz_)
       throw InputError("disturbances: vibration.bandwidth_hz", "must be below twice the centre frequency");
-    accelBand_ = Biquad::bandPass(centreHz_, d_.vibrationBandwidth, fs);
+    // Two equal sections of width B / sqrt(sqrt(2) - 1) make a cascade of -3 dB width B.
+    const Biquad section = Biquad::bandPass(centreHz_, d_.vibrationBandwidth / std::sqrt(std::sqrt(2.0) - 1.0), fs);
+    accelBand_ = {section, section};
     gyroBand_ = accelBand_;
-    accelScale_ = d_.vibrationAccelStd / accelBand_.whiteNoiseGain();
-    gyroScale_ = d_.vibrationGyroStd / gyroBand_.whiteNoiseGain();
+    accelScale_ = d_.vibrationAccelStd / Biquad::whiteNoiseGain(accelBand_);
+    gyroScale_ = d_.vibrationGyroStd / Biquad::whiteNoiseGain(gyroBand_);
     if (d_.accelLowpass > 0.0) {
       checkBelowNyquist(d_.accelLowpass, fs, "vibration.accelerometer_lowpass_hz");
       accelLow_ = Biquad::lowPass(d_.accelLowpass, fs);
@@ -70,7 +77,10 @@ Eigen::Vector3d ImuErrors::draw3(double scale) {
 void ImuErrors::reset() {
   rng_.seed(mix(seed_ ^ 0xA3C59AC2F1B2E4D7ULL));
   bias_ = biasOn_ ? d_.accelBiasInitial : Eigen::Vector3d::Zero();
-  for (Biquad* f : {&accelBand_, &gyroBand_, &accelLow_, &gyroLow_}) f->clear();
+  for (std::vector<Biquad>* band : {&accelBand_, &gyroBand_})
+    for (Biquad& f : *band) f.clear();
+  accelLow_.clear();
+  gyroLow_.clear();
   rawAccelVibration_.setZero();
   rawGyroVibration_.setZero();
   accelVibration_.setZero();
@@ -83,11 +93,11 @@ void ImuErrors::reset() {
 void ImuErrors::stepVibration() {
   // Only the configured axes draw, so a zero amplitude costs nothing and changes nothing.
   if (accelScale_ > 0.0) {
-    rawAccelVibration_ = accelBand_.update(draw3(accelScale_));
+    rawAccelVibration_ = filter(accelBand_, draw3(accelScale_));
     accelVibration_ = accelLow_.update(rawAccelVibration_);
   }
   if (gyroScale_ > 0.0) {
-    rawGyroVibration_ = gyroBand_.update(draw3(gyroScale_));
+    rawGyroVibration_ = filter(gyroBand_, draw3(gyroScale_));
     gyroVibration_ = gyroLow_.update(rawGyroVibration_);
   }
 }

@@ -1,11 +1,14 @@
 #pragma once
 // On-board errors of the accelerometer and gyro beyond white noise: the accelerometer bias as a
 // random walk, and rotor vibration as band-limited noise followed by the flight controller's
-// IMU low-pass (docs/CONTROL.md, "On-board effects"). Advanced once per simulation step from its
+// IMU low-pass (docs/CONTROL.md, "On-board effects"). The band-pass is fourth order (two
+// second-order sections), so its skirts are 40 dB/decade and little of the noise falls far from
+// the rotor line. Advanced once per simulation step from its
 // own seeded stream, so switching it on leaves the gust and noise streams unchanged.
 #include <Eigen/Core>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "sim/biquad.h"
 #include "sim/disturbances.h"
@@ -48,7 +51,8 @@ class ImuErrors {
   bool biasOn_ = false, vibrationOn_ = false;
   std::uint64_t seed_;
   std::mt19937_64 rng_;
-  Biquad accelBand_, gyroBand_, accelLow_, gyroLow_;
+  std::vector<Biquad> accelBand_, gyroBand_;
+  Biquad accelLow_, gyroLow_;
   double accelScale_ = 0.0, gyroScale_ = 0.0;  // white-noise std into the band-pass
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rawAccelVibration_ = Eigen::Vector3d::Zero(), rawGyroVibration_ = Eigen::Vector3d::Zero();

@@ -112,6 +112,19 @@ TEST(TrackCli, ExitCodes) {
             1);
 }
 
+TEST(TrackCli, BadOnboardKeyIsExitTwoNamingTheKey) {
+  const std::string plan = writePlan("plan_onboard.json");
+  const CliRun r = run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
+                       writeFile("bad_onboard.yaml", "accelerometer_bias: {random_walk_mps2_per_sqrt_s: -1}\n") +
+                       " --out " + kDir + "/onboard.csv");
+  EXPECT_EQ(r.code, 2);
+  std::ifstream err(kDir + "/stderr.txt");
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line.rfind("error: ", 0), 0u) << line;
+  EXPECT_NE(line.find("accelerometer_bias.random_walk_mps2_per_sqrt_s"), std::string::npos) << line;
+}
+
 TEST(BenchFigure8Cli, WritesTablesForEveryController) {
   const std::string out = kDir + "/figure8";
   const CliRun r = run("bench figure8 --speeds 1.0 --laps 1 --out " + out);
