@@ -18,8 +18,7 @@ Biquad Biquad::lowPass(double cutoffHz, double sampleRateHz) {
   const double w0 = 2.0 * M_PI * cutoffHz / sampleRateHz;
   const double alpha = std::sin(w0) / std::sqrt(2.0);  // Q = 1 / sqrt(2): Butterworth
   const double c = std::cos(w0);
-  return Biquad(0.5 * (1.0 - c), 1.0 - c, 0.5 * (1.0 - c), 1.0 + alpha, -2.0 * c, 1.0 - alpha,
-                sampleRateHz);
+  return Biquad(0.5 * (1.0 - c), 1.0 - c, 0.5 * (1.0 - c), 1.0 + alpha, -2.0 * c, 1.0 - alpha, sampleRateHz);
 }
 
 Eigen::Vector3d Biquad::update(const Eigen::Vector3d& x) {

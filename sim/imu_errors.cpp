@@ -47,11 +47,13 @@ ImuErrors::ImuErrors(const DisturbanceSettings& settings, double hoverFrequencyH
   if (vibrationOn_) {
     const double fs = 1.0 / dt_;
     centreHz_ = d_.vibrationFrequency > 0.0 ? d_.vibrationFrequency : hoverFrequencyHz;
-    checkBelowNyquist(centreHz_ + 0.5 * d_.vibrationBandwidth, fs, "vibration.frequency_hz + bandwidth_hz / 2");
+    checkBelowNyquist(centreHz_ + 0.5 * d_.vibrationBandwidth, fs,
+                      "vibration.frequency_hz + bandwidth_hz / 2");
     if (d_.vibrationBandwidth >= 2.0 * centreHz_)
       throw InputError("disturbances: vibration.bandwidth_hz", "must be below twice the centre frequency");
     // Two equal sections of width B / sqrt(sqrt(2) - 1) make a cascade of -3 dB width B.
-    const Biquad section = Biquad::bandPass(centreHz_, d_.vibrationBandwidth / std::sqrt(std::sqrt(2.0) - 1.0), fs);
+    const Biquad section =
+        Biquad::bandPass(centreHz_, d_.vibrationBandwidth / std::sqrt(std::sqrt(2.0) - 1.0), fs);
     accelBand_ = {section, section};
     gyroBand_ = accelBand_;
     accelScale_ = d_.vibrationAccelStd / Biquad::whiteNoiseGain(accelBand_);

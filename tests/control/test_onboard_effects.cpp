@@ -192,8 +192,8 @@ TEST(OnboardEffects, ActuationDelayShiftsTheAppliedThrustByExactlyOnePeriod) {
   std::vector<Eigen::Vector4d> ta, tb, ca, cb;
   for (int k = 0; k < 300; ++k) {
     if (k % 10 == 0) {  // a new command every 10 ms, as the 100 Hz controllers give them
-      const Eigen::Vector4d c = hover.cwiseProduct(Eigen::Vector4d(1.0 + 0.2 * std::sin(0.3 * k), 1.0,
-                                                                   1.0 - 0.1 * std::cos(0.2 * k), 1.05));
+      const Eigen::Vector4d c = hover.cwiseProduct(
+          Eigen::Vector4d(1.0 + 0.2 * std::sin(0.3 * k), 1.0, 1.0 - 0.1 * std::cos(0.2 * k), 1.05));
       a.setRotorCommand(c);
       b.setRotorCommand(c);
     }
@@ -246,7 +246,8 @@ TEST(OnboardEffects, SameSeedSameReadingsOtherSeedOtherReadings) {
         const ControllerInput in = sim.measure();
         out.insert(out.end(), in.measuredAcceleration.data(), in.measuredAcceleration.data() + 3);
         out.insert(out.end(), in.state.omega.data(), in.state.omega.data() + 3);
-        out.insert(out.end(), in.measuredAngularAcceleration.data(), in.measuredAngularAcceleration.data() + 3);
+        out.insert(out.end(), in.measuredAngularAcceleration.data(),
+                   in.measuredAngularAcceleration.data() + 3);
       }
       sim.step();
     }
@@ -291,8 +292,9 @@ TEST(OnboardEffects, OffByDefaultAndBadInputNamesTheKey) {
   }
   // Frequencies the 1 kHz simulation cannot represent are refused when the simulator is built.
   const RobotModelPtr robot = RobotModel::loadDefault();
-  for (const std::string& yaml : {std::string("vibration: {frequency_hz: 600, accelerometer_std_mps2: 1}\n"),
-                                  std::string("vibration: {accelerometer_std_mps2: 1, accelerometer_lowpass_hz: 500}\n")}) {
+  for (const std::string& yaml :
+       {std::string("vibration: {frequency_hz: 600, accelerometer_std_mps2: 1}\n"),
+        std::string("vibration: {accelerometer_std_mps2: 1, accelerometer_lowpass_hz: 500}\n")}) {
     const DisturbanceSettings d = loadDisturbances(writeFile("onboard_nyquist.yaml", yaml));
     try {
       QuadrotorSimulator sim(robot, d);

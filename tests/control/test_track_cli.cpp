@@ -114,9 +114,10 @@ TEST(TrackCli, ExitCodes) {
 
 TEST(TrackCli, BadOnboardKeyIsExitTwoNamingTheKey) {
   const std::string plan = writePlan("plan_onboard.json");
-  const CliRun r = run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
-                       writeFile("bad_onboard.yaml", "accelerometer_bias: {random_walk_mps2_per_sqrt_s: -1}\n") +
-                       " --out " + kDir + "/onboard.csv");
+  const CliRun r =
+      run("track --trajectory " + plan + " --controller nmpc_enhanced --disturbances " +
+          writeFile("bad_onboard.yaml", "accelerometer_bias: {random_walk_mps2_per_sqrt_s: -1}\n") +
+          " --out " + kDir + "/onboard.csv");
   EXPECT_EQ(r.code, 2);
   std::ifstream err(kDir + "/stderr.txt");
   std::string line;
