@@ -4,7 +4,7 @@
 
 #include "core/errors.h"
 #include "core/flatness.h"
-#include "sim/gaussian.h"
+#include "sim/random.h"
 
 namespace morphplan {
 
@@ -13,13 +13,6 @@ namespace {
 // Run-in at reset: 0.25 s is over 30 time constants of the slowest filter the checks below allow
 // to matter (band-pass decay 1 / (pi B), low-pass about 1 / (2 pi fc)) at the shipped figures.
 constexpr double kRunInSeconds = 0.25;
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 Eigen::Vector3d filter(std::vector<Biquad>& cascade, Eigen::Vector3d x) {
   for (Biquad& f : cascade) x = f.update(x);
@@ -41,7 +34,7 @@ double hoverRotorFrequency(double massKg, double thrustCoefficientNPerRpm2) {
 
 ImuErrors::ImuErrors(const DisturbanceSettings& settings, double hoverFrequencyHz, double dt,
                      std::uint64_t seed)
-    : d_(settings), dt_(dt), seed_(seed), rng_(mix(seed ^ 0xA3C59AC2F1B2E4D7ULL)) {
+    : d_(settings), dt_(dt), seed_(seed), rng_(splitmix(seed ^ 0xA3C59AC2F1B2E4D7ULL)) {
   biasOn_ = d_.accelBiasEnabled;
   vibrationOn_ = d_.vibrationEnabled && (d_.vibrationAccelStd > 0.0 || d_.vibrationGyroStd > 0.0);
   if (vibrationOn_) {
@@ -77,7 +70,7 @@ Eigen::Vector3d ImuErrors::draw3(double scale) {
 }
 
 void ImuErrors::reset() {
-  rng_.seed(mix(seed_ ^ 0xA3C59AC2F1B2E4D7ULL));
+  rng_.seed(splitmix(seed_ ^ 0xA3C59AC2F1B2E4D7ULL));
   bias_ = biasOn_ ? d_.accelBiasInitial : Eigen::Vector3d::Zero();
   for (std::vector<Biquad>* band : {&accelBand_, &gyroBand_})
     for (Biquad& f : *band) f.clear();

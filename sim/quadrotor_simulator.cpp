@@ -7,19 +7,9 @@
 
 #include "core/errors.h"
 #include "core/flatness.h"
+#include "sim/random.h"
 
 namespace morphplan {
-
-namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 QuadrotorSimulator::QuadrotorSimulator(RobotModelPtr robot, DisturbanceSettings disturbances, double dt,
                                        std::uint64_t seed)
@@ -40,13 +30,6 @@ QuadrotorSimulator::QuadrotorSimulator(RobotModelPtr robot, DisturbanceSettings 
   reset(VehicleState{}, robot_->maxRadius(), Eigen::Vector4d::Zero());
 }
 
-double QuadrotorSimulator::gaussian(std::mt19937_64& rng) {
-  // Box-Muller on our own uniform draws, so the stream is the same with every standard library.
-  const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  const double u2 = (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 void QuadrotorSimulator::reset(const VehicleState& state, double radius,
                                const Eigen::Vector4d& rotorThrusts) {
   t_ = 0.0;
@@ -62,7 +45,7 @@ void QuadrotorSimulator::reset(const VehicleState& state, double radius,
   radiusHistory_.emplace_back(0.0, this->radius());
   gust_.setZero();
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
-    for (int i = 0; i < 3; ++i) gust_(i) = dist_.gustStd * gaussian(gustRng_);
+    for (int i = 0; i < 3; ++i) gust_(i) = dist_.gustStd * standardGaussian(gustRng_);
   }
   stepCount_ = 0;
   pendingCommands_.clear();
@@ -205,7 +188,7 @@ void QuadrotorSimulator::step() {
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
     const double a = std::exp(-dt_ / dist_.gustTimeConstant);
     const double s = dist_.gustStd * std::sqrt(1.0 - a * a);
-    for (int i = 0; i < 3; ++i) gust_(i) = a * gust_(i) + s * gaussian(gustRng_);
+    for (int i = 0; i < 3; ++i) gust_(i) = a * gust_(i) + s * standardGaussian(gustRng_);
   }
   radiusHistory_.emplace_back(t_, radius());
   // Keep only what the lag needs.
@@ -239,9 +222,9 @@ ControllerInput QuadrotorSimulator::measure() {
   }
   if (dist_.imuNoiseEnabled) {
     auto noise3 = [&](double s) {
-      return s > 0.0
-                 ? Eigen::Vector3d(s * gaussian(noiseRng_), s * gaussian(noiseRng_), s * gaussian(noiseRng_))
-                 : Eigen::Vector3d::Zero();
+      return s > 0.0 ? Eigen::Vector3d(s * standardGaussian(noiseRng_), s * standardGaussian(noiseRng_),
+                                       s * standardGaussian(noiseRng_))
+                     : Eigen::Vector3d::Zero();
     };
     in.state.p += noise3(dist_.positionNoise);
     in.state.v += noise3(dist_.velocityNoise);

@@ -79,7 +79,6 @@ class QuadrotorSimulator {
   Frozen freeze(double radius) const;
   Full pack() const;
   void unpack(const Full& x);
-  double gaussian(std::mt19937_64& rng);
   void applyDueCommands();
   void addImuErrors(ControllerInput& in);
 
