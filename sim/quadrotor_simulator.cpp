@@ -7,39 +7,27 @@
 
 #include "core/errors.h"
 #include "core/flatness.h"
+#include "sim/random.h"
 
 namespace morphplan {
-
-namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 QuadrotorSimulator::QuadrotorSimulator(RobotModelPtr robot, DisturbanceSettings disturbances, double dt,
                                        std::uint64_t seed)
     : robot_(std::move(robot)),
       dist_(std::move(disturbances)),
-      rotorModel_(robot_->actuators().motorTimeConstant, robot_->actuators().minRotorThrust,
-                  robot_->actuators().maxRotorThrust),
+      rotorModel_(robot_->actuators().motorTimeConstant * dist_.rotorTimeConstantScale,
+                  robot_->actuators().minRotorThrust, robot_->actuators().maxRotorThrust),
       servo_(robot_->actuators().servoTimeConstant),
       dt_(dt),
       gustRng_(splitmix(seed)),
-      noiseRng_(splitmix(seed ^ 0x5A5A5A5A5A5A5A5AULL)) {
+      noiseRng_(splitmix(seed ^ 0x5A5A5A5A5A5A5A5AULL)),
+      imu_(dist_,
+           hoverRotorFrequency(robot_->massProperties(robot_->maxRadius()).mass,
+                               robot_->actuators().thrustCoefficient),
+           dt, seed) {
   if (!(dt_ > 0.0) || dt_ > 0.01) throw InputError("simulator", "integration step must be in (0, 0.01] s");
+  delaySteps_ = std::lround(dist_.actuationDelay / dt_);
   reset(VehicleState{}, robot_->maxRadius(), Eigen::Vector4d::Zero());
-}
-
-double QuadrotorSimulator::gaussian(std::mt19937_64& rng) {
-  // Box-Muller on our own uniform draws, so the stream is the same with every standard library.
-  const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  const double u2 = (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
 void QuadrotorSimulator::reset(const VehicleState& state, double radius,
@@ -57,12 +45,27 @@ void QuadrotorSimulator::reset(const VehicleState& state, double radius,
   radiusHistory_.emplace_back(0.0, this->radius());
   gust_.setZero();
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
-    for (int i = 0; i < 3; ++i) gust_(i) = dist_.gustStd * gaussian(gustRng_);
+    for (int i = 0; i < 3; ++i) gust_(i) = dist_.gustStd * standardGaussian(gustRng_);
   }
+  stepCount_ = 0;
+  pendingCommands_.clear();
+  imu_.reset();
+  lastMeasureTime_ = -1.0;
 }
 
 void QuadrotorSimulator::setRotorCommand(const Eigen::Vector4d& thrusts) {
-  command_ = rotorModel_.clampCommand(thrusts);
+  if (delaySteps_ == 0) {
+    command_ = rotorModel_.clampCommand(thrusts);
+    return;
+  }
+  pendingCommands_.emplace_back(stepCount_ + delaySteps_, rotorModel_.clampCommand(thrusts));
+}
+
+void QuadrotorSimulator::applyDueCommands() {
+  while (!pendingCommands_.empty() && pendingCommands_.front().first <= stepCount_) {
+    command_ = pendingCommands_.front().second;
+    pendingCommands_.pop_front();
+  }
 }
 
 void QuadrotorSimulator::setRadiusReference(double radius) {
@@ -154,6 +157,7 @@ Eigen::Vector3d QuadrotorSimulator::disturbanceForce() const {
 }
 
 void QuadrotorSimulator::step() {
+  applyDueCommands();
   const double r = radius();
   const Frozen f = freeze(r);
   if (lastJRadius_ >= 0.0 && lastJAttached_ == payloadAttached())
@@ -173,6 +177,8 @@ void QuadrotorSimulator::step() {
   const Full k4 = derivative(x + dt_ * k3, fj);
   unpack(x + (dt_ / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
   t_ += dt_;
+  ++stepCount_;
+  if (imu_.active()) imu_.step();
   const double lo =
       std::min(robot_->actuators().servoAngleAtMinRadius, robot_->actuators().servoAngleAtMaxRadius);
   const double hi =
@@ -182,7 +188,7 @@ void QuadrotorSimulator::step() {
   if (dist_.windEnabled && dist_.gustStd > 0.0) {
     const double a = std::exp(-dt_ / dist_.gustTimeConstant);
     const double s = dist_.gustStd * std::sqrt(1.0 - a * a);
-    for (int i = 0; i < 3; ++i) gust_(i) = a * gust_(i) + s * gaussian(gustRng_);
+    for (int i = 0; i < 3; ++i) gust_(i) = a * gust_(i) + s * standardGaussian(gustRng_);
   }
   radiusHistory_.emplace_back(t_, radius());
   // Keep only what the lag needs.
@@ -216,9 +222,9 @@ ControllerInput QuadrotorSimulator::measure() {
   }
   if (dist_.imuNoiseEnabled) {
     auto noise3 = [&](double s) {
-      return s > 0.0
-                 ? Eigen::Vector3d(s * gaussian(noiseRng_), s * gaussian(noiseRng_), s * gaussian(noiseRng_))
-                 : Eigen::Vector3d::Zero();
+      return s > 0.0 ? Eigen::Vector3d(s * standardGaussian(noiseRng_), s * standardGaussian(noiseRng_),
+                                       s * standardGaussian(noiseRng_))
+                     : Eigen::Vector3d::Zero();
     };
     in.state.p += noise3(dist_.positionNoise);
     in.state.v += noise3(dist_.velocityNoise);
@@ -230,7 +236,21 @@ ControllerInput QuadrotorSimulator::measure() {
     in.measuredAcceleration += noise3(dist_.accelerometerNoise);
     in.measuredAngularAcceleration += noise3(dist_.angularAccelerationNoise);
   }
+  if (imu_.active()) addImuErrors(in);
   return in;
+}
+
+void QuadrotorSimulator::addImuErrors(ControllerInput& in) {
+  // Body-frame sensor errors; the controllers' acceleration is in the world frame.
+  in.measuredAcceleration += state_.q * imu_.accelerometerError();
+  const Eigen::Vector3d g = imu_.gyroError();
+  in.state.omega += g;
+  // The angular acceleration is a differentiated gyro: it sees the gyro error's change since the
+  // last reading.
+  if (lastMeasureTime_ >= 0.0 && t_ > lastMeasureTime_)
+    in.measuredAngularAcceleration += (g - lastGyroError_) / (t_ - lastMeasureTime_);
+  lastGyroError_ = g;
+  lastMeasureTime_ = t_;
 }
 
 }  // namespace morphplan
