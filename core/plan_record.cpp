@@ -36,6 +36,19 @@ json payloadJson(const Payload& p) {
           {"offset", row(p.offset)}};
 }
 
+json endpointJson(const PlanEndpoint& e) {
+  return {{"position", row(e.position)}, {"radius", number(e.radius)}};
+}
+
+json sceneJson(const PlanRecord& plan) {
+  json scene = {{"path", plan.scenePath},
+                {"name", plan.sceneName},
+                {"bounds", {{"min", row(plan.boundsMin)}, {"max", row(plan.boundsMax)}}}};
+  if (plan.start) scene["start"] = endpointJson(*plan.start);
+  if (plan.goal) scene["goal"] = endpointJson(*plan.goal);
+  return scene;
+}
+
 json samplesJson(const PiecewiseTrajectory& trajectory, double sampleRate, double yaw) {
   json s = {{"rate_hz", sampleRate}};
   for (const char* key : {"t", "p", "v", "a", "jerk", "r", "r_dot", "r_ddot", "q", "omega"})
@@ -151,6 +164,39 @@ FrontEndResult readFrontend(const Reader& in, const json& f) {
   return out;
 }
 
+PlanEndpoint readEndpoint(const Reader& in, const json& e, const std::string& key) {
+  PlanEndpoint out;
+  out.position = in.vector3(in.member(e, "position", key), key + ".position");
+  out.radius = in.finite(in.member(e, "radius", key), key + ".radius");
+  if (!(out.radius > 0.0)) in.fail(key + ".radius", "must be > 0");
+  return out;
+}
+
+void readScene(const Reader& in, const json& scene, PlanRecord& plan) {
+  if (!scene.is_object()) in.fail("scene", "must be an object");
+  if (const json* p = in.optional(scene, "path")) plan.scenePath = in.string(*p, "scene.path");
+  if (const json* n = in.optional(scene, "name")) plan.sceneName = in.string(*n, "scene.name");
+  if (const json* bounds = in.optional(scene, "bounds")) {
+    plan.boundsMin = in.vector3(in.member(*bounds, "min", "scene.bounds"), "scene.bounds.min");
+    plan.boundsMax = in.vector3(in.member(*bounds, "max", "scene.bounds"), "scene.bounds.max");
+  }
+  if (const json* start = in.optional(scene, "start")) plan.start = readEndpoint(in, *start, "scene.start");
+  if (const json* goal = in.optional(scene, "goal")) plan.goal = readEndpoint(in, *goal, "scene.goal");
+}
+
+StageTimings readTimings(const Reader& in, const json& t) {
+  if (!t.is_object()) in.fail("timings", "must be an object");
+  StageTimings out;
+  for (const auto& [key, value] : t.items()) {
+    const std::string suffix = "_time_s";
+    const bool named = key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+    const double seconds = in.numberOrNull(value, "timings." + key);
+    if (!named || !out.set(key.substr(0, key.size() - suffix.size()), seconds))
+      in.fail("timings." + key, "unknown stage");
+  }
+  return out;
+}
+
 PiecewiseTrajectory readTrajectory(const Reader& in, const json& t, double& yaw) {
   if (!t.is_object()) in.fail("trajectory", "must be an object");
   yaw = 0.0;
@@ -185,6 +231,13 @@ PlanStatus parsePlanStatus(const std::string& text, const std::string& where) {
     choices += (choices.empty() ? "" : ", ") + std::string(toString(s));
   }
   throw InputError(where, "unknown status '" + text + "' (expected one of: " + choices + ")");
+}
+
+// Keys end in `_time_s` like every wall-clock field, so comparisons that strip those keep working.
+json toJson(const StageTimings& timings) {
+  json out = json::object();
+  for (const auto& [name, seconds] : timings.entries()) out[name + "_time_s"] = number(seconds);
+  return out;
 }
 
 json toJson(const FrontEndResult& result) {
@@ -223,10 +276,7 @@ json toJson(const PlanRecord& plan, double sampleRate) {
               {"message", plan.message},
               {"pipeline", plan.pipeline},
               {"seed", plan.seed},
-              {"scene",
-               {{"path", plan.scenePath},
-                {"name", plan.sceneName},
-                {"bounds", {{"min", row(plan.boundsMin)}, {"max", row(plan.boundsMax)}}}}},
+              {"scene", sceneJson(plan)},
               {"radius_mode", plan.radiusMode},
               {"payload", plan.payload ? payloadJson(*plan.payload) : json(nullptr)},
               {"frontend", toJson(plan.frontend)},
@@ -239,6 +289,7 @@ json toJson(const PlanRecord& plan, double sampleRate) {
               {"attempts", plan.attempts},
               {"wall_time_s", number(plan.wallTimeS)}};
   if (plan.frontendOnly) out["frontend_only"] = true;
+  if (plan.timings) out["timings"] = toJson(*plan.timings);
   return out;
 }
 
@@ -276,15 +327,7 @@ PlanRecord readPlanFile(const std::string& path) {
       if (!seed->is_number_unsigned()) in.fail("seed", "must be a non-negative integer");
       plan.seed = seed->get<std::uint64_t>();
     }
-    if (const json* scene = in.optional(root, "scene")) {
-      if (!scene->is_object()) in.fail("scene", "must be an object");
-      if (const json* p = in.optional(*scene, "path")) plan.scenePath = in.string(*p, "scene.path");
-      if (const json* n = in.optional(*scene, "name")) plan.sceneName = in.string(*n, "scene.name");
-      if (const json* bounds = in.optional(*scene, "bounds")) {
-        plan.boundsMin = in.vector3(in.member(*bounds, "min", "scene.bounds"), "scene.bounds.min");
-        plan.boundsMax = in.vector3(in.member(*bounds, "max", "scene.bounds"), "scene.bounds.max");
-      }
-    }
+    if (const json* scene = in.optional(root, "scene")) readScene(in, *scene, plan);
 
     if (const json* mode = in.optional(root, "radius_mode"))
       plan.radiusMode = in.string(*mode, "radius_mode");
@@ -321,6 +364,7 @@ PlanRecord readPlanFile(const std::string& path) {
       plan.attempts = attempts->get<int>();
     }
     if (const json* wall = in.optional(root, "wall_time_s")) plan.wallTimeS = in.finite(*wall, "wall_time_s");
+    if (const json* timings = in.optional(root, "timings")) plan.timings = readTimings(in, *timings);
     return plan;
   } catch (const json::exception& e) {
     // Defensive: a type mismatch the checks above did not foresee is still bad input, not a crash.

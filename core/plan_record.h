@@ -9,9 +9,18 @@
 
 #include "core/frontend_result.h"
 #include "core/payload.h"
+#include "core/stage_timings.h"
 #include "core/trajectory.h"
 
 namespace morphplan {
+
+/** Start or goal as planned (the scene's or the one given with --start/--goal). */
+struct PlanEndpoint {
+  /** Position, m. */
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /** Radius at the endpoint, m. */
+  double radius = 0.0;
+};
 
 /** Everything a plan JSON holds. */
 struct PlanRecord {
@@ -25,6 +34,8 @@ struct PlanRecord {
   /** Scene source path and name, and its bounds (so `view` can check it was given the right map). */
   std::string scenePath, sceneName;
   Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(), boundsMax = Eigen::Vector3d::Zero();
+  /** Start and goal used (written into `scene` when known). */
+  std::optional<PlanEndpoint> start, goal;
   /** Radius mode the plan was made in ("adaptive", "max_size", ...). */
   std::string radiusMode = "adaptive";
   /** Payload carried (post-grasp plans). */
@@ -44,10 +55,14 @@ struct PlanRecord {
   int attempts = 0;
   /** Whole planning run wall time, s. */
   double wallTimeS = 0.0;
+  /** Time per stage (written as `timings` when present). */
+  std::optional<StageTimings> timings;
 };
 
 /** Serialises a plan, with `trajectory.samples` at `sampleRate` Hz (contract: 100). */
 nlohmann::json toJson(const PlanRecord& plan, double sampleRate = 100.0);
+/** The plan JSON's `timings` object: `<stage>_time_s` per stage of StageTimings::entries(). */
+nlohmann::json toJson(const StageTimings& timings);
 /** Serialises a front-end result (waypoints [t, x, y, z, r] and statistics). */
 nlohmann::json toJson(const FrontEndResult& result);
 /** Reads a plan JSON file; InputError naming the file and key when it is missing or malformed

@@ -56,6 +56,15 @@ struct EndpointState {
   std::optional<double> radius;
 };
 
+/** Wall time spent loading a scene, s: what `plan --timings` and `bench maps` report as the
+ *  "read" and "octree" stages. Measured, so not part of the scene's content. */
+struct SceneLoadTimes {
+  /** Reading and parsing: the YAML, the map file's bytes and the check of their structure. */
+  double readS = 0.0;
+  /** Building the octree: decoding the map file's nodes, or rasterising the primitives. */
+  double octreeS = 0.0;
+};
+
 /** A loaded scene. The octree is shared so collision models can hold on to it. */
 struct Scene {
   /** Scene name (file stem unless the YAML says otherwise). */
@@ -78,6 +87,8 @@ struct Scene {
   std::optional<Payload> payload;
   /** Fixed ring radius while carrying the payload (grasp-transport scenes), m. */
   std::optional<double> graspRadius;
+  /** How long loading took (zero for scenes built in memory). */
+  SceneLoadTimes loadTimes;
   /** Number of occupied leaves. */
   std::size_t occupiedLeafCount() const;
 };
@@ -107,6 +118,9 @@ std::string shortestDecimal(double x);
  *  checked before OctoMap sees it, so a truncated or corrupt file is an InputError naming
  *  the file instead of a crash, a hang or a silently partial map. */
 std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path);
+/** readOctreeFile that also adds its wall time to `times`: reading and checking the bytes to
+ *  readS, decoding the nodes into the tree to octreeS. */
+std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times);
 
 /** True when the voxel centre `p` lies inside the primitive (for walls: the slab minus its gaps). */
 bool primitiveContains(const Primitive& primitive, const Eigen::Vector3d& p);

@@ -1,7 +1,9 @@
 // Scene loading: a scene YAML (schema in docs/SCENES.md) or a raw .bt/.ot map.
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -177,7 +179,7 @@ void loadMapFile(const Params& map, const std::string& path, std::optional<doubl
   if (!hasExtension(file, ".bt") && !hasExtension(file, ".ot"))
     throw InputError(map.context() + ".file", "expected a .bt or .ot OctoMap file, got '" + file + "'");
   try {
-    scene.octree = readOctreeFile(scene.mapPath);
+    scene.octree = readOctreeFile(scene.mapPath, scene.loadTimes);
     requireNotEmpty(scene, scene.mapPath);
   } catch (const InputError& e) {
     throw InputError(map.context() + ".file", e.what());  // names the scene and the map file
@@ -205,7 +207,7 @@ double parseGraspRadius(const Params& top, const std::string& path) {
   return r;
 }
 
-ScenePtr loadYamlScene(const std::string& path) {
+std::shared_ptr<Scene> loadYamlScene(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   if (!root.IsMap()) throw InputError(path, "expected a mapping with name, map, bounds, start, goal");
   Params top(root, path);
@@ -240,7 +242,9 @@ ScenePtr loadYamlScene(const std::string& path) {
     scene->resolution = resolution;
     scene->bounds = bounds ? *bounds : primitivesBox(scene->primitives);
     requireReasonableGrid(scene->primitives, scene->bounds, resolution, map.context() + ".resolution");
+    const auto t0 = std::chrono::steady_clock::now();
     scene->octree = rasterisePrimitives(scene->primitives, scene->bounds, resolution);
+    scene->loadTimes.octreeS += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     requireNotEmpty(*scene, map.context() + ".primitives");
   }
   map.finish();
@@ -259,9 +263,8 @@ ScenePtr loadYamlScene(const std::string& path) {
   return scene;
 }
 
-}  // namespace
-
-ScenePtr loadScene(const std::string& path) {
+// Everything but the octree build counts as reading: the file checks, parsing, validation.
+std::shared_ptr<Scene> loadAnyScene(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "file not found");
   if (fs::is_directory(path, ec))
@@ -271,7 +274,7 @@ ScenePtr loadScene(const std::string& path) {
     scene->sourcePath = path;
     scene->mapPath = path;
     scene->name = fs::path(path).stem().string();
-    scene->octree = readOctreeFile(path);
+    scene->octree = readOctreeFile(path, scene->loadTimes);
     scene->resolution = scene->octree->getResolution();
     requireNotEmpty(*scene, path);
     scene->bounds = treeBox(*scene->octree);
@@ -283,6 +286,16 @@ ScenePtr loadScene(const std::string& path) {
     // yaml-cpp can still throw on odd documents (e.g. a mapping used as a key).
     throw InputError(path, "unusable YAML: " + e.msg);
   }
+}
+
+}  // namespace
+
+ScenePtr loadScene(const std::string& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::shared_ptr<Scene> scene = loadAnyScene(path);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  scene->loadTimes.readS = std::max(0.0, total - scene->loadTimes.octreeS);
+  return scene;
 }
 
 }  // namespace morphplan

@@ -6,6 +6,7 @@
 #include <octomap/OcTree.h>
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -168,6 +169,13 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
+  SceneLoadTimes ignored;
+  return readOctreeFile(path, ignored);
+}
+
+std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   const std::string bytes = readAll(path);
   if (bytes.empty()) throw InputError(path, "file is empty");
   const bool full = endsWith(path, ".ot");
@@ -194,6 +202,7 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
   }
   // The data is read by the header-only template code (no OctoMap header parsing, and none
   // of the library's debug chatter on stderr), into a tree made at the file's resolution.
+  const auto t1 = Clock::now();
   std::istringstream stream(bytes.substr(h.dataOffset, end - h.dataOffset));
   auto tree = std::make_shared<octomap::OcTree>(h.res);
   if (h.size > 0) {
@@ -203,6 +212,8 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
       tree->readBinaryData(stream);
   }
   if (tree->size() != h.size) throw InputError(path, "corrupt OctoMap file (node count mismatch)");
+  times.readS += std::chrono::duration<double>(t1 - t0).count();
+  times.octreeS += std::chrono::duration<double>(Clock::now() - t1).count();
   return tree;
 }
 

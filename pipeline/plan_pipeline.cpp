@@ -6,6 +6,7 @@
 
 #include "collision/distance_field.h"
 #include "core/errors.h"
+#include "pipeline/run_timings.h"
 
 namespace morphplan {
 namespace {
@@ -85,6 +86,8 @@ void startRecord(PlanRecord& rec, const PlanningProblem& problem, const Pipeline
     rec.boundsMin = problem.scene->bounds.min;
     rec.boundsMax = problem.scene->bounds.max;
   }
+  rec.start = PlanEndpoint{problem.startPosition, problem.startRadius};
+  rec.goal = PlanEndpoint{problem.goalPosition, problem.goalRadius};
   rec.radiusMode = toString(problem.radiusMode);
   rec.payload = problem.payload;
   rec.yaw = yaw;
@@ -233,6 +236,7 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
 
   if (!runFrontEnd(rec, *stages.frontEnd, stages.frontendType, problem, cfg, options)) {
     rec.wallTimeS = secondsSince(t0);
+    rec.timings = runTimings(problem, rec);
     return run;
   }
   AttemptLoop attempts(run, problem, cfg, options, t0, metricOptions.yaw);
@@ -241,6 +245,7 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   rec.metrics["optimizer_time_s"] = attempts.optimizerTimeS();
   rec.metrics["verify_time_s"] = attempts.verifyTimeS();
   rec.wallTimeS = secondsSince(t0);
+  rec.timings = runTimings(problem, rec);
   return run;
 }
 

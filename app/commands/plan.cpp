@@ -1,5 +1,6 @@
 // `morphplan plan`: front-end (+ optimizer + verification) on one scene, written as plan JSON.
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,7 +22,19 @@ namespace {
 struct PlanArgs {
   std::string scene, pipeline, frontend, start, goal, seed, out, csv, robot, robotConfig;
   bool frontendOnly = false;
+  bool timings = false;
 };
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/** Writes the plan JSON (and the CSV) and completes the timings: the JSON records as its write
+ *  time the building of its own text (samples included); the returned timings also hold the
+ *  file writes, and the total up to the end. */
+StageTimings writeOutputs(const PlanRecord& rec, const PlanArgs& a, Clock::time_point t0);
 
 std::string samplesCsv(const PlanRecord& rec) {
   std::ostringstream out;
@@ -47,7 +60,13 @@ void checkOutputPath(const std::string& path, const std::string& option) {
   if (fs::is_directory(p)) throw InputError(option, "'" + path + "' is a directory");
 }
 
+/** `timing <stage>_s <value>` per stage, on stdout after the status lines. */
+void printTimings(const StageTimings& t) {
+  for (const auto& [name, seconds] : t.entries()) std::cout << "timing " << name << "_s " << seconds << '\n';
+}
+
 int runPlan(const PlanArgs& a) {
+  const auto t0 = Clock::now();
   // Every input is validated before any planning, and outputs are written only at the end.
   checkOutputPath(a.out, "--out");
   if (!a.csv.empty()) checkOutputPath(a.csv, "--csv");
@@ -81,8 +100,7 @@ int runPlan(const PlanArgs& a) {
             << toString(pipeline.radiusMode) << ")\n";
   const PlanRunResult run = runPlanPipeline(scene, robot, pipeline, registry, overrides, options);
   const PlanRecord& rec = run.record;
-  writeFileAtomically(a.out, toJson(rec).dump(1) + "\n");
-  if (!a.csv.empty()) writeFileAtomically(a.csv, samplesCsv(rec));
+  const StageTimings timings = writeOutputs(rec, a, t0);
   std::cerr << "status " << toString(rec.status) << (rec.message.empty() ? "" : ": ") << rec.message << " ("
             << rec.wallTimeS << " s)\n";
   if (rec.status == PlanStatus::Success && !a.frontendOnly) {
@@ -96,7 +114,22 @@ int runPlan(const PlanArgs& a) {
   } else {
     std::cout << "status " << toString(rec.status) << '\n';
   }
+  if (a.timings) printTimings(timings);
   return exitCodeOf(rec.status);
+}
+
+StageTimings writeOutputs(const PlanRecord& rec, const PlanArgs& a, Clock::time_point t0) {
+  const auto w0 = Clock::now();
+  StageTimings t = rec.timings.value_or(StageTimings{});
+  nlohmann::json j = toJson(rec);
+  t.writeS = secondsSince(w0);
+  t.totalS = secondsSince(t0);
+  j["timings"] = toJson(t);
+  writeFileAtomically(a.out, j.dump(1) + "\n");
+  if (!a.csv.empty()) writeFileAtomically(a.csv, samplesCsv(rec));
+  t.writeS = secondsSince(w0);
+  t.totalS = secondsSince(t0);
+  return t;
 }
 
 static CommandRegistrar reg({"", "plan", "Plan a trajectory: front-end, optimizer, exact verification",
@@ -109,6 +142,8 @@ static CommandRegistrar reg({"", "plan", "Plan a trajectory: front-end, optimize
                                cmd.add_option("--goal", a->goal, "Goal position x,y,z");
                                cmd.add_option("--seed", a->seed, "Random seed");
                                cmd.add_flag("--frontend-only", a->frontendOnly, "Stop after the front-end");
+                               cmd.add_flag("--timings", a->timings,
+                                            "Print the wall time per stage (timing <stage>_s) after the status");
                                cmd.add_option("--out", a->out, "Plan JSON to write")->required();
                                cmd.add_option("--csv", a->csv, "100 Hz samples as CSV");
                                cmd.add_option("--robot", a->robot, "Robot URDF (with --robot-config)");

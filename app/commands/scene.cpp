@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "core/decimal_text.h"
 #include "core/errors.h"
 #include "core/scene_generator.h"
 
@@ -25,6 +26,12 @@ std::string num(double x) {
 
 std::string csv(const Eigen::Vector3d& v) {
   return num(v.x()) + "," + num(v.y()) + "," + num(v.z());
+}
+
+/** Bounds and positions to the map's precision (decimalAtResolution). */
+std::string gridCsv(const Eigen::Vector3d& v, double resolution) {
+  return decimalAtResolution(v.x(), resolution) + "," + decimalAtResolution(v.y(), resolution) + "," +
+         decimalAtResolution(v.z(), resolution);
 }
 
 int runGenerate(const std::string& preset, const std::string& seedText, const std::string& out, double length,
@@ -62,13 +69,13 @@ int runGenerate(const std::string& preset, const std::string& seedText, const st
 std::string fieldValue(const Scene& s, const std::string& field, const std::string& file) {
   if (field == "name") return s.name;
   if (field == "resolution") return num(s.resolution);
-  if (field == "bounds_min") return csv(s.bounds.min);
-  if (field == "bounds_max") return csv(s.bounds.max);
+  if (field == "bounds_min") return gridCsv(s.bounds.min, s.resolution);
+  if (field == "bounds_max") return gridCsv(s.bounds.max, s.resolution);
   if (field == "occupied") return std::to_string(s.occupiedLeafCount());
   if (field == "start" || field == "goal") {
     const auto& e = field == "start" ? s.start : s.goal;
     if (!e) throw InputError(file, "has no " + field);
-    return csv(e->position);
+    return gridCsv(e->position, s.resolution);
   }
   throw InputError("--field", "unknown field '" + field + "'");
 }
@@ -88,8 +95,8 @@ int runInfo(const std::string& file, const std::string& field) {
     os << "map: rasterised from primitives\n";
   os << "primitives: " << s->primitives.size() << "\n";
   os << "resolution: " << num(s->resolution) << "\n";
-  os << "bounds_min: " << csv(s->bounds.min) << "\n";
-  os << "bounds_max: " << csv(s->bounds.max) << "\n";
+  os << "bounds_min: " << gridCsv(s->bounds.min, s->resolution) << "\n";
+  os << "bounds_max: " << gridCsv(s->bounds.max, s->resolution) << "\n";
   os << "occupied: " << s->occupiedLeafCount() << "\n";
   for (const char* which : {"start", "goal"}) {
     const auto& e = std::string(which) == "start" ? s->start : s->goal;
@@ -97,7 +104,7 @@ int runInfo(const std::string& file, const std::string& field) {
       os << which << ": none\n";
       continue;
     }
-    os << which << ": " << csv(e->position);
+    os << which << ": " << gridCsv(e->position, s->resolution);
     if (e->radius) os << " radius " << num(*e->radius);
     os << "\n";
   }
