@@ -52,8 +52,8 @@ PlanningProblem makePlanningProblem(ScenePtr scene, RobotModelPtr robot, const P
   BodyShape shape;
   shape.height = robot->height();
   shape.payload = problem.payload;
-  problem.collision =
-      buildCollisionModels(*scene, shape, pipeline.sampling, pipeline.fieldMaxDistance, pipeline.fieldMethod);
+  problem.collision = buildCollisionModels(*scene, shape, pipeline.sampling, pipeline.fieldMaxDistance,
+                                           pipeline.fieldMethod, overrides.cacheDir);
   return problem;
 }
 

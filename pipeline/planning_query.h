@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "pipeline/pipeline_config.h"
 #include "plugins/api/planning_problem.h"
@@ -14,6 +15,8 @@ namespace morphplan {
 struct QueryOverrides {
   std::optional<Eigen::Vector3d> start, goal;
   std::optional<std::uint64_t> seed;
+  /** Distance field cache folder (--cache DIR or MORPHPLAN_CACHE_DIR); none: no cache. */
+  std::optional<std::string> cacheDir;
 };
 
 /** Builds the planning query for a scene, robot and pipeline: start/goal from the scene or the

@@ -1,5 +1,7 @@
 #include "plugins/api/planning_problem.h"
 
+#include <chrono>
+
 #include "core/errors.h"
 
 namespace morphplan {
@@ -44,11 +46,23 @@ double PlanningProblem::upperRadius() const {
 }
 
 CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape, const BodySampling& sampling,
-                                     double maxDistance, EdtMethod method) {
+                                     double maxDistance, EdtMethod method,
+                                     const std::optional<std::string>& cacheDir) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  (void)cacheDir;
   CollisionModels models;
+  const auto t0 = Clock::now();
   models.field = DistanceField::fromScene(scene, maxDistance, method);
+  const auto t1 = Clock::now();
   models.clearance = std::make_shared<ShapeClearance>(models.field, shape, sampling);
+  const auto t2 = Clock::now();
   models.checker = std::make_shared<FclCollisionChecker>(scene, shape);
+  const auto t3 = Clock::now();
+  models.buildTimes.fieldS = seconds(t0, t1);
+  models.buildTimes.fclTreeS = seconds(t2, t3);
   return models;
 }
 

@@ -42,12 +42,24 @@ struct DynamicLimits {
   double maxRadiusAcc = 1.0;
 };
 
+/** Wall times of building the collision models, s. */
+struct CollisionBuildTimes {
+  /** Distance field construction (eager part; lazy tiles add to DistanceField::buildTimeS). */
+  double fieldS = 0.0;
+  /** FCL octree (collision object) construction. */
+  double fclTreeS = 0.0;
+};
+
 /** Collision models of one scene + body, built once and shared by every stage. */
 struct CollisionModels {
+  /** Signed distance field of the scene. */
   DistanceFieldPtr field;
+  /** Body clearance over the field. */
   ShapeClearancePtr clearance;
   /** Exact checker (not thread-safe: one per thread if planning in parallel). */
   std::shared_ptr<FclCollisionChecker> checker;
+  /** How long building each model took. */
+  CollisionBuildTimes buildTimes;
 };
 
 /** One planning query. */
@@ -78,8 +90,10 @@ struct PlanningProblem {
 };
 
 /** Builds the collision models for a scene and body (distance field saturating at
- *  maxDistance, FCL octree). */
+ *  maxDistance, FCL octree) and records their build times. `cacheDir`, when set, is the folder
+ *  of the distance field cache (see collision/field_cache.h). */
 CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape, const BodySampling& sampling,
-                                     double maxDistance = 2.0, EdtMethod method = EdtMethod::DynamicEdt3d);
+                                     double maxDistance = 2.0, EdtMethod method = EdtMethod::DynamicEdt3d,
+                                     const std::optional<std::string>& cacheDir = std::nullopt);
 
 }  // namespace morphplan
