@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ctime>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 
 #include "core/errors.h"
@@ -60,10 +61,11 @@ std::string num(double x) {
 const PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::NoPath,
                                 PlanStatus::Timeout,          PlanStatus::OutOfNodes,
                                 PlanStatus::StartInCollision, PlanStatus::GoalInCollision,
-                                PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed};
+                                PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed,
+                                PlanStatus::Unreachable};
 
 int statusIndex(PlanStatus s) {
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < static_cast<int>(std::size(kStatuses)); ++i)
     if (kStatuses[i] == s) return i;
   return 0;
 }

@@ -12,6 +12,7 @@ const char* toString(PlanStatus status) {
     case PlanStatus::GoalInCollision: return "goal_in_collision";
     case PlanStatus::OptimizerFailed: return "optimizer_failed";
     case PlanStatus::VerificationFailed: return "verification_failed";
+    case PlanStatus::Unreachable: return "unreachable";
   }
   return "unknown";
 }

@@ -16,6 +16,8 @@ enum class PlanStatus {
   GoalInCollision,
   OptimizerFailed,
   VerificationFailed,
+  /** Start and goal lie in disconnected free space (collision/reachability.h): no search ran. */
+  Unreachable,
 };
 
 /** "success", "no_path", ... */

@@ -15,7 +15,8 @@ namespace {
 constexpr PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::NoPath,
                                     PlanStatus::Timeout,          PlanStatus::OutOfNodes,
                                     PlanStatus::StartInCollision, PlanStatus::GoalInCollision,
-                                    PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed};
+                                    PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed,
+                                    PlanStatus::Unreachable};
 
 /** A double as JSON; non-finite values become null (JSON has no NaN). */
 json number(double x) {

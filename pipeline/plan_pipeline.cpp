@@ -6,6 +6,7 @@
 
 #include "collision/distance_field.h"
 #include "core/errors.h"
+#include "pipeline/reachability_precheck.h"
 
 namespace morphplan {
 namespace {
@@ -89,6 +90,23 @@ void startRecord(PlanRecord& rec, const PlanningProblem& problem, const Pipeline
   rec.payload = problem.payload;
   rec.yaw = yaw;
   rec.frontendOnly = options.frontendOnly;
+}
+
+/** Reachability pre-check (issue #13 item 4), for every front-end and --frontend-only too: a
+ *  query proven unreachable ends as `unreachable` before any search; false when it does. */
+bool passReachabilityPrecheck(PlanRecord& rec, const std::string& frontendType,
+                              const PlanningProblem& problem, const PlanRunOptions& options) {
+  const ReachabilityPrecheck check = runReachabilityPrecheck(problem, options.verification.radiusTolerance);
+  rec.metrics["reachability_time_s"] = check.wallTimeS;
+  if (options.verbose)
+    std::cerr << "reachability: " << (check.reachable ? "reachable" : check.message) << ", "
+              << check.wallTimeS << " s\n";
+  if (check.reachable) return true;
+  rec.status = rec.frontend.status = PlanStatus::Unreachable;
+  rec.message = rec.frontend.message = check.message;
+  rec.frontend.frontend = frontendType;
+  rec.metrics["frontend_time_s"] = 0.0;
+  return false;
 }
 
 /** Runs the front-end into the record; false when the run ends here (failure or --frontend-only). */
@@ -231,7 +249,8 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   const MetricOptions metricOptions = metricOptionsFor(*stages.optimizer);
   startRecord(rec, problem, cfg, stages, options, metricOptions.yaw);
 
-  if (!runFrontEnd(rec, *stages.frontEnd, stages.frontendType, problem, cfg, options)) {
+  if (!passReachabilityPrecheck(rec, stages.frontendType, problem, options) ||
+      !runFrontEnd(rec, *stages.frontEnd, stages.frontendType, problem, cfg, options)) {
     rec.wallTimeS = secondsSince(t0);
     return run;
   }

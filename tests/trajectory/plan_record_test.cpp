@@ -199,7 +199,8 @@ TEST_F(PlanRecordTest, StatusStringsAndExitCodes) {
       {PlanStatus::StartInCollision, "start_in_collision"},
       {PlanStatus::GoalInCollision, "goal_in_collision"},
       {PlanStatus::OptimizerFailed, "optimizer_failed"},
-      {PlanStatus::VerificationFailed, "verification_failed"}};
+      {PlanStatus::VerificationFailed, "verification_failed"},
+      {PlanStatus::Unreachable, "unreachable"}};
   for (const auto& [status, text] : all) {
     EXPECT_EQ(toString(status), text);
     EXPECT_EQ(parsePlanStatus(text, "x"), status);
