@@ -6,6 +6,7 @@
 #include "bench/collision_bench.h"
 #include "bench/figure8_bench.h"
 #include "bench/frontends_bench.h"
+#include "bench/maps_bench.h"
 #include "bench/table1_bench.h"
 #include "core/errors.h"
 
@@ -86,6 +87,7 @@ std::vector<BenchFile> mergeBenchOutputs(const std::vector<std::string>& dirs) {
   if (bench == "frontends") return mergeFrontendsBench(shards);
   if (bench == "figure8") return mergeFigure8Bench(shards);
   if (bench == "collision") return mergeCollisionBench(shards);
+  if (bench == "maps") return mergeMapsBench(shards);
   throw InputError(dirs.front(), "unknown bench '" + bench + "'");
 }
 

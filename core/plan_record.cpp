@@ -190,7 +190,8 @@ StageTimings readTimings(const Reader& in, const json& t) {
   StageTimings out;
   for (const auto& [key, value] : t.items()) {
     const std::string suffix = "_time_s";
-    const bool named = key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+    const bool named =
+        key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
     const double seconds = in.numberOrNull(value, "timings." + key);
     if (!named || !out.set(key.substr(0, key.size() - suffix.size()), seconds))
       in.fail("timings." + key, "unknown stage");

@@ -7,6 +7,7 @@ std::vector<std::pair<std::string, double>> StageTimings::entries() const {
           {"octree", octreeS},
           {"field", fieldS},
           {"fcl_tree", fclTreeS},
+          {"reachability", reachabilityS},
           {"frontend", frontendS},
           {"optimizer", optimizerS},
           {"verification", verificationS},
@@ -15,8 +16,8 @@ std::vector<std::pair<std::string, double>> StageTimings::entries() const {
 }
 
 bool StageTimings::set(const std::string& name, double seconds) {
-  double* slots[] = {&readS,      &octreeS,       &fieldS, &fclTreeS, &frontendS,
-                     &optimizerS, &verificationS, &writeS, &totalS};
+  double* slots[] = {&readS,     &octreeS,    &fieldS,        &fclTreeS, &reachabilityS,
+                     &frontendS, &optimizerS, &verificationS, &writeS,   &totalS};
   const auto names = entries();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i].first == name) {

@@ -18,6 +18,8 @@ struct StageTimings {
   double fieldS = 0.0;
   /** FCL octree and body objects. */
   double fclTreeS = 0.0;
+  /** Free-space connectivity pre-check (collision/reachability.h). */
+  double reachabilityS = 0.0;
   /** Front-end search. */
   double frontendS = 0.0;
   /** Optimizer, summed over the attempts. */
@@ -28,8 +30,8 @@ struct StageTimings {
   double writeS = 0.0;
   /** The whole command (or bench row), which also holds what no stage above names. */
   double totalS = 0.0;
-  /** (stage name, seconds) in report order: read, octree, field, fcl_tree, frontend, optimizer,
-   *  verification, write, total. */
+  /** (stage name, seconds) in report order: read, octree, field, fcl_tree, reachability,
+   *  frontend, optimizer, verification, write, total. */
   std::vector<std::pair<std::string, double>> entries() const;
   /** Sets the stage called `name` (a name of entries()); false when there is none. */
   bool set(const std::string& name, double seconds);

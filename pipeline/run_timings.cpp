@@ -18,6 +18,7 @@ StageTimings runTimings(const PlanningProblem& problem, const PlanRecord& record
   }
   t.fieldS = problem.collision.buildTimes.fieldS;
   t.fclTreeS = problem.collision.buildTimes.fclTreeS;
+  t.reachabilityS = metric(record, "reachability_time_s");
   t.frontendS = record.frontend.stats.wallTimeS;
   t.optimizerS = metric(record, "optimizer_time_s");
   t.verificationS = metric(record, "verify_time_s");

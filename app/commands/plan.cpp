@@ -142,8 +142,9 @@ static CommandRegistrar reg({"", "plan", "Plan a trajectory: front-end, optimize
                                cmd.add_option("--goal", a->goal, "Goal position x,y,z");
                                cmd.add_option("--seed", a->seed, "Random seed");
                                cmd.add_flag("--frontend-only", a->frontendOnly, "Stop after the front-end");
-                               cmd.add_flag("--timings", a->timings,
-                                            "Print the wall time per stage (timing <stage>_s) after the status");
+                               cmd.add_flag(
+                                   "--timings", a->timings,
+                                   "Print the wall time per stage (timing <stage>_s) after the status");
                                cmd.add_option("--out", a->out, "Plan JSON to write")->required();
                                cmd.add_option("--csv", a->csv, "100 Hz samples as CSV");
                                cmd.add_option("--robot", a->robot, "Robot URDF (with --robot-config)");
