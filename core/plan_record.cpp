@@ -185,16 +185,16 @@ void readScene(const Reader& in, const json& scene, PlanRecord& plan) {
   if (const json* goal = in.optional(scene, "goal")) plan.goal = readEndpoint(in, *goal, "scene.goal");
 }
 
+// Every entry must be a number (or null); a stage this version does not know is skipped, so a
+// plan written by a later version with more stages still reads.
 StageTimings readTimings(const Reader& in, const json& t) {
   if (!t.is_object()) in.fail("timings", "must be an object");
   StageTimings out;
+  const std::string suffix = "_time_s";
   for (const auto& [key, value] : t.items()) {
-    const std::string suffix = "_time_s";
-    const bool named =
-        key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
     const double seconds = in.numberOrNull(value, "timings." + key);
-    if (!named || !out.set(key.substr(0, key.size() - suffix.size()), seconds))
-      in.fail("timings." + key, "unknown stage");
+    if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0)
+      out.set(key.substr(0, key.size() - suffix.size()), seconds);
   }
   return out;
 }

@@ -189,8 +189,9 @@ TEST(MapsBench, EverySuccessIsReachableAndVerifiedAndTheRunIsDeterministic) {
             (std::map<std::string, int>{{"shape_adaptive", 3}, {"max_size", 3}, {"min_size", 3}}));
   // Every reachable pair of this open room verifies in the adaptive mode (the target).
   for (const Row& r : table)
-    if (r.at("pipeline") == "shape_adaptive" && r.at("reachable") == "1")
-      EXPECT_EQ(r.at("status"), "success");
+    if (r.at("pipeline") == "shape_adaptive" && r.at("reachable") == "1") {
+      EXPECT_EQ(r.at("status"), "success") << "pair " << r.at("pair");
+    }
   const std::string md = slurp(a / "maps.md");
   for (const char* name : {"| shape_adaptive |", "| max_size |", "| min_size |"})
     EXPECT_NE(md.find(name), std::string::npos) << md;

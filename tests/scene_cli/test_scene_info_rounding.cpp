@@ -44,7 +44,9 @@ TEST(DecimalAtResolution, GridValuesPrintWithTheResolutionsDecimalsAndReadBackCl
       EXPECT_LE(decimalsOf(text), morphplan::resolutionDecimals(res)) << x << " -> " << text;
       EXPECT_NEAR(std::stod(text), x, 1e-9) << x << " -> " << text;
       EXPECT_EQ(text.find_first_of("eE"), std::string::npos) << text;
-      if (text.size() > 1 && text.find('.') != std::string::npos) EXPECT_NE(text.back(), '0') << text;
+      if (text.size() > 1 && text.find('.') != std::string::npos) {
+        EXPECT_NE(text.back(), '0') << text;
+      }
       EXPECT_NE(text, "-0");
     }
   }
@@ -61,7 +63,9 @@ TEST(DecimalAtResolution, ValuesOffTheGridKeepTheirDigits) {
     // Either the rounding moved x by under a thousandth of a voxel, or x is printed exactly.
     const double back = std::stod(text);
     EXPECT_TRUE(std::abs(back - x) < 1e-3 * res) << x << " -> " << text;
-    if (std::abs(std::round(x * 10.0) / 10.0 - x) >= 1e-3 * res) EXPECT_EQ(back, x) << text;
+    if (std::abs(std::round(x * 10.0) / 10.0 - x) >= 1e-3 * res) {
+      EXPECT_EQ(back, x) << text;
+    }
   }
   EXPECT_EQ(morphplan::decimalAtResolution(0.05, 0.1), "0.05");
   EXPECT_EQ(morphplan::decimalAtResolution(0.211, 0.08), "0.211");
