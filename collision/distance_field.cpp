@@ -1,22 +1,64 @@
-// Builds the signed field: rasterise the octree's occupied leaves into a dense grid, then two
-// DynamicEDT3D transforms (outside, and inside via the inverted occupancy).
+// Builds the signed field: occupancy rasterised into tiles, then the two transforms, for the
+// whole grid at once (small grids, and dynamicEDT3D) or tile by tile on first query (large
+// grids), the tiles optionally read from and written to the cache.
 #include "collision/distance_field.h"
 
 #include <dynamicEDT3D/dynamicEDT3D.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <cstdint>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <optional>
 #include <string>
 
+#include "collision/bounded_edt.h"
+#include "collision/field_cache.h"
+#include "collision/tiled_occupancy.h"
 #include "core/errors.h"
 
 namespace morphplan {
+
+struct DistanceField::Lazy {
+  std::mutex mutex;
+  std::unique_ptr<TiledOccupancy> occupancy;    // kept while tiles remain to be computed
+  std::vector<std::unique_ptr<float[]>> owned;  // per tile: values computed here
+  std::unique_ptr<float[]> far;                 // the shared tile at maxDistance everywhere
+  std::optional<CachedTiles> cached;            // tiles read from the cache file
+  BoundedEdt edt;
+  std::vector<std::uint8_t> window;
+  EdtMethod method = EdtMethod::Separable;
+  int capCells = 0;            // distances beyond this many cells saturate: the tile halo
+  std::size_t tileFloats = 0;  // (edge + 1)^3
+  std::size_t ready = 0;       // tiles with values
+  double seconds = 0.0;        // producing values
+  bool dirty = false;          // tiles computed that the cache file lacks
+  FieldCacheShape cacheShape;
+  std::string cachePath;  // empty: no cache
+};
+
 namespace {
 
-// Largest grid we agree to build (the transform needs ~24 bytes per voxel while it runs).
-constexpr std::int64_t kMaxVoxels = 60'000'000;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::size_t defaultMemoryLimit() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::size_t{8} << 30;
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2;
+}
+
+std::string mebibytes(double bytes) {
+  return std::to_string(static_cast<long long>(std::ceil(bytes / 1048576.0)));
+}
 
 // DynamicEDT3D owns the bool*** it is given (it deletes it with delete[]), so it is allocated
 // with new[] in the layout it expects.
@@ -34,7 +76,7 @@ bool*** newGridMap(const Eigen::Vector3i& dims, const std::vector<std::uint8_t>&
 }
 
 // Euclidean distance in cells from each voxel to the nearest voxel whose `occ != invert`,
-// with DynamicEDT3D, saturated near maxCells; calls `store(index, cells)` for every voxel
+// with DynamicEDT3D, saturated near maxCells; calls `store(x, y, z, cells)` for every voxel
 // with occ == invert.
 template <class Store>
 void dynamicEdt(const Eigen::Vector3i& dims, const std::vector<std::uint8_t>& occ, bool invert,
@@ -47,165 +89,298 @@ void dynamicEdt(const Eigen::Vector3i& dims, const std::vector<std::uint8_t>& oc
   for (int x = 0; x < dims.x(); ++x)
     for (int y = 0; y < dims.y(); ++y)
       for (int z = 0; z < dims.z(); ++z, ++index)
-        if ((occ[index] != 0) == invert) store(index, static_cast<double>(edt.getDistance(x, y, z)));
-}
-
-// One pass of the exact separable squared transform (lower envelope of parabolas, after
-// Felzenszwalb & Huttenlocher) over n samples: f in, d out (both squared cells).
-class EnvelopePass {
- public:
-  explicit EnvelopePass(int n) : v_(n), z_(n + 1), f_(n), d_(n) {}
-  double* input() { return f_.data(); }
-  const double* output() const { return d_.data(); }
-  void run(int n) {
-    int k = -1;
-    for (int q = 0; q < n; ++q) {
-      if (f_[q] >= kFar) continue;  // no parabola there
-      const double fq = f_[q] + static_cast<double>(q) * q;
-      while (true) {
-        if (k < 0) {
-          k = 0;
-          v_[0] = q;
-          z_[0] = -kFar;
-          z_[1] = kFar;
-          break;
-        }
-        const int p = v_[k];
-        const double s = (fq - (f_[p] + static_cast<double>(p) * p)) / (2.0 * (q - p));
-        if (s <= z_[k]) {
-          --k;
-          continue;
-        }
-        ++k;
-        v_[k] = q;
-        z_[k] = s;
-        z_[k + 1] = kFar;
-        break;
-      }
-    }
-    if (k < 0) {
-      std::fill(d_.begin(), d_.begin() + n, kFar);
-      return;
-    }
-    k = 0;
-    for (int q = 0; q < n; ++q) {
-      while (z_[k + 1] < q) ++k;
-      const double dq = q - v_[k];
-      d_[q] = dq * dq + f_[v_[k]];
-    }
-  }
-  static constexpr double kFar = 1e20;
-
- private:
-  std::vector<int> v_;
-  std::vector<double> z_, f_, d_;
-};
-
-// Exact Euclidean distance in cells to the nearest voxel whose `occ != invert` (three 1-D
-// passes, z then y then x); calls `store(index, cells)` for every voxel with occ == invert.
-template <class Store>
-void separableEdt(const Eigen::Vector3i& dims, const std::vector<std::uint8_t>& occ, bool invert,
-                  Store&& store) {
-  const int nx = dims.x(), ny = dims.y(), nz = dims.z();
-  std::vector<float> sq(occ.size());
-  for (std::size_t i = 0; i < occ.size(); ++i)
-    sq[i] = ((occ[i] != 0) != invert) ? 0.0f : static_cast<float>(EnvelopePass::kFar);
-  EnvelopePass pass(std::max(nx, std::max(ny, nz)));
-  auto line = [&](std::size_t start, std::ptrdiff_t stride, int n) {
-    double* f = pass.input();
-    for (int i = 0; i < n; ++i) f[i] = sq[start + i * stride];
-    pass.run(n);
-    const double* d = pass.output();
-    for (int i = 0; i < n; ++i)
-      sq[start + i * stride] = static_cast<float>(std::min(d[i], EnvelopePass::kFar));
-  };
-  const std::ptrdiff_t sy = nz, sx = static_cast<std::ptrdiff_t>(ny) * nz;
-  for (int x = 0; x < nx; ++x)
-    for (int y = 0; y < ny; ++y) line(x * sx + y * sy, 1, nz);
-  for (int x = 0; x < nx; ++x)
-    for (int z = 0; z < nz; ++z) line(x * sx + z, sy, ny);
-  for (int y = 0; y < ny; ++y)
-    for (int z = 0; z < nz; ++z) line(y * sy + z, sx, nx);
-  for (std::size_t i = 0; i < occ.size(); ++i)
-    if ((occ[i] != 0) == invert) store(i, std::sqrt(static_cast<double>(sq[i])));
+        if ((occ[index] != 0) == invert) store(x, y, z, static_cast<double>(edt.getDistance(x, y, z)));
 }
 
 }  // namespace
 
 DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds, double resolution,
                              double maxDistance, EdtMethod method)
-    : resolution_(resolution), invResolution_(1.0 / resolution), maxDistance_(maxDistance) {
+    : DistanceField(octree, bounds, resolution, [&] {
+        DistanceFieldOptions o;
+        o.maxDistance = maxDistance;
+        o.method = method;
+        return o;
+      }()) {}
+
+DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds, double resolution,
+                             const DistanceFieldOptions& options)
+    : resolution_(resolution),
+      invResolution_(1.0 / resolution),
+      maxDistance_(options.maxDistance),
+      lazy_(std::make_unique<Lazy>()) {
+  const auto t0 = Clock::now();
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("distance field", "resolution must be positive, got " + std::to_string(resolution));
-  if (!(maxDistance > 0.0) || !std::isfinite(maxDistance))
+  if (!(maxDistance_ > 0.0) || !std::isfinite(maxDistance_))
     throw InputError("distance field", "max distance must be positive");
   if (!bounds.min.allFinite() || !bounds.max.allFinite() || !(bounds.max.array() > bounds.min.array()).all())
     throw InputError("distance field", "bounds must be finite with max > min");
+  const int edge = options.tileVoxels;
+  if (edge < 8 || edge > 128 || (edge & (edge - 1)) != 0)
+    throw InputError("distance field", "tile size must be a power of two from 8 to 128 voxels");
+  shift_ = 0;
+  while ((1 << shift_) < edge) ++shift_;
+  mask_ = edge - 1;
+  strideY_ = edge + 1;
+  strideX_ = static_cast<std::ptrdiff_t>(edge + 1) * (edge + 1);
 
   // Voxel centres at (k + 1/2) res, one voxel of padding beyond the bounds on every side.
   Eigen::Vector3i first, last;
   for (int a = 0; a < 3; ++a) {
-    first[a] = static_cast<int>(std::floor(bounds.min[a] * invResolution_)) - 1;
-    last[a] = static_cast<int>(std::floor(bounds.max[a] * invResolution_)) + 1;
+    const double lo = std::floor(bounds.min[a] * invResolution_) - 1,
+                 hi = std::floor(bounds.max[a] * invResolution_) + 1;
+    if (hi - lo + 1 > 1e9) throw InputError("distance field", "bounds span too many voxels");
+    first[a] = static_cast<int>(lo);
+    last[a] = static_cast<int>(hi);
   }
   dims_ = last - first + Eigen::Vector3i::Ones();
   origin_ = (first.cast<double>().array() + 0.5).matrix() * resolution_;
-  const std::int64_t voxels = static_cast<std::int64_t>(dims_.x()) * dims_.y() * dims_.z();
-  if (voxels > kMaxVoxels)
-    throw InputError("distance field",
-                     "grid of " + std::to_string(voxels) + " voxels is too large; use a coarser resolution");
+  for (int a = 0; a < 3; ++a) tiles_[a] = (dims_[a] + edge - 1) >> shift_;
+  tileTotal_ = static_cast<std::size_t>(tiles_.x()) * tiles_.y() * tiles_.z();
 
-  // Occupancy from the occupied leaves (coarse leaves fill every voxel centre they cover).
-  std::vector<std::uint8_t> occ(static_cast<std::size_t>(voxels), 0);
-  const Eigen::Vector3d lo = origin_ - Eigen::Vector3d::Constant(0.5 * resolution_);
-  const Eigen::Vector3d hi = lo + dims_.cast<double>() * resolution_;
-  const octomap::point3d bbxMin(lo.x(), lo.y(), lo.z()), bbxMax(hi.x(), hi.y(), hi.z());
-  for (auto it = octree.begin_leafs_bbx(bbxMin, bbxMax), end = octree.end_leafs_bbx(); it != end; ++it) {
-    if (!octree.isNodeOccupied(*it)) continue;
-    const double half = 0.5 * it.getSize();
-    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
-    Eigen::Vector3i a, b;
-    for (int k = 0; k < 3; ++k) {
-      // Voxel centres inside [c - half, c + half) in grid units.
-      a[k] = static_cast<int>(std::ceil((c[k] - half - origin_[k]) * invResolution_ - 1e-6));
-      b[k] = static_cast<int>(std::ceil((c[k] + half - origin_[k]) * invResolution_ - 1e-6)) - 1;
-      if (a[k] > b[k]) a[k] = b[k] = static_cast<int>(std::floor((c[k] - origin_[k]) * invResolution_ + 0.5));
-      a[k] = std::max(a[k], 0);
-      b[k] = std::min(b[k], dims_[k] - 1);
+  Lazy& z = *lazy_;
+  z.method = options.method;
+  z.capCells = static_cast<int>(std::ceil(maxDistance_ * invResolution_ + 0.5)) + 1;
+  z.tileFloats = static_cast<std::size_t>(strideX_) * (edge + 1);
+  const double voxels = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
+  const bool whole =
+      options.method == EdtMethod::DynamicEdt3d || voxels <= static_cast<double>(options.eagerVoxels);
+  // Peak bytes: the tiles, plus while a whole grid is computed its occupancy bytes and the
+  // transform's float buffer (separable) or DynamicEDT3D's ~28-byte cells.
+  const double tileBytes =
+      static_cast<double>(tileTotal_) * static_cast<double>(z.tileFloats) * sizeof(float);
+  const double need =
+      tileBytes + voxels + (whole ? voxels * (options.method == EdtMethod::Separable ? 4.0 : 29.0) : 0.0);
+  const double limit =
+      static_cast<double>(options.memoryLimitBytes ? options.memoryLimitBytes : defaultMemoryLimit());
+  if (need > limit)
+    throw InputError("distance field", "grid of " + std::to_string(static_cast<long long>(voxels)) +
+                                           " voxels needs up to " + mebibytes(need) +
+                                           " MiB, over the limit of " + mebibytes(limit) +
+                                           " MiB; use a coarser resolution or smaller bounds");
+
+  z.occupancy = std::make_unique<TiledOccupancy>(octree, origin_, dims_, resolution_, shift_);
+  occupiedCount_ = z.occupancy->occupiedCount();
+  table_ = std::make_unique<std::atomic<const float*>[]>(tileTotal_);
+  for (std::size_t t = 0; t < tileTotal_; ++t) table_[t].store(nullptr, std::memory_order_relaxed);
+  z.owned.resize(tileTotal_);
+  z.far = std::make_unique<float[]>(z.tileFloats);
+  std::fill(z.far.get(), z.far.get() + z.tileFloats, static_cast<float>(maxDistance_));
+
+  if (!options.cacheDir.empty()) openCache(options.cacheDir);
+  if (whole && z.ready < tileTotal_) computeWhole();
+  if (z.ready == tileTotal_) z.occupancy.reset();  // nothing left to compute
+  z.seconds += secondsSince(t0);
+}
+
+DistanceField::~DistanceField() {
+  if (!lazy_ || !lazy_->dirty || lazy_->cachePath.empty()) return;
+  try {
+    std::vector<CachedTile> tiles;
+    for (std::size_t t = 0; t < tileTotal_; ++t) {
+      const float* v = table_[t].load(std::memory_order_acquire);
+      if (!v) continue;
+      tiles.push_back({static_cast<std::uint32_t>(t), v == lazy_->far.get() ? nullptr : v});
     }
-    for (int x = a.x(); x <= b.x(); ++x)
-      for (int y = a.y(); y <= b.y(); ++y)
-        for (int z = a.z(); z <= b.z(); ++z)
-          occ[(static_cast<std::size_t>(x) * dims_.y() + y) * dims_.z() + z] = 1;
+    writeFieldCache(lazy_->cachePath, lazy_->cacheShape, tiles);
+  } catch (const std::exception& e) {
+    std::cerr << "warning: cache " << lazy_->cachePath << ": " << e.what() << "; field not cached\n";
   }
-  occupiedCount_ = static_cast<std::size_t>(std::count(occ.begin(), occ.end(), std::uint8_t{1}));
+}
 
-  data_.assign(occ.size(), static_cast<float>(maxDistance_));
-  const double maxCells = maxDistance_ * invResolution_ + 0.5;
-  const double maxD = maxDistance_;
-  const double res = resolution_;
-  const auto storeOutside = [&](std::size_t i, double cells) {
-    data_[i] = static_cast<float>(std::min(maxD, (cells - 0.5) * res));
-  };
-  const auto storeInside = [&](std::size_t i, double cells) {
-    data_[i] = static_cast<float>(-std::min(maxD, (cells - 0.5) * res));
-  };
-  if (occupiedCount_ == 0) return;  // all free: maxDistance everywhere
-  if (method == EdtMethod::DynamicEdt3d) {
-    dynamicEdt(dims_, occ, false, maxCells, storeOutside);
-    dynamicEdt(dims_, occ, true, maxCells, storeInside);
-  } else {
-    separableEdt(dims_, occ, false, storeOutside);
-    separableEdt(dims_, occ, true, storeInside);
+void DistanceField::openCache(const std::string& dir) {
+  Lazy& z = *lazy_;
+  // The key covers everything the values depend on: occupancy, grid placement, parameters.
+  std::uint64_t key = z.occupancy->digest();
+  const double params[5] = {resolution_, origin_.x(), origin_.y(), origin_.z(), maxDistance_};
+  key = fnv1a64(params, sizeof(params), key);
+  const std::int64_t more[3] = {static_cast<std::int64_t>(z.method), 1 << shift_,
+                                static_cast<std::int64_t>(kFieldCacheFormatVersion)};
+  key = fnv1a64(more, sizeof(more), key);
+  z.cacheShape = {key, z.tileFloats, tileTotal_};
+  z.cachePath = fieldCachePath(dir, key);
+  z.cached = readFieldCache(z.cachePath, z.cacheShape);
+  if (!z.cached) return;
+  for (const CachedTile& tile : z.cached->tiles) {
+    if (table_[tile.index].load(std::memory_order_relaxed)) continue;
+    table_[tile.index].store(tile.values ? tile.values : z.far.get(), std::memory_order_release);
+    ++z.ready;
   }
+}
+
+// Converts squared cell distances to stored values: free voxels get +(d - 1/2) res, occupied
+// ones -(d - 1/2) res, both saturated at maxDistance.
+namespace {
+inline float storedValue(double squaredCells, double res, double maxD, bool inside) {
+  const double v = std::min(maxD, (std::sqrt(squaredCells) - 0.5) * res);
+  return static_cast<float>(inside ? -v : v);
+}
+}  // namespace
+
+void DistanceField::computeWhole() {
+  Lazy& z = *lazy_;
+  const int edge = 1 << shift_;
+  for (std::size_t t = 0; t < tileTotal_; ++t) {
+    if (table_[t].load(std::memory_order_relaxed)) continue;
+    z.owned[t] = std::make_unique<float[]>(z.tileFloats);
+    std::fill(z.owned[t].get(), z.owned[t].get() + z.tileFloats, static_cast<float>(maxDistance_));
+  }
+  // Every voxel is written to its own tile and, on a tile's low face, to the apron of the
+  // tiles below (up to 8 copies at a corner).
+  const auto store = [&](int x, int y, int zz, float value) {
+    int tx[2], lx[2], ty[2], ly[2], tz[2], lz[2];
+    const auto owners = [&](int v, int* tv, int* lv) {
+      tv[0] = v >> shift_;
+      lv[0] = v & mask_;
+      if (lv[0] == 0 && v > 0) {
+        tv[1] = tv[0] - 1;
+        lv[1] = edge;
+        return 2;
+      }
+      return 1;
+    };
+    const int nx = owners(x, tx, lx), ny = owners(y, ty, ly), nz = owners(zz, tz, lz);
+    for (int a = 0; a < nx; ++a)
+      for (int b = 0; b < ny; ++b)
+        for (int c = 0; c < nz; ++c) {
+          float* tile =
+              z.owned[(static_cast<std::size_t>(tx[a]) * tiles_.y() + ty[b]) * tiles_.z() + tz[c]].get();
+          if (tile) tile[lx[a] * strideX_ + ly[b] * strideY_ + lz[c]] = value;
+        }
+  };
+  if (occupiedCount_ > 0) {
+    VoxelBox all;
+    all.dims = dims_;
+    std::vector<std::uint8_t> occ(all.count());
+    z.occupancy->extract(all, occ.data());
+    const double res = resolution_, maxD = maxDistance_;
+    if (z.method == EdtMethod::DynamicEdt3d) {
+      const double maxCells = maxDistance_ * invResolution_ + 0.5;
+      dynamicEdt(dims_, occ, false, maxCells, [&](int x, int y, int zz, double cells) {
+        store(x, y, zz, storedValue(cells * cells, res, maxD, false));
+      });
+      dynamicEdt(dims_, occ, true, maxCells, [&](int x, int y, int zz, double cells) {
+        store(x, y, zz, storedValue(cells * cells, res, maxD, true));
+      });
+    } else {
+      for (const std::uint8_t target : {std::uint8_t{1}, std::uint8_t{0}}) {
+        const bool inside = target == 0;  // distances of occupied voxels to free ones
+        z.edt.run(occ.data(), dims_, target, all, z.capCells, [&](int y, int zz, const double* sq) {
+          const std::uint8_t* o = occ.data() + static_cast<std::size_t>(y) * dims_.z() + zz;
+          const std::size_t sx = static_cast<std::size_t>(dims_.y()) * dims_.z();
+          for (int x = 0; x < dims_.x(); ++x)
+            if ((o[x * sx] != 0) == inside) store(x, y, zz, storedValue(sq[x], res, maxD, inside));
+        });
+      }
+    }
+  }
+  for (std::size_t t = 0; t < tileTotal_; ++t)
+    if (z.owned[t]) publish(t);
+}
+
+void DistanceField::publish(std::size_t t) const {
+  Lazy& z = *lazy_;
+  float* v = z.owned[t].get();
+  const float far = static_cast<float>(maxDistance_);
+  if (std::all_of(v, v + z.tileFloats, [far](float x) { return x == far; })) {
+    z.owned[t].reset();
+    v = z.far.get();
+  }
+  table_[t].store(v, std::memory_order_release);
+  ++z.ready;
+  z.dirty = true;
+}
+
+const float* DistanceField::computeTile(std::size_t t) const {
+  Lazy& z = *lazy_;
+  std::lock_guard<std::mutex> lock(z.mutex);
+  if (const float* done = table_[t].load(std::memory_order_acquire)) return done;  // another thread did it
+  const auto t0 = Clock::now();
+  const int edge = 1 << shift_;
+  const Eigen::Vector3i tc(static_cast<int>(t / (static_cast<std::size_t>(tiles_.y()) * tiles_.z())),
+                           static_cast<int>(t / tiles_.z() % tiles_.y()), static_cast<int>(t % tiles_.z()));
+  // The tile with its apron, and the window: the tile plus the halo, both clipped to the grid.
+  VoxelBox box, window;
+  box.lo = tc * edge;
+  box.dims = (box.lo + Eigen::Vector3i::Constant(edge + 1)).cwiseMin(dims_) - box.lo;
+  window.lo = (box.lo - Eigen::Vector3i::Constant(z.capCells)).cwiseMax(0);
+  window.dims = (box.lo + box.dims + Eigen::Vector3i::Constant(z.capCells)).cwiseMin(dims_) - window.lo;
+  z.owned[t] = std::make_unique<float[]>(z.tileFloats);
+  float* values = z.owned[t].get();
+  std::fill(values, values + z.tileFloats, static_cast<float>(maxDistance_));
+  if (z.occupancy->mayBeOccupied(window)) {
+    z.window.resize(window.count());
+    z.occupancy->extract(window, z.window.data());
+    VoxelBox out = box;
+    out.lo = box.lo - window.lo;
+    const double res = resolution_, maxD = maxDistance_;
+    const std::size_t wsx = static_cast<std::size_t>(window.dims.y()) * window.dims.z();
+    for (const std::uint8_t target : {std::uint8_t{1}, std::uint8_t{0}}) {
+      const bool inside = target == 0;
+      z.edt.run(z.window.data(), window.dims, target, out, z.capCells, [&](int y, int zz, const double* sq) {
+        const std::uint8_t* o = z.window.data() + static_cast<std::size_t>(y) * window.dims.z() + zz;
+        float* dst = values + (y - out.lo.y()) * strideY_ + (zz - out.lo.z());
+        for (int x = out.lo.x(); x < out.lo.x() + out.dims.x(); ++x)
+          if ((o[x * wsx] != 0) == inside)
+            dst[(x - out.lo.x()) * strideX_] = storedValue(sq[x], res, maxD, inside);
+      });
+    }
+  }
+  publish(t);
+  if (z.ready == tileTotal_) z.occupancy.reset();
+  z.seconds += secondsSince(t0);
+  return table_[t].load(std::memory_order_relaxed);
+}
+
+float DistanceField::maxVoxelDistance(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const {
+  float top = -std::numeric_limits<float>::infinity();
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int zz = lo.z(); zz <= hi.z();) {
+        // One run of z inside a tile at a time.
+        const int end = std::min(hi.z(), (zz | mask_));
+        const float* v = cell(x, y, zz);
+        for (int k = 0; k <= end - zz; ++k) top = std::max(top, v[k]);
+        zz = end + 1;
+      }
+  return top;
+}
+
+double DistanceField::buildTimeS() const {
+  std::lock_guard<std::mutex> lock(lazy_->mutex);
+  return lazy_->seconds;
+}
+
+std::size_t DistanceField::tilesReady() const {
+  std::lock_guard<std::mutex> lock(lazy_->mutex);
+  return lazy_->ready;
+}
+
+std::size_t DistanceField::allocatedBytes() const {
+  std::lock_guard<std::mutex> lock(lazy_->mutex);
+  const Lazy& z = *lazy_;
+  std::size_t bytes = tileTotal_ * (sizeof(table_[0]) + sizeof(z.owned[0])) + z.tileFloats * sizeof(float);
+  for (const auto& t : z.owned)
+    if (t) bytes += z.tileFloats * sizeof(float);
+  if (z.occupancy) bytes += z.occupancy->allocatedBytes();
+  if (z.cached) bytes += z.cached->bytes;
+  return bytes;
+}
+
+std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene,
+                                                              const DistanceFieldOptions& options) {
+  if (!scene.octree)
+    throw InputError(scene.sourcePath.empty() ? "scene" : scene.sourcePath, "scene has no octree");
+  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, options);
 }
 
 std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene, double maxDistance,
                                                               EdtMethod method) {
-  if (!scene.octree)
-    throw InputError(scene.sourcePath.empty() ? "scene" : scene.sourcePath, "scene has no octree");
-  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, maxDistance,
-                                               method);
+  DistanceFieldOptions options;
+  options.maxDistance = maxDistance;
+  options.method = method;
+  return fromScene(scene, options);
 }
 
 }  // namespace morphplan

@@ -1,8 +1,16 @@
 #pragma once
-// Dense signed distance field over the scene bounds from two unsigned Euclidean transforms
+// Signed distance field over the scene bounds from two unsigned Euclidean transforms
 // (free space, and the inverted occupancy for the distance inside obstacles), computed with
 // an exact separable transform or with dynamicEDT3D (EdtMethod). Queries are trilinear with
 // an analytic gradient; they are the hot loop of the search and the optimizer.
+//
+// Storage is tiled: cubes of tileVoxels^3 voxels, each stored with one extra voxel layer on its
+// high sides, so the eight corners of any interpolation cell lie in one tile. A small grid is
+// computed whole at construction; a large one tile by tile when a query first touches the
+// tile, from the occupancy of the tile plus a halo of the saturation distance, which gives the
+// same bits as the whole-grid transform (values beyond the saturation distance are never
+// needed). Tiles far from every obstacle share one constant tile. Computed tiles can be kept
+// in a content-addressed cache folder (collision/field_cache.h).
 //
 // Conventions. The grid is aligned with OctoMap's voxel grid (voxel centres at (k + 1/2) res),
 // so at the octree's own resolution every field voxel is exactly one octree voxel. A field
@@ -19,8 +27,11 @@
 // Inside an obstacle only one or two voxels thick the field is flat (every voxel is one
 // voxel from free space), so its gradient there is zero: penalties must act before contact.
 #include <Eigen/Core>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/scene.h"
@@ -29,11 +40,12 @@ namespace morphplan {
 
 /** How the two unsigned transforms are computed. */
 enum class EdtMethod {
-  /** Exact separable transform (lower envelope of parabolas, three 1-D passes): exact
-   *  distances between voxel centres, O(voxels). The default: several times faster. */
+  /** Exact separable transform (lower envelope of parabolas, three 1-D passes), bounded at the
+   *  saturation distance: exact distances between voxel centres. The default: several times
+   *  faster, and the only method that can be computed tile by tile. */
   Separable,
   /** DynamicEDT3D (OctoMap's incremental transform). Distances are propagated, so they are
-   *  exact but for rare small overestimates. The default (the dependency the design names). */
+   *  exact but for rare small overestimates. Always computed for the whole grid. */
   DynamicEdt3d,
 };
 
@@ -42,17 +54,47 @@ enum class EdtMethod {
  *  voxels (see above), so a trajectory that keeps a margin on the field can still touch a corner. */
 inline constexpr double kCornerRoundingVoxels = 0.62;
 
-/** Signed Euclidean distance to the nearest occupied voxel (negative inside obstacles). */
+/** How a field is built. */
+struct DistanceFieldOptions {
+  /** Saturation distance, m. */
+  double maxDistance = 2.0;
+  /** Transform. */
+  EdtMethod method = EdtMethod::Separable;
+  /** Tile edge, voxels (a power of two, 8 to 128). */
+  int tileVoxels = 32;
+  /** Grids of up to this many voxels are computed whole at construction, larger ones tile by
+   *  tile on first query (separable only; dynamicEDT3D is always whole). */
+  std::int64_t eagerVoxels = 8'000'000;
+  /** Memory the field may need at most, bytes (whole grid while it is computed, or every
+   *  tile); 0: half the physical memory. */
+  std::size_t memoryLimitBytes = 0;
+  /** Cache folder (collision/field_cache.h); empty: no cache. */
+  std::string cacheDir;
+};
+
+/** Signed Euclidean distance to the nearest occupied voxel (negative inside obstacles).
+ *  Thread-safe: queries from several threads may compute tiles concurrently. */
 class DistanceField {
  public:
   /** Builds the field over `bounds` (padded by one voxel) at `resolution`; distances saturate
-   *  at maxDistance. Outside the bounds counts as free space at maxDistance. InputError on a
-   *  non-positive resolution or maxDistance, empty bounds or a grid over 60 M voxels. */
+   *  at options.maxDistance. Outside the bounds counts as free space at maxDistance. InputError
+   *  on a non-positive resolution or maxDistance, empty bounds, a bad tile size, or a grid whose
+   *  memory need exceeds the limit. */
   DistanceField(const octomap::OcTree& octree, const Bounds& bounds, double resolution,
-                double maxDistance = 2.0, EdtMethod method = EdtMethod::DynamicEdt3d);
+                const DistanceFieldOptions& options);
+  /** Same with default options but the saturation distance and the method. */
+  DistanceField(const octomap::OcTree& octree, const Bounds& bounds, double resolution,
+                double maxDistance = 2.0, EdtMethod method = EdtMethod::Separable);
+  /** Writes newly computed tiles to the cache, if any (a failure is a warning). */
+  ~DistanceField();
+  DistanceField(const DistanceField&) = delete;
+  DistanceField& operator=(const DistanceField&) = delete;
   /** Builds from a scene at the scene's resolution. */
+  static std::shared_ptr<const DistanceField> fromScene(const Scene& scene,
+                                                        const DistanceFieldOptions& options);
+  /** Same with default options but the saturation distance and the method. */
   static std::shared_ptr<const DistanceField> fromScene(const Scene& scene, double maxDistance = 2.0,
-                                                        EdtMethod method = EdtMethod::DynamicEdt3d);
+                                                        EdtMethod method = EdtMethod::Separable);
 
   /** Interpolated signed distance at p, m. */
   double distance(const Eigen::Vector3d& p) const;
@@ -62,14 +104,10 @@ class DistanceField {
   double voxelDistance(int ix, int iy, int iz) const {
     if (ix < 0 || iy < 0 || iz < 0 || ix >= dims_.x() || iy >= dims_.y() || iz >= dims_.z())
       return maxDistance_;
-    return data_[voxelIndex(ix, iy, iz)];
+    return *cell(ix, iy, iz);
   }
-  /** Storage index of voxel (ix, iy, iz), z fastest; the caller keeps it inside the grid. */
-  std::size_t voxelIndex(int ix, int iy, int iz) const {
-    return (static_cast<std::size_t>(ix) * dims_.y() + iy) * dims_.z() + iz;
-  }
-  /** The stored voxel distances (see voxelIndex), for loops over whole voxel boxes. */
-  const float* voxelData() const { return data_.data(); }
+  /** Largest stored distance over the voxel box [lo, hi] (inclusive, inside the grid). */
+  float maxVoxelDistance(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const;
   /** Centre of voxel (ix, iy, iz). */
   Eigen::Vector3d voxelCentre(int ix, int iy, int iz) const {
     return origin_ + resolution_ * Eigen::Vector3d(ix, iy, iz);
@@ -93,13 +131,42 @@ class DistanceField {
   const Eigen::Vector3i& dimensions() const { return dims_; }
   /** Saturation distance, m. */
   double maxDistance() const { return maxDistance_; }
+  /** Wall time spent producing field values so far (rasterising, transforms of the whole grid
+   *  and of lazy tiles, cache reads), s. */
+  double buildTimeS() const;
+  /** Bytes held now (tiles, occupancy, tables). */
+  std::size_t allocatedBytes() const;
+  /** Tiles computed or read so far, and tiles in the grid. */
+  std::size_t tilesReady() const;
+  /** Number of tiles of the grid. */
+  std::size_t tileCount() const { return tileTotal_; }
 
  private:
+  struct Lazy;
+  // The tile holding voxel (ix, iy, iz) inside the grid, computed on first use, and the
+  // address of the voxel's value in it.
+  const float* cell(int ix, int iy, int iz) const {
+    const std::size_t t =
+        (static_cast<std::size_t>(ix >> shift_) * tiles_.y() + static_cast<std::size_t>(iy >> shift_)) *
+            tiles_.z() +
+        static_cast<std::size_t>(iz >> shift_);
+    const float* tile = table_[t].load(std::memory_order_acquire);
+    if (__builtin_expect(tile == nullptr, 0)) tile = computeTile(t);
+    return tile + ((ix & mask_) * strideX_ + (iy & mask_) * strideY_ + (iz & mask_));
+  }
+  const float* computeTile(std::size_t t) const;
+  void openCache(const std::string& dir);
+  void computeWhole();
+  void publish(std::size_t t) const;
+
   double resolution_ = 0.1, invResolution_ = 10.0, maxDistance_ = 2.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
-  std::size_t occupiedCount_ = 0;
-  std::vector<float> data_;  // z fastest: index (ix * ny + iy) * nz + iz
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero(), tiles_ = Eigen::Vector3i::Zero();
+  int shift_ = 5, mask_ = 31;
+  std::ptrdiff_t strideY_ = 33, strideX_ = 33 * 33;  // inside a tile of (edge + 1)^3 values
+  std::size_t tileTotal_ = 0, occupiedCount_ = 0;
+  std::unique_ptr<std::atomic<const float*>[]> table_;  // per tile; null until computed
+  std::unique_ptr<Lazy> lazy_;                          // what computing and caching tiles needs
 };
 
 /** Shared ownership of a built field. */
@@ -116,8 +183,8 @@ inline double DistanceField::distance(const Eigen::Vector3d& p) const {
     return maxDistance_;
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
   const double tx = fx - ix, ty = fy - iy, tz = fz - iz;
-  const std::ptrdiff_t sy = dims_.z(), sx = static_cast<std::ptrdiff_t>(dims_.y()) * dims_.z();
-  const float* b = data_.data() + ix * sx + iy * sy + iz;
+  const std::ptrdiff_t sy = strideY_, sx = strideX_;
+  const float* b = cell(ix, iy, iz);
   const double v000 = b[0], v001 = b[1], v010 = b[sy], v011 = b[sy + 1];
   const double v100 = b[sx], v101 = b[sx + 1], v110 = b[sx + sy], v111 = b[sx + sy + 1];
   // Same operations as the gradient version, so both return the same value.
@@ -139,8 +206,8 @@ inline double DistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d&
   }
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
   const double tx = fx - ix, ty = fy - iy, tz = fz - iz;
-  const std::ptrdiff_t sy = dims_.z(), sx = static_cast<std::ptrdiff_t>(dims_.y()) * dims_.z();
-  const float* b = data_.data() + ix * sx + iy * sy + iz;
+  const std::ptrdiff_t sy = strideY_, sx = strideX_;
+  const float* b = cell(ix, iy, iz);
   const double v000 = b[0], v001 = b[1], v010 = b[sy], v011 = b[sy + 1];
   const double v100 = b[sx], v101 = b[sx + 1], v110 = b[sx + sy], v111 = b[sx + sy + 1];
   // Along z first; the gradient is that of this interpolant (exact, piecewise smooth).

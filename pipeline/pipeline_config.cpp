@@ -81,10 +81,9 @@ PipelineConfig loadPipeline(const std::string& path) {
 
   cfg.safetyMargin = root.getPositive("safety_margin_m", cfg.safetyMargin, true);
   cfg.fieldMaxDistance = root.getPositive("field_max_distance_m", cfg.fieldMaxDistance);
-  cfg.fieldMethod =
-      root.getChoice("field_method", "dynamic_edt3d", {"dynamic_edt3d", "separable"}) == "separable"
-          ? EdtMethod::Separable
-          : EdtMethod::DynamicEdt3d;
+  cfg.fieldMethod = root.getChoice("field_method", "separable", {"separable", "dynamic_edt3d"}) == "separable"
+                        ? EdtMethod::Separable
+                        : EdtMethod::DynamicEdt3d;
 
   Params body = root.child("body");
   cfg.sampling.nTheta = body.getInt("n_theta", cfg.sampling.nTheta, 3, 720);

@@ -56,8 +56,8 @@ struct PipelineConfig {
   double totalTimeBudgetS = 5.0;
   /** Distance field saturation, m. */
   double fieldMaxDistance = 2.0;
-  /** How the distance field is computed (`field_method: dynamic_edt3d | separable`). */
-  EdtMethod fieldMethod = EdtMethod::DynamicEdt3d;
+  /** How the distance field is computed (`field_method: separable | dynamic_edt3d`). */
+  EdtMethod fieldMethod = EdtMethod::Separable;
   ComponentConfig frontend, optimizer, controller;
   /** The `retry:` block. */
   RetryPolicy retry;

@@ -52,10 +52,13 @@ CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape,
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
   };
-  (void)cacheDir;
+  DistanceFieldOptions options;
+  options.maxDistance = maxDistance;
+  options.method = method;
+  if (cacheDir) options.cacheDir = *cacheDir;
   CollisionModels models;
   const auto t0 = Clock::now();
-  models.field = DistanceField::fromScene(scene, maxDistance, method);
+  models.field = DistanceField::fromScene(scene, options);
   const auto t1 = Clock::now();
   models.clearance = std::make_shared<ShapeClearance>(models.field, shape, sampling);
   const auto t2 = Clock::now();

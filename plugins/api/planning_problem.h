@@ -93,7 +93,7 @@ struct PlanningProblem {
  *  maxDistance, FCL octree) and records their build times. `cacheDir`, when set, is the folder
  *  of the distance field cache (see collision/field_cache.h). */
 CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape, const BodySampling& sampling,
-                                     double maxDistance = 2.0, EdtMethod method = EdtMethod::DynamicEdt3d,
+                                     double maxDistance = 2.0, EdtMethod method = EdtMethod::Separable,
                                      const std::optional<std::string>& cacheDir = std::nullopt);
 
 }  // namespace morphplan

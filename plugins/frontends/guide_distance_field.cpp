@@ -79,13 +79,7 @@ double cellEstimate(const DistanceField& field, const Eigen::Vector3d& c, double
   voxelRange(1, c.y(), y0, y1);
   voxelRange(2, c.z(), z0, z1);
   // voxelRange clamps to the grid, so the box is read directly.
-  const float* vox = field.voxelData();
-  float top = -std::numeric_limits<float>::infinity();
-  for (int vx = x0; vx <= x1; ++vx)
-    for (int vy = y0; vy <= y1; ++vy) {
-      const float* row = vox + field.voxelIndex(vx, vy, 0);
-      for (int vz = z0; vz <= z1; ++vz) top = std::max(top, row[vz]);
-    }
+  const float top = field.maxVoxelDistance(Eigen::Vector3i(x0, y0, z0), Eigen::Vector3i(x1, y1, z1));
   return std::max(est, static_cast<double>(top));
 }
 

@@ -1,0 +1,50 @@
+#pragma once
+// The occupancy of a voxel grid rasterised from an OctoMap, stored in cubic tiles of bytes
+// (1 occupied, 0 free); tiles with no occupied voxel are not allocated, so the memory follows
+// the obstacles, not the volume.
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "collision/bounded_edt.h"
+
+namespace morphplan {
+
+/** Occupancy bytes of a grid in tiles of 2^shift voxels per axis. */
+class TiledOccupancy {
+ public:
+  /** Rasterises the occupied leaves of `octree` (OcTree::isNodeOccupied) into the grid of `dims`
+   *  voxels whose voxel (0, 0, 0) is centred at `origin`: a voxel is occupied when an occupied
+   *  leaf covers its centre or a smaller occupied leaf lies inside it. */
+  TiledOccupancy(const octomap::OcTree& octree, const Eigen::Vector3d& origin, const Eigen::Vector3i& dims,
+                 double resolution, int shift);
+
+  /** Occupied voxels in the grid. */
+  std::size_t occupiedCount() const { return occupied_; }
+  /** Whether some voxel of `box` (inside the grid) may be occupied: false means none is. */
+  bool mayBeOccupied(const VoxelBox& box) const;
+  /** Copies the bytes of `box` (inside the grid) to `out`, z fastest. */
+  void extract(const VoxelBox& box, std::uint8_t* out) const;
+  /** 64-bit digest of the content (grid shape and every occupied voxel). */
+  std::uint64_t digest() const;
+  /** Bytes held. */
+  std::size_t allocatedBytes() const;
+
+ private:
+  std::size_t tileIndex(int tx, int ty, int tz) const {
+    return (static_cast<std::size_t>(tx) * tiles_.y() + ty) * tiles_.z() + tz;
+  }
+  std::uint8_t* tileFor(int x, int y, int z);
+  Eigen::Vector3i dims_, tiles_;
+  int shift_ = 5, edge_ = 32;
+  std::size_t occupied_ = 0;
+  std::vector<std::unique_ptr<std::uint8_t[]>> data_;  // per tile, edge^3 bytes or null
+};
+
+/** 64-bit FNV-1a over bytes, continuing from `h` (cache keys and checksums). */
+std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h = 14695981039346656037ull);
+
+}  // namespace morphplan
