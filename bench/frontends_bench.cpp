@@ -152,6 +152,7 @@ FrontendsBenchResult runFrontendsBench(const FrontendsBenchOptions& options, std
     cfg.frontendTimeBudgetS = options.budgetS;
     QueryOverrides overrides;
     overrides.seed = seed;
+    overrides.cacheDir = options.cacheDir;
     const PlanningProblem problem = makePlanningProblem(scene, robot, cfg, overrides);
     for (const auto& name : result.frontends) {
       if (options.progress) {

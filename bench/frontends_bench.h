@@ -3,6 +3,7 @@
 // re-checked with the exact FCL checker; results as an OMPL benchmark log (readable by
 // ompl_benchmark_statistics.py / Planner Arena), a CSV and a markdown summary.
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@ struct FrontendsBenchOptions {
   bool progress = true;
   /** The scenes this process runs: scene i belongs to shard i mod N + 1. */
   Shard shard;
+  /** Distance-field cache folder (none: no cache). */
+  std::optional<std::string> cacheDir;
 };
 
 /** One run. */

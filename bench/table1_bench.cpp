@@ -122,6 +122,7 @@ Table1Runs runTable1Scenes(const Table1Options& options) {
     const ScenePtr map = std::make_shared<Scene>(generateScene("narrow_gaps", scene.seed));
     QueryOverrides overrides;
     overrides.seed = scene.seed;
+    overrides.cacheDir = options.cacheDir;
     const PlanningProblem base = makePlanningProblem(map, robot, configs[0], overrides);
     for (const auto& config : configs) {
       const PlanRunResult r = runPlanPipeline(forMode(base, config), config, registry, runOptions);

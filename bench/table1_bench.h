@@ -25,6 +25,8 @@ struct Table1Options {
   std::ostream* progress = nullptr;
   /** The scenes this process runs: scene k belongs to shard k mod N + 1. */
   Shard shard;
+  /** Distance-field cache folder (none: no cache). */
+  std::optional<std::string> cacheDir;
 };
 
 /** One mode's outcome on one scene (what the tables are computed from). */

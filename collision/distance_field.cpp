@@ -223,7 +223,7 @@ void DistanceField::computeWhole() {
   const int edge = 1 << shift_;
   for (std::size_t t = 0; t < tileTotal_; ++t) {
     if (table_[t].load(std::memory_order_relaxed)) continue;
-    z.owned[t] = std::make_unique<float[]>(z.tileFloats);
+    z.owned[t].reset(new float[z.tileFloats]);  // filled next
     std::fill(z.owned[t].get(), z.owned[t].get() + z.tileFloats, static_cast<float>(maxDistance_));
   }
   // Every voxel is written to its own tile and, on a tile's low face, to the apron of the
@@ -306,7 +306,7 @@ const float* DistanceField::computeTile(std::size_t t) const {
   box.dims = (box.lo + Eigen::Vector3i::Constant(edge + 1)).cwiseMin(dims_) - box.lo;
   window.lo = (box.lo - Eigen::Vector3i::Constant(z.capCells)).cwiseMax(0);
   window.dims = (box.lo + box.dims + Eigen::Vector3i::Constant(z.capCells)).cwiseMin(dims_) - window.lo;
-  z.owned[t] = std::make_unique<float[]>(z.tileFloats);
+  z.owned[t].reset(new float[z.tileFloats]);  // filled next
   float* values = z.owned[t].get();
   std::fill(values, values + z.tileFloats, static_cast<float>(maxDistance_));
   if (z.occupancy->mayBeOccupied(window)) {

@@ -53,7 +53,7 @@ std::optional<CachedTiles> readFieldCache(const std::string& path, const FieldCa
   }
   CachedTiles out;
   out.bytes = size;
-  out.buffer = std::make_unique<std::uint64_t[]>(size / 8);
+  out.buffer.reset(new std::uint64_t[size / 8]);  // no zeroing: every byte is read over
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(out.buffer.get()), static_cast<std::streamsize>(size))) {
     warnRebuild(path, "cannot be read");

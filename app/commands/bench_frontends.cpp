@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/command.h"
 #include "app/commands/bench_output.h"
 #include "bench/frontends_bench.h"
+#include "collision/field_cache.h"
 #include "core/errors.h"
 
 namespace morphplan::app {
@@ -23,6 +25,7 @@ struct BenchArgs {
   std::string mode = "adaptive";
   std::string out;
   std::string shard = "1/1";
+  std::optional<std::string> cache;
 };
 
 int run(const BenchArgs& args) {
@@ -35,6 +38,7 @@ int run(const BenchArgs& args) {
   options.length = args.length;
   options.mode = parseRadiusMode(args.mode, "--mode");
   options.shard = parseShard(args.shard);
+  options.cacheDir = resolveCacheDir(args.cache);
   std::stringstream list(args.frontends);
   for (std::string item; std::getline(list, item, ',');)
     if (!item.empty()) options.frontends.push_back(item);
@@ -63,6 +67,7 @@ CommandRegistrar reg(
        cmd.add_option("--out", args->out, "Output directory (frontends.log, frontends.csv, frontends.md)")
            ->required();
        addShardOption(cmd, args->shard);
+       cmd.add_option("--cache", args->cache, "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
        return std::function<int()>([args] { return run(*args); });
      }});
 

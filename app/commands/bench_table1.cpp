@@ -3,11 +3,13 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/command.h"
 #include "app/commands/bench_output.h"
 #include "bench/bench_plots.h"
 #include "bench/table1_bench.h"
+#include "collision/field_cache.h"
 #include "core/errors.h"
 
 namespace morphplan::app {
@@ -16,6 +18,7 @@ namespace {
 struct Table1Args {
   int runs = 100;
   std::string seed = "1", out, frontend, pipelines, shard = "1/1";
+  std::optional<std::string> cache;
 };
 
 int runTable1Command(const Table1Args& a) {
@@ -31,6 +34,7 @@ int runTable1Command(const Table1Args& a) {
   o.pipelineDir = a.pipelines.empty() ? defaultPipelineDir() : a.pipelines;
   if (!a.frontend.empty()) o.frontend = a.frontend;
   o.progress = &std::cerr;
+  o.cacheDir = resolveCacheDir(a.cache);
   makeOutputDir(a.out);
   const Table1Runs runs = runTable1Scenes(o);
   writeBenchFiles(a.out, table1Outputs(o, runs));
@@ -49,6 +53,7 @@ static CommandRegistrar reg(
        cmd.add_option("--pipelines", a->pipelines,
                       "Directory with shape_adaptive.yaml, max_size.yaml, min_size.yaml");
        addShardOption(cmd, a->shard);
+       cmd.add_option("--cache", a->cache, "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
        return std::function<int()>([a] { return runTable1Command(*a); });
      }});
 

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/command.h"
+#include "collision/field_cache.h"
 #include "core/errors.h"
 #include "core/plan_record.h"
 #include "core/robot_model.h"
@@ -20,6 +22,7 @@ namespace {
 
 struct PlanArgs {
   std::string scene, pipeline, frontend, start, goal, seed, out, csv, robot, robotConfig;
+  std::optional<std::string> cache;
   bool frontendOnly = false;
 };
 
@@ -58,6 +61,7 @@ int runPlan(const PlanArgs& a) {
   if (!a.start.empty()) overrides.start = parseVector3(a.start, "--start");
   if (!a.goal.empty()) overrides.goal = parseVector3(a.goal, "--goal");
   if (!a.seed.empty()) overrides.seed = parseSeed(a.seed, "--seed");
+  overrides.cacheDir = resolveCacheDir(a.cache);
 
   const ScenePtr scene = loadScene(a.scene);
   const PipelineConfig pipeline = loadPipeline(a.pipeline);
@@ -113,6 +117,8 @@ static CommandRegistrar reg({"", "plan", "Plan a trajectory: front-end, optimize
                                cmd.add_option("--csv", a->csv, "100 Hz samples as CSV");
                                cmd.add_option("--robot", a->robot, "Robot URDF (with --robot-config)");
                                cmd.add_option("--robot-config", a->robotConfig, "Robot actuator YAML");
+                               cmd.add_option("--cache", a->cache,
+                                              "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
                                return std::function<int()>([a] { return runPlan(*a); });
                              }});
 
