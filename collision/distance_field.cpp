@@ -269,8 +269,23 @@ void DistanceField::computeWhole() {
         z.edt.run(occ.data(), dims_, target, all, z.capCells, [&](int y, int zz, const double* sq) {
           const std::uint8_t* o = occ.data() + static_cast<std::size_t>(y) * dims_.z() + zz;
           const std::size_t sx = static_cast<std::size_t>(dims_.y()) * dims_.z();
-          for (int x = 0; x < dims_.x(); ++x)
-            if ((o[x * sx] != 0) == inside) store(x, y, zz, storedValue(sq[x], res, maxD, inside));
+          // Voxels off every tile's low face in y and z have one home per x tile: write those
+          // straight into the tile, the rest through `store` (aprons).
+          const bool single = ((y & mask_) != 0 || y == 0) && ((zz & mask_) != 0 || zz == 0);
+          const std::ptrdiff_t yz = (y & mask_) * strideY_ + (zz & mask_);
+          const std::size_t tyz = static_cast<std::size_t>(y >> shift_) * tiles_.z() + (zz >> shift_);
+          for (int x = 0; x < dims_.x(); ++x) {
+            if ((o[x * sx] != 0) != inside) continue;
+            const float v = storedValue(sq[x], res, maxD, inside);
+            float* tile =
+                single && (x & mask_) != 0
+                    ? z.owned[static_cast<std::size_t>(x >> shift_) * tiles_.y() * tiles_.z() + tyz].get()
+                    : nullptr;
+            if (tile)
+              tile[(x & mask_) * strideX_ + yz] = v;
+            else
+              store(x, y, zz, v);
+          }
         });
       }
     }

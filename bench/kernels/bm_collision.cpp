@@ -144,7 +144,7 @@ BENCHMARK(BM_FclOpen);
 // Building the field for the 40 x 10 x 4 m scene at 0.1 m (1.7 M voxels with the padding).
 void BM_FieldBuild(benchmark::State& state) {
   const Fixture& f = fixture();
-  const auto method = state.range(0) == 0 ? EdtMethod::Separable : EdtMethod::DynamicEdt3d;
+  const auto method = state.range(0) == 1 ? EdtMethod::DynamicEdt3d : EdtMethod::Separable;
   for (auto _ : state) {
     DistanceField field(*f.scene.octree, f.scene.bounds, 0.1, 2.0, method);
     benchmark::DoNotOptimize(field.occupiedVoxelCount());
@@ -152,6 +152,23 @@ void BM_FieldBuild(benchmark::State& state) {
   state.SetLabel(method == EdtMethod::Separable ? "separable" : "dynamicEDT3D");
 }
 BENCHMARK(BM_FieldBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The same field tile by tile (every tile queried once): the cost of the lazy path when a
+// planner ends up needing all of it (halo overhead), against BM_FieldBuild/0.
+void BM_FieldBuildLazyAllTiles(benchmark::State& state) {
+  const Fixture& f = fixture();
+  DistanceFieldOptions options;
+  options.eagerVoxels = 0;
+  for (auto _ : state) {
+    DistanceField field(*f.scene.octree, f.scene.bounds, 0.1, options);
+    const Eigen::Vector3i& n = field.dimensions();
+    for (int x = 0; x < n.x(); x += 32)
+      for (int y = 0; y < n.y(); y += 32)
+        for (int z = 0; z < n.z(); z += 32) benchmark::DoNotOptimize(field.voxelDistance(x, y, z));
+    benchmark::DoNotOptimize(field.tilesReady());
+  }
+}
+BENCHMARK(BM_FieldBuildLazyAllTiles)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
@@ -172,9 +189,48 @@ void BM_FieldBuildGeb079(benchmark::State& state) {
   for (auto _ : state) {
     morphplan::DistanceField field(*tree, bounds, tree->getResolution(), 2.0, method);
     benchmark::DoNotOptimize(field.occupiedVoxelCount());
+    state.counters["MiB"] = static_cast<double>(field.allocatedBytes()) / 1048576.0;
   }
   state.SetLabel(method == morphplan::EdtMethod::Separable ? "separable" : "dynamicEDT3D");
 }
 BENCHMARK(BM_FieldBuildGeb079)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The FCL octree (collision object) of the demo scene, built once per plan next to the field.
+void BM_FclTreeBuildGeb079(benchmark::State& state) {
+  static const morphplan::ScenePtr scene =
+      morphplan::loadScene(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/scenes/geb079_demo.yaml");
+  for (auto _ : state) {
+    const morphplan::FclCollisionChecker checker(*scene, morphplan::BodyShape{});
+    benchmark::DoNotOptimize(&checker);
+  }
+}
+BENCHMARK(BM_FclTreeBuildGeb079)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+namespace {
+
+// The 2 km narrow_gaps scene (89 M voxels at 0.1 m): the lazy field's construction
+// (rasterising the occupancy, Arg 0), and every tile on top of it (Arg 1: the whole field,
+// what a planner touching everything would pay); MiB = the field's bytes afterwards.
+void BM_FieldBuild2km(benchmark::State& state) {
+  static const morphplan::Scene scene = [] {
+    morphplan::SceneGeneratorOptions o;
+    o.length = 2000.0;
+    return morphplan::generateScene("narrow_gaps", 1, o);
+  }();
+  for (auto _ : state) {
+    const morphplan::DistanceField field(*scene.octree, scene.bounds, scene.resolution);
+    if (state.range(0) == 1) {
+      const Eigen::Vector3i& n = field.dimensions();
+      for (int x = 0; x < n.x(); x += 32)
+        for (int y = 0; y < n.y(); y += 32)
+          for (int z = 0; z < n.z(); z += 32) benchmark::DoNotOptimize(field.voxelDistance(x, y, z));
+    }
+    state.counters["MiB"] = static_cast<double>(field.allocatedBytes()) / 1048576.0;
+    state.counters["tiles"] = static_cast<double>(field.tilesReady());
+  }
+}
+BENCHMARK(BM_FieldBuild2km)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
