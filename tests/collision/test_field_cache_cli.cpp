@@ -41,7 +41,9 @@ class PlanCache : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(MORPHPLAN_CLI_PATH)) GTEST_SKIP() << "morphplan not built";
-    dir_ = morphplan::test::scratchDir("plan_cache");
+    // One folder per test: ctest runs the tests of this file in parallel.
+    dir_ = morphplan::test::scratchDir(std::string("plan_cache_") +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -50,7 +52,14 @@ class PlanCache : public ::testing::Test {
 
 TEST_F(PlanCache, PlanIsIdenticalWithAndWithoutTheCache) {
   const std::string scene = morphplan::test::sourcePath("configs/scenes/geb079_demo.yaml");
-  const std::string pipeline = morphplan::test::sourcePath("configs/pipelines/default.yaml");
+  // The default pipeline with budgets no loaded machine reaches, so the clock never decides.
+  std::string yaml =
+      morphplan::test::readBytes(morphplan::test::sourcePath("configs/pipelines/default.yaml"));
+  yaml = std::regex_replace(yaml, std::regex("time_budget_s: \\{[^}]*\\}"),
+                            "time_budget_s: {frontend: 60.0, optimizer: 60.0, total: 180.0}");
+  ASSERT_NE(yaml.find("frontend: 60.0"), std::string::npos);
+  const std::string pipeline = dir_ + "/default_unhurried.yaml";
+  morphplan::test::writeBytes(pipeline, yaml);
   const std::string base = "plan --scene " + scene + " --pipeline " + pipeline + " --seed 3 --out ";
   const std::string cache = dir_ + "/cache";
   ASSERT_EQ(runCli(base + dir_ + "/none.json", dir_ + "/none.err").exitCode, 0);
