@@ -127,8 +127,9 @@ void AStarSearch::buildGuide(const Vec4& start) {
     costs.rMax = rMax_;
     costs.margin = pb_.safetyMargin;
   }
+  // Aimed at the start: the guide settles the corridor between the two, and more on demand.
   guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
-               cfg_.guideTolerance, costs);
+               cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));
   // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
   useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
   if (useGuide_ && cfg_.passages && cfg_.passageAttempts > 0) findPassages(start);

@@ -50,65 +50,48 @@ const TouchTable& touchTable() {
   return table;
 }
 
-}  // namespace
+// The 26 block offsets in the touch table's order.
+struct Offsets {
+  Eigen::Vector3i d[26];
+};
 
-namespace {
-
-// The clearance estimate of a cell centred at c from the field value there: when that is below
-// the threshold but within reach of it, the largest stored value among the field voxels within
-// a quarter cell of the centre (at least the nearest one), so a cell is not opened by free space
-// at its border, which would let the grid leak through walls thinner than a cell between two
-// such cells.
-double cellEstimate(const DistanceField& field, const Eigen::Vector3d& c, double cellRes, double threshold,
-                    double cellReach) {
-  double est = field.distance(c);
-  if (!(est < threshold && est + cellReach >= threshold)) return est;
-  const double fres = field.resolution();
-  const Eigen::Vector3d forigin = field.origin();
-  const Eigen::Vector3i fdims = field.dimensions();
-  auto voxelRange = [&](int axis, double mid, int& lo, int& hi) {
-    const double f = (mid - forigin[axis]) / fres, q = 0.25 * cellRes / fres + 1e-9;
-    lo = static_cast<int>(std::ceil(f - q));
-    hi = static_cast<int>(std::floor(f + q));
-    if (lo > hi) lo = hi = static_cast<int>(std::lround(f));
-    lo = std::max(0, lo);
-    hi = std::min(fdims[axis] - 1, hi);
-  };
-  int x0, x1, y0, y1, z0, z1;
-  voxelRange(0, c.x(), x0, x1);
-  voxelRange(1, c.y(), y0, y1);
-  voxelRange(2, c.z(), z0, z1);
-  // voxelRange clamps to the grid, so the box is read directly.
-  const float* vox = field.voxelData();
-  float top = -std::numeric_limits<float>::infinity();
-  for (int vx = x0; vx <= x1; ++vx)
-    for (int vy = y0; vy <= y1; ++vy) {
-      const float* row = vox + field.voxelIndex(vx, vy, 0);
-      for (int vz = z0; vz <= z1; ++vz) top = std::max(top, row[vz]);
-    }
-  return std::max(est, static_cast<double>(top));
+const Offsets& offsets() {
+  static const Offsets o = [] {
+    Offsets t;
+    int m = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+          if (dx != 0 || dy != 0 || dz != 0) t.d[m++] = Eigen::Vector3i(dx, dy, dz);
+    return t;
+  }();
+  return o;
 }
 
-// The 26 block offsets (z fastest, (0, 0, 0) skipped) and their Euclidean step lengths.
-void blockSteps(double res, int offs[26][3], float step[26]) {
-  int m = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        offs[m][0] = dx;
-        offs[m][1] = dy;
-        offs[m][2] = dz;
-        step[m] = static_cast<float>(res * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)));
-        ++m;
-      }
+// Block coordinates packed into one key (21 bits per axis; build() keeps the grid within).
+constexpr int kAxisBits = 21;
+std::uint64_t pack(const Eigen::Vector3i& c) {
+  return static_cast<std::uint64_t>(c.x()) << (2 * kAxisBits) | static_cast<std::uint64_t>(c.y()) << kAxisBits |
+         static_cast<std::uint64_t>(c.z());
 }
+Eigen::Vector3i unpack(std::uint64_t id) {
+  constexpr std::uint64_t m = (std::uint64_t{1} << kAxisBits) - 1;
+  return Eigen::Vector3i(static_cast<int>(id >> (2 * kAxisBits)), static_cast<int>(id >> kAxisBits & m),
+                         static_cast<int>(id & m));
+}
+
+// Scale of the heuristic below the grid distance. The margin it leaves per step (0.2 % of a
+// block) exceeds the float rounding of a label below 16 000 m, so the heuristic stays consistent
+// in the labels' own arithmetic and every settled label is exact.
+constexpr double kHeuristicScale = 0.998;
+// Largest grid: the tile table stays a few MB.
+constexpr double kMaxBlocks = 1073741824.0;
 
 }  // namespace
 
 void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds, const Eigen::Vector3d& goal,
                                double resolution, double minClearance, double tolerance,
-                               const GuideCostModel& costs) {
+                               const GuideCostModel& costs, const std::optional<Eigen::Vector3d>& start) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(resolution > 0.0)) throw InputError("guide_resolution_m", "must be positive");
   const double cellRes = resolution;
@@ -117,160 +100,94 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
   origin_ = bounds.min;
   const Eigen::Vector3d size = bounds.size();
   Eigen::Vector3i cells;
+  double blocks = 1.0;
   for (int k = 0; k < 3; ++k) {
-    cells[k] = std::max(1, static_cast<int>(std::ceil(size[k] / cellRes - 1e-9)));
-    dims_[k] = (cells[k] + 1) / 2;
+    const double c = std::max(1.0, std::ceil(size[k] / cellRes - 1e-9));
+    if (!(c < static_cast<double>(1 << kAxisBits))) throw InputError("guide_resolution_m", "guide grid too fine");
+    cells[k] = static_cast<int>(c);
+    blocks *= (cells[k] + 1) / 2;
   }
-  const std::size_t n = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
-  if (n > 20000000) throw InputError("guide_resolution_m", "guide grid over 160 M cells");
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  dist_.assign(n, kInf);
-  clear_.assign(n, -kInf);
-  mask_.assign(n, 0);
-  std::vector<float> factor(n, 1.0f);
-  open_ = 0;
-  openBlocks(field, cells, cellRes, minClearance - tolerance, costs, factor);
+  if (blocks > kMaxBlocks) throw InputError("guide_resolution_m", "guide grid over 8 G cells");
+  blocks_.reset(field, origin_, cells, cellRes, minClearance - tolerance, costs);
+  for (int k = 0; k < 26; ++k) step_[k] = static_cast<float>(res_ * offsets().d[k].cast<double>().norm());
+  queue_ = {};
+  settled_ = queueCapacity_ = 0;
+  buildTimeS_ = 0.0;
+  valid_ = true;
+  aimed_ = start && cellOf(*start, target_);
   Eigen::Vector3i g;
-  if (cellOf(goal, g)) propagate(index(g.x(), g.y(), g.z()), factor);
+  if (cellOf(goal, g)) {
+    GuideBlock& b = blocks_.at(g.x(), g.y(), g.z());
+    if (b.mask == 0) {  // the goal is feasible even if its cells are not
+      b.mask = 0xFF;
+      b.factor = 1.0f;
+    }
+    b.dist = 0.0f;
+    queue_.push(Entry{towardsStart(g), 0.0f, pack(g)});
+  }
+  if (aimed_) settle(target_);
   buildTimeS_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void GuideDistanceField::openBlocks(const DistanceField& field, const Eigen::Vector3i& cells, double cellRes,
-                                    double threshold, const GuideCostModel& costs,
-                                    std::vector<float>& factor) {
-  const double sqrt3 = std::sqrt(3.0);
-  // Reach of a cell's estimate above the field at its centre: voxels within a quarter cell of
-  // the centre, or the nearest voxel.
-  const double cellReach = 0.25 * sqrt3 * cellRes + 0.5 * sqrt3 * field.resolution();
-  const double blockHalfDiag = 0.5 * diag_, cellCentreOffset = 0.5 * sqrt3 * cellRes;
-  const bool penalised = costs.penaltyWeight > 0.0 && costs.rHi > costs.rLo;
-  auto stepFactor = [&](double est) {
-    if (!penalised) return 1.0;
-    const double r = std::clamp(est - costs.margin, costs.rLo, costs.rHi);
-    if (r >= costs.rMax) return 1.0;
-    const double e = (r - costs.rMax) / costs.rMax;
-    return 1.0 + costs.penaltyWeight * e * e;
-  };
-  for (int bx = 0; bx < dims_.x(); ++bx)
-    for (int by = 0; by < dims_.y(); ++by)
-      for (int bz = 0; bz < dims_.z(); ++bz) {
-        const std::size_t bi = static_cast<std::size_t>(index(bx, by, bz));
-        // Bits of the cells that exist (an odd cell count leaves the last blocks half full).
-        unsigned char exist = 0;
-        for (int l = 0; l < 8; ++l) {
-          const int cx = 2 * bx + (l >> 2), cy = 2 * by + ((l >> 1) & 1), cz = 2 * bz + (l & 1);
-          if (cx < cells.x() && cy < cells.y() && cz < cells.z()) exist |= static_cast<unsigned char>(1 << l);
-        }
-        const Eigen::Vector3d bc = origin_ + res_ * Eigen::Vector3d(bx + 0.5, by + 0.5, bz + 0.5);
-        const double dB = field.distance(bc);
-        // The field is 1-Lipschitz: a block clear by more than its half-diagonal is open
-        // everywhere; one far below cannot hold an open cell.
-        if (dB - blockHalfDiag >= threshold) {
-          mask_[bi] = exist;
-          clear_[bi] = static_cast<float>(dB);
-          factor[bi] = static_cast<float>(stepFactor(dB - blockHalfDiag));
-          open_ += static_cast<std::size_t>(__builtin_popcount(exist));
-          continue;
-        }
-        if (dB + cellCentreOffset + cellReach < threshold) continue;
-        double best = -std::numeric_limits<double>::infinity();
-        unsigned char m = 0;
-        for (int l = 0; l < 8; ++l) {
-          if (!(exist >> l & 1)) continue;
-          const Eigen::Vector3d c =
-              origin_ + cellRes * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5, 2 * by + ((l >> 1) & 1) + 0.5,
-                                                  2 * bz + (l & 1) + 0.5);
-          const double est = cellEstimate(field, c, cellRes, threshold, cellReach);
-          if (est >= threshold) {
-            m |= static_cast<unsigned char>(1 << l);
-            best = std::max(best, est);
-            ++open_;
-          }
-        }
-        mask_[bi] = m;
-        if (m) {
-          clear_[bi] = static_cast<float>(best);
-          factor[bi] = static_cast<float>(stepFactor(best));
-        }
-      }
+double GuideDistanceField::towardsStart(const Eigen::Vector3i& c) const {
+  if (!aimed_) return 0.0;
+  int a[3] = {std::abs(c.x() - target_.x()), std::abs(c.y() - target_.y()), std::abs(c.z() - target_.z())};
+  std::sort(a, a + 3);  // a[0] <= a[1] <= a[2]
+  static const double sqrt2 = std::sqrt(2.0), sqrt3 = std::sqrt(3.0);
+  return kHeuristicScale * res_ * (sqrt3 * a[0] + sqrt2 * (a[1] - a[0]) + (a[2] - a[1]));
 }
 
-void GuideDistanceField::propagate(int gi, std::vector<float>& factor) {
-  // The 26 block offsets, their Euclidean step lengths, and which cells of a neighbour in that
-  // direction touch (26-adjacency) each mask of cells of this block.
-  int offs[26][3];
-  float step[26];
-  blockSteps(res_, offs, step);
+double GuideDistanceField::settle(const Eigen::Vector3i& c, double bound) const {
+  if (!valid_ || !inside(c)) return std::numeric_limits<double>::infinity();
+  const GuideBlock& b = blocks_.at(c.x(), c.y(), c.z());
+  if (b.settled()) return b.dist;
+  if (b.mask == 0) return std::numeric_limits<double>::infinity();  // never entered
+  const auto t0 = std::chrono::steady_clock::now();
+  // Consistency: b's final f = label + h is >= the f of every entry still queued, so once the
+  // queue's least f minus h(b) reaches the bound, b's label cannot be below it.
+  const double hb = towardsStart(c);
+  while (!b.settled() && !queue_.empty() && queue_.top().f - hb < bound) settleNext();
+  buildTimeS_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return b.settled() ? b.dist : std::numeric_limits<double>::infinity();
+}
+
+void GuideDistanceField::settleNext() const {
+  const Entry e = queue_.top();
+  queue_.pop();
+  const Eigen::Vector3i c = unpack(e.id);
+  GuideBlock& u = blocks_.at(c.x(), c.y(), c.z());
+  if (u.settled() || e.g != u.dist) return;  // stale entry
+  u.flags |= GuideBlock::kSettled;
+  ++settled_;
   const TouchTable& tt = touchTable();
-  // Dial's bucket queue with buckets one block wide: every step costs at least one block
-  // (factor >= 1), so a block popped from bucket k can only improve blocks in later buckets,
-  // and each bucket is final when it is reached (exact Dijkstra without a heap).
-  const double invRes = 1.0 / res_;
-  std::vector<std::vector<int>> buckets(1);
-  dist_[static_cast<std::size_t>(gi)] = 0.0f;
-  if (mask_[static_cast<std::size_t>(gi)] == 0) {  // the goal is feasible even if its cells are not
-    mask_[static_cast<std::size_t>(gi)] = 0xFF;
-    factor[static_cast<std::size_t>(gi)] = 1.0f;
-  }
-  buckets[0].push_back(gi);
-  const int nx = dims_.x(), nz = dims_.z(), ny = dims_.y(), nyz = ny * nz;
-  int delta[26];
-  for (int k = 0; k < 26; ++k) delta[k] = (offs[k][0] * ny + offs[k][1]) * nz + offs[k][2];
-  // Raw pointers: the bucket pushes would otherwise make the compiler reload the members.
-  float* dist = dist_.data();
-  const unsigned char* mask = mask_.data();
-  const float* fac = factor.data();
-  std::vector<unsigned char> borderFlags(dist_.size(), 0);
-  for (int bx = 0; bx < nx; ++bx)
-    for (int by = 0; by < ny; ++by)
-      for (int bz = 0; bz < nz; ++bz)
-        if (bx == 0 || by == 0 || bz == 0 || bx == nx - 1 || by == ny - 1 || bz == nz - 1)
-          borderFlags[static_cast<std::size_t>(index(bx, by, bz))] = 1;
-  const unsigned char* border = borderFlags.data();
-  const unsigned char(*touch)[256] = tt.touch;
-  for (std::size_t b = 0; b < buckets.size(); ++b) {
-    // Indexed, not by reference: a push may grow `buckets` and move its elements.
-    for (std::size_t q = 0; q < buckets[b].size(); ++q) {
-      const int i = buckets[b][q];
-      const float d = dist[i];
-      if (static_cast<std::size_t>(d * invRes) != b) continue;  // stale entry
-      const unsigned char mi = mask[i];
-      // Interior blocks skip the per-neighbour bounds test (and the index divisions).
-      const bool interior = !border[i];
-      int ix = 0, iy = 0, iz = 0;
-      if (!interior) {
-        ix = i / nyz;
-        iy = (i / nz) % ny;
-        iz = i % nz;
-      }
-      for (int k = 0; k < 26; ++k) {
-        if (!interior) {
-          const int jx = ix + offs[k][0], jy = iy + offs[k][1], jz = iz + offs[k][2];
-          if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
-        }
-        const int j = i + delta[k];
-        if (!(touch[k][mi] & mask[j])) continue;
-        const float nd = d + step[k] * fac[j];
-        if (nd < dist[j]) {
-          dist[j] = nd;
-          const std::size_t nb = static_cast<std::size_t>(nd * invRes);
-          // Steps are at most sqrt(3) blocks times the largest factor: a few buckets ahead.
-          if (nb >= buckets.size()) buckets.resize(nb + 1);
-          buckets[nb].push_back(j);
-        }
-      }
+  const Offsets& off = offsets();
+  for (int k = 0; k < 26; ++k) {
+    const Eigen::Vector3i n = c + off.d[k];
+    if (!inside(n)) continue;
+    GuideBlock& v = blocks_.at(n.x(), n.y(), n.z());
+    if (v.settled() || !(tt.touch[k][u.mask] & v.mask)) continue;
+    const float nd = u.dist + step_[k] * v.factor;
+    if (nd < v.dist) {
+      v.dist = nd;
+      queue_.push(Entry{nd + towardsStart(n), nd, pack(n)});
     }
-    std::vector<int>().swap(buckets[b]);
   }
+  queueCapacity_ = std::max(queueCapacity_, queue_.size());
+}
+
+bool GuideDistanceField::inside(const Eigen::Vector3i& c) const {
+  const Eigen::Vector3i& d = blocks_.dimensions();
+  return c.x() >= 0 && c.y() >= 0 && c.z() >= 0 && c.x() < d.x() && c.y() < d.y() && c.z() < d.z();
 }
 
 bool GuideDistanceField::cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) const {
+  const Eigen::Vector3i& dims = blocks_.dimensions();
   for (int k = 0; k < 3; ++k) {
     const double f = std::floor((p[k] - origin_[k]) / res_);
-    if (!(f >= 0.0) || f >= dims_[k]) {
+    if (!(f >= 0.0) || f >= dims[k]) {
       // Points on the max face belong to the last cell.
-      if (f == dims_[k] && p[k] - origin_[k] <= dims_[k] * res_ + 1e-9) {
-        c[k] = dims_[k] - 1;
+      if (f == dims[k] && p[k] - origin_[k] <= dims[k] * res_ + 1e-9) {
+        c[k] = dims[k] - 1;
         continue;
       }
       return false;
@@ -280,41 +197,42 @@ bool GuideDistanceField::cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) co
   return true;
 }
 
-Eigen::Vector3d GuideDistanceField::centre(int i) const {
-  const int nz = dims_.z(), ny = dims_.y();
-  const int ix = i / (ny * nz), iy = (i / nz) % ny, iz = i % nz;
-  return origin_ + res_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
+double GuideDistanceField::cellDistance(int ix, int iy, int iz) const { return settle(Eigen::Vector3i(ix, iy, iz)); }
+
+unsigned char GuideDistanceField::cellMask(int ix, int iy, int iz) const {
+  const Eigen::Vector3i c(ix, iy, iz);
+  return valid_ && inside(c) ? blocks_.at(ix, iy, iz).mask : 0;
 }
 
-double GuideDistanceField::cellDistance(int ix, int iy, int iz) const {
-  if (ix < 0 || iy < 0 || iz < 0 || ix >= dims_.x() || iy >= dims_.y() || iz >= dims_.z() || dist_.empty())
-    return std::numeric_limits<double>::infinity();
-  return dist_[static_cast<std::size_t>(index(ix, iy, iz))];
+double GuideDistanceField::stepFactor(int ix, int iy, int iz) const {
+  const Eigen::Vector3i c(ix, iy, iz);
+  return valid_ && inside(c) ? blocks_.at(ix, iy, iz).factor : 1.0;
 }
 
 double GuideDistanceField::cellClearance(const Eigen::Vector3d& p) const {
   Eigen::Vector3i c;
-  if (clear_.empty() || !cellOf(p, c)) return -std::numeric_limits<double>::infinity();
-  return clear_[static_cast<std::size_t>(index(c.x(), c.y(), c.z()))];  // -inf when closed
+  if (!valid_ || !cellOf(p, c)) return -std::numeric_limits<double>::infinity();
+  return blocks_.at(c.x(), c.y(), c.z()).clear;  // -inf when closed
 }
 
 double GuideDistanceField::distance(const Eigen::Vector3d& p) const {
   Eigen::Vector3i c;
-  if (dist_.empty() || !cellOf(p, c)) return -1.0;
-  const float d = dist_[static_cast<std::size_t>(index(c.x(), c.y(), c.z()))];
+  if (!valid_ || !cellOf(p, c)) return -1.0;
+  const double d = settle(c);
   if (!std::isfinite(d)) return -1.0;
-  return std::max(0.0, static_cast<double>(d) - diag_);
+  return std::max(0.0, d - diag_);
 }
 
 std::vector<Eigen::Vector3d> GuideDistanceField::descentPath(const Eigen::Vector3d& p) const {
   std::vector<Eigen::Vector3d> path;
   Eigen::Vector3i c;
-  if (dist_.empty() || !cellOf(p, c)) return path;
-  int i = index(c.x(), c.y(), c.z());
-  if (!std::isfinite(dist_[static_cast<std::size_t>(i)])) return path;
-  const std::size_t guard = dist_.size();
+  if (!valid_ || !cellOf(p, c)) return path;
+  double d = settle(c);
+  if (!std::isfinite(d)) return path;
+  const Eigen::Vector3i& dims = blocks_.dimensions();
+  const std::size_t guard = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
   while (path.size() < guard) {
-    const unsigned char mk = mask_[static_cast<std::size_t>(i)];
+    const unsigned char mk = blocks_.at(c.x(), c.y(), c.z()).mask;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     int cnt = 0;
     for (int l = 0; l < 8; ++l)
@@ -322,26 +240,23 @@ std::vector<Eigen::Vector3d> GuideDistanceField::descentPath(const Eigen::Vector
         mean += Eigen::Vector3d((l >> 2) - 0.5, ((l >> 1) & 1) - 0.5, (l & 1) - 0.5);
         ++cnt;
       }
-    path.push_back(centre(i) + (cnt ? 0.5 * res_ / cnt : 0.0) * mean);
-    const float d = dist_[static_cast<std::size_t>(i)];
-    if (d == 0.0f) break;
-    const int nz = dims_.z(), ny = dims_.y();
-    const int ix = i / (ny * nz), iy = (i / nz) % ny, iz = i % nz;
-    int best = -1;
-    float bestD = d;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int jx = ix + dx, jy = iy + dy, jz = iz + dz;
-          if (jx < 0 || jy < 0 || jz < 0 || jx >= dims_.x() || jy >= ny || jz >= nz) continue;
-          const int j = index(jx, jy, jz);
-          if (dist_[static_cast<std::size_t>(j)] < bestD) {
-            bestD = dist_[static_cast<std::size_t>(j)];
-            best = j;
-          }
-        }
-    if (best < 0) break;  // cannot happen on a Dijkstra field; guards against rounding
-    i = best;
+    const Eigen::Vector3d centre = origin_ + res_ * (c.cast<double>() + Eigen::Vector3d::Constant(0.5));
+    path.push_back(centre + (cnt ? 0.5 * res_ / cnt : 0.0) * mean);
+    if (d == 0.0) break;
+    // The first strictly lower neighbour label in offset order; a neighbour is settled only as
+    // far as needed to tell whether it beats the best so far.
+    Eigen::Vector3i best(-1, -1, -1);
+    double bestD = d;
+    for (const Eigen::Vector3i& o : offsets().d) {
+      const double dn = settle(c + o, bestD);
+      if (dn < bestD) {
+        bestD = dn;
+        best = c + o;
+      }
+    }
+    if (best.x() < 0) break;  // cannot happen on a shortest-path field; guards against rounding
+    c = best;
+    d = bestD;
   }
   return path;
 }
