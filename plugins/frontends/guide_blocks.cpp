@@ -40,8 +40,9 @@ double cellEstimate(const DistanceField& field, const Eigen::Vector3d& c, double
 
 }  // namespace
 
-void GuideBlocks::reset(const DistanceField& field, const Eigen::Vector3d& origin, const Eigen::Vector3i& cells,
-                        double cellRes, double threshold, const GuideCostModel& costs) {
+void GuideBlocks::reset(const DistanceField& field, const Eigen::Vector3d& origin,
+                        const Eigen::Vector3i& cells, double cellRes, double threshold,
+                        const GuideCostModel& costs) {
   field_ = &field;
   origin_ = origin;
   cells_ = cells;
@@ -101,8 +102,9 @@ void GuideBlocks::open(int bx, int by, int bz, GuideBlock& b) {
   unsigned char m = 0;
   for (int l = 0; l < 8; ++l) {
     if (!(exist >> l & 1)) continue;
-    const Eigen::Vector3d c = origin_ + cellRes_ * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5,
-                                                                   2 * by + ((l >> 1) & 1) + 0.5, 2 * bz + (l & 1) + 0.5);
+    const Eigen::Vector3d c =
+        origin_ + cellRes_ * Eigen::Vector3d(2 * bx + (l >> 2) + 0.5, 2 * by + ((l >> 1) & 1) + 0.5,
+                                             2 * bz + (l & 1) + 0.5);
     const double est = cellEstimate(*field_, c, cellRes_, threshold_, cellReach_);
     if (est >= threshold_) {
       m |= static_cast<unsigned char>(1 << l);

@@ -56,7 +56,8 @@ class GuideBlocks {
   GuideBlock& at(int ix, int iy, int iz) {
     std::unique_ptr<Tile>& t = tiles_[tileIndex(ix >> kTileBits, iy >> kTileBits, iz >> kTileBits)];
     if (!t) allocate(t);
-    GuideBlock& b = t->blocks[(ix & kTileMask) << (2 * kTileBits) | (iy & kTileMask) << kTileBits | (iz & kTileMask)];
+    GuideBlock& b =
+        t->blocks[(ix & kTileMask) << (2 * kTileBits) | (iy & kTileMask) << kTileBits | (iz & kTileMask)];
     if (!(b.flags & GuideBlock::kOpened)) open(ix, iy, iz, b);
     return b;
   }

@@ -68,22 +68,17 @@ const Offsets& offsets() {
   return o;
 }
 
-// Block coordinates packed into one key (21 bits per axis; build() keeps the grid within).
-constexpr int kAxisBits = 21;
-std::uint64_t pack(const Eigen::Vector3i& c) {
-  return static_cast<std::uint64_t>(c.x()) << (2 * kAxisBits) | static_cast<std::uint64_t>(c.y()) << kAxisBits |
-         static_cast<std::uint64_t>(c.z());
-}
-Eigen::Vector3i unpack(std::uint64_t id) {
-  constexpr std::uint64_t m = (std::uint64_t{1} << kAxisBits) - 1;
-  return Eigen::Vector3i(static_cast<int>(id >> (2 * kAxisBits)), static_cast<int>(id >> kAxisBits & m),
-                         static_cast<int>(id & m));
-}
+// Blocks per axis: the queue stores coordinates in 16 bits.
+constexpr int kMaxAxisBlocks = 65535;
 
 // Scale of the heuristic below the grid distance. The margin it leaves per step (0.2 % of a
 // block) exceeds the float rounding of a label below 16 000 m, so the heuristic stays consistent
 // in the labels' own arithmetic and every settled label is exact.
 constexpr double kHeuristicScale = 0.998;
+// The aimed (lazy) search is used when its rough corridor is below this share of the grid;
+// otherwise the whole grid is opened in memory order and labelled by Dial's buckets (cheaper per
+// block when most blocks are settled anyway, e.g. a corridor-shaped scene end to end).
+constexpr double kEagerShare = 0.5;
 // Largest grid: the tile table stays a few MB.
 constexpr double kMaxBlocks = 1073741824.0;
 
@@ -103,38 +98,127 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
   double blocks = 1.0;
   for (int k = 0; k < 3; ++k) {
     const double c = std::max(1.0, std::ceil(size[k] / cellRes - 1e-9));
-    if (!(c < static_cast<double>(1 << kAxisBits))) throw InputError("guide_resolution_m", "guide grid too fine");
+    if (!(c <= 2.0 * kMaxAxisBlocks))
+      throw InputError("guide_resolution_m", "guide grid over 131070 cells along an axis");
     cells[k] = static_cast<int>(c);
     blocks *= (cells[k] + 1) / 2;
   }
   if (blocks > kMaxBlocks) throw InputError("guide_resolution_m", "guide grid over 8 G cells");
   blocks_.reset(field, origin_, cells, cellRes, minClearance - tolerance, costs);
   for (int k = 0; k < 26; ++k) step_[k] = static_cast<float>(res_ * offsets().d[k].cast<double>().norm());
+  for (int k = 0; k < 3; ++k) hStep_[k] = kHeuristicScale * res_ * std::sqrt(k + 1.0);
   queue_ = {};
   settled_ = queueCapacity_ = 0;
   buildTimeS_ = 0.0;
   valid_ = true;
   aimed_ = start && cellOf(*start, target_);
   Eigen::Vector3i g;
-  if (cellOf(goal, g)) {
+  const bool hasGoal = cellOf(goal, g);
+  const bool eager =
+      strategy_ == GuideStrategy::Eager ||
+      (strategy_ == GuideStrategy::Auto && (!aimed_ || !hasGoal || corridorShare(g) >= kEagerShare));
+  if (eager) aimed_ = false;
+  if (hasGoal) {
     GuideBlock& b = blocks_.at(g.x(), g.y(), g.z());
     if (b.mask == 0) {  // the goal is feasible even if its cells are not
       b.mask = 0xFF;
       b.factor = 1.0f;
     }
     b.dist = 0.0f;
-    queue_.push(Entry{towardsStart(g), 0.0f, pack(g)});
+    if (eager)
+      settleAll(g);
+    else
+      push(g, 0.0f);
+  } else if (eager) {
+    for (int x = 0; x < blocks_.dimensions().x(); ++x)  // every block opened all the same
+      for (int y = 0; y < blocks_.dimensions().y(); ++y)
+        for (int z = 0; z < blocks_.dimensions().z(); ++z) blocks_.at(x, y, z);
   }
   if (aimed_) settle(target_);
   buildTimeS_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+double GuideDistanceField::corridorShare(const Eigen::Vector3i& g) const {
+  // The box of the two blocks grown by a quarter of their distance and 2 m (5 blocks at the
+  // default size), a rough bound of what the aimed search settles, against the whole grid.
+  const Eigen::Vector3i& d = blocks_.dimensions();
+  const double grow = 0.25 * (g - target_).cast<double>().norm() + 2.0 / res_;
+  double share = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::max(0.0, std::min(g[k], target_[k]) - grow);
+    const double hi = std::min(static_cast<double>(d[k]), std::max(g[k], target_[k]) + 1 + grow);
+    share *= (hi - lo) / d[k];
+  }
+  return share;
+}
+
+void GuideDistanceField::settleAll(const Eigen::Vector3i& g) const {
+  // Every block opened in the field's memory order, reached through a dense table of block
+  // pointers (z fastest) so the relaxation below needs no tile lookups.
+  const Eigen::Vector3i& d = blocks_.dimensions();
+  const int nx = d.x(), ny = d.y(), nz = d.z(), nyz = ny * nz;
+  std::vector<GuideBlock*> table(static_cast<std::size_t>(nx) * nyz);
+  std::vector<unsigned char> border(table.size(), 0);
+  for (int x = 0, i = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z, ++i) {
+        table[static_cast<std::size_t>(i)] = &blocks_.at(x, y, z);
+        border[static_cast<std::size_t>(i)] =
+            x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1;
+      }
+  const Offsets& off = offsets();
+  int delta[26];
+  for (int k = 0; k < 26; ++k) delta[k] = (off.d[k].x() * ny + off.d[k].y()) * nz + off.d[k].z();
+  // Dial's bucket queue with buckets one block wide: every step costs at least one block
+  // (factor >= 1), so a block popped from bucket k can only improve blocks in later buckets,
+  // and each bucket is final when it is reached (exact Dijkstra without a heap).
+  const double invRes = 1.0 / res_;
+  std::vector<std::vector<int>> buckets(1);
+  buckets[0].push_back((g.x() * ny + g.y()) * nz + g.z());
+  const unsigned char(*touch)[256] = touchTable().touch;
+  for (std::size_t b = 0; b < buckets.size(); ++b) {
+    // Indexed, not by reference: a push may grow `buckets` and move its elements.
+    for (std::size_t q = 0; q < buckets[b].size(); ++q) {
+      const int i = buckets[b][q];
+      GuideBlock& u = *table[static_cast<std::size_t>(i)];
+      if (static_cast<std::size_t>(u.dist * invRes) != b) continue;  // stale entry
+      if (!u.settled()) ++settled_;
+      u.flags |= GuideBlock::kSettled;
+      // Interior blocks skip the per-neighbour bounds test (and the index divisions).
+      const bool interior = !border[static_cast<std::size_t>(i)];
+      const Eigen::Vector3i c =
+          interior ? Eigen::Vector3i::Zero() : Eigen::Vector3i(i / nyz, (i / nz) % ny, i % nz);
+      for (int k = 0; k < 26; ++k) {
+        if (!interior && !inside(c + off.d[k])) continue;
+        const int j = i + delta[k];
+        GuideBlock& v = *table[static_cast<std::size_t>(j)];
+        if (!(touch[k][u.mask] & v.mask)) continue;
+        const float nd = u.dist + step_[k] * v.factor;
+        if (nd < v.dist) {
+          v.dist = nd;
+          const std::size_t nb = static_cast<std::size_t>(nd * invRes);
+          // Steps are at most sqrt(3) blocks times the largest factor: a few buckets ahead.
+          if (nb >= buckets.size()) buckets.resize(nb + 1);
+          buckets[nb].push_back(j);
+        }
+      }
+    }
+    std::vector<int>().swap(buckets[b]);
+  }
+}
+
 double GuideDistanceField::towardsStart(const Eigen::Vector3i& c) const {
   if (!aimed_) return 0.0;
-  int a[3] = {std::abs(c.x() - target_.x()), std::abs(c.y() - target_.y()), std::abs(c.z() - target_.z())};
-  std::sort(a, a + 3);  // a[0] <= a[1] <= a[2]
-  static const double sqrt2 = std::sqrt(2.0), sqrt3 = std::sqrt(3.0);
-  return kHeuristicScale * res_ * (sqrt3 * a[0] + sqrt2 * (a[1] - a[0]) + (a[2] - a[1]));
+  const int x = std::abs(c.x() - target_.x()), y = std::abs(c.y() - target_.y()),
+            z = std::abs(c.z() - target_.z());
+  const int lo = std::min(x, std::min(y, z)), hi = std::max(x, std::max(y, z)), mid = x + y + z - lo - hi;
+  // Diagonal, face-diagonal and straight steps of the 26-connected grid, pre-scaled in build().
+  return hStep_[2] * lo + hStep_[1] * (mid - lo) + hStep_[0] * (hi - mid);
+}
+
+void GuideDistanceField::push(const Eigen::Vector3i& c, float label) const {
+  queue_.push(Entry{label + towardsStart(c), static_cast<std::uint16_t>(c.x()),
+                    static_cast<std::uint16_t>(c.y()), static_cast<std::uint16_t>(c.z())});
 }
 
 double GuideDistanceField::settle(const Eigen::Vector3i& c, double bound) const {
@@ -154,9 +238,10 @@ double GuideDistanceField::settle(const Eigen::Vector3i& c, double bound) const 
 void GuideDistanceField::settleNext() const {
   const Entry e = queue_.top();
   queue_.pop();
-  const Eigen::Vector3i c = unpack(e.id);
+  const Eigen::Vector3i c(e.x, e.y, e.z);
   GuideBlock& u = blocks_.at(c.x(), c.y(), c.z());
-  if (u.settled() || e.g != u.dist) return;  // stale entry
+  // Stale: a lower label was queued later with a lower f and settled the block first.
+  if (u.settled()) return;
   u.flags |= GuideBlock::kSettled;
   ++settled_;
   const TouchTable& tt = touchTable();
@@ -169,7 +254,7 @@ void GuideDistanceField::settleNext() const {
     const float nd = u.dist + step_[k] * v.factor;
     if (nd < v.dist) {
       v.dist = nd;
-      queue_.push(Entry{nd + towardsStart(n), nd, pack(n)});
+      push(n, nd);
     }
   }
   queueCapacity_ = std::max(queueCapacity_, queue_.size());
@@ -197,7 +282,9 @@ bool GuideDistanceField::cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) co
   return true;
 }
 
-double GuideDistanceField::cellDistance(int ix, int iy, int iz) const { return settle(Eigen::Vector3i(ix, iy, iz)); }
+double GuideDistanceField::cellDistance(int ix, int iy, int iz) const {
+  return settle(Eigen::Vector3i(ix, iy, iz));
+}
 
 unsigned char GuideDistanceField::cellMask(int ix, int iy, int iz) const {
   const Eigen::Vector3i c(ix, iy, iz);

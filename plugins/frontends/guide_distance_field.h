@@ -18,18 +18,31 @@
 
 namespace morphplan {
 
+/** How the guide labels its blocks. */
+enum class GuideStrategy {
+  /** Lazy when the start-goal corridor is a small part of the grid, eager otherwise. */
+  Auto,
+  /** The aimed, resumable search (blocks opened and labelled on demand). */
+  Lazy,
+  /** Every block opened and labelled at build (Dial's buckets, no heuristic). */
+  Eager,
+};
+
 /** Geodesic distance-to-go on a coarse grid, in two levels: openness on cells of `resolution`,
  *  the search on blocks of 2 x 2 x 2 cells whose connections follow the cells (two blocks are
  *  joined when an open cell of one touches an open cell of the other), so the search runs on
  *  8x fewer nodes without leaking through walls thinner than a block.
  *
  *  Laziness: blocks are opened (guide_blocks.h) and labelled only when the search reaches them.
- *  The search is an A* from the goal's block whose heuristic is 0.999 x the 26-connected grid
+ *  The search is an A* from the goal's block whose heuristic is 0.998 x the 26-connected grid
  *  distance to the start's block (consistent, so every block it settles carries its exact
  *  Dijkstra label, bit for bit: the labels are the unique fixed point of the float relaxation);
  *  a query of a block not settled yet resumes it until that block is settled (or the search is
- *  exhausted: not reached). The queries are const (the answers do not depend on what was
- *  settled before) but update the lazy state: one thread per guide. */
+ *  exhausted: not reached). When that corridor would cover most of the grid anyway (a scene
+ *  that is itself a corridor, planned end to end) the Auto strategy labels every block at build
+ *  instead (memory order, Dial's buckets: several times cheaper per block); same labels. The
+ *  queries are const (the answers do not depend on what was settled before) but update the lazy
+ *  state: one thread per guide. */
 class GuideDistanceField {
  public:
   /** Sets the guide up and settles the start's block: a cell is open when its clearance estimate
@@ -44,6 +57,8 @@ class GuideDistanceField {
   void build(const DistanceField& field, const Bounds& bounds, const Eigen::Vector3d& goal, double resolution,
              double minClearance, double tolerance, const GuideCostModel& costs = {},
              const std::optional<Eigen::Vector3d>& start = std::nullopt);
+  /** Labelling strategy of the next build() (default Auto; the labels are the same either way). */
+  void setStrategy(GuideStrategy strategy) { strategy_ = strategy; }
   /** Lower-bound-style distance from p to the goal through open cells: the cell's grid distance
    *  minus one cell diagonal (p and the goal lie anywhere in their cells), at least 0. Negative
    *  (-1) when p's cell is outside the grid or was not reached. With a radius penalty it is a
@@ -78,16 +93,16 @@ class GuideDistanceField {
   double resolution() const { return res_; }
 
  private:
-  struct Entry {
+  struct Entry {  // 16 bytes: the heap moves them a lot
     double f;
-    float g;
-    std::uint64_t id;  // packed block coordinates
+    std::uint16_t x, y, z;  // block coordinates
   };
-  struct Later {  // priority: lowest f, then the deepest label, then the lowest id (deterministic)
+  struct Later {  // priority: lowest f, then the lowest coordinates (deterministic)
     bool operator()(const Entry& a, const Entry& b) const {
       if (a.f != b.f) return a.f > b.f;
-      if (a.g != b.g) return a.g < b.g;
-      return a.id > b.id;
+      if (a.x != b.x) return a.x > b.x;
+      if (a.y != b.y) return a.y > b.y;
+      return a.z > b.z;
     }
   };
   // The label of block c once settled; +inf when it is not reached, or (bound given) when the
@@ -95,14 +110,22 @@ class GuideDistanceField {
   double settle(const Eigen::Vector3i& c, double bound = std::numeric_limits<double>::infinity()) const;
   // Settles the queue's best block and relaxes its neighbours.
   void settleNext() const;
-  // Heuristic of block c: 0.999 x the 26-connected grid distance to the start's block.
+  // Share of the grid in a box around the goal's block g and the start's block.
+  double corridorShare(const Eigen::Vector3i& g) const;
+  // Labels every block reachable from the goal's block g (the eager strategy).
+  void settleAll(const Eigen::Vector3i& g) const;
+  // Heuristic of block c: 0.998 x the 26-connected grid distance to the start's block.
   double towardsStart(const Eigen::Vector3i& c) const;
+  // Queues block c with its label.
+  void push(const Eigen::Vector3i& c, float label) const;
   bool inside(const Eigen::Vector3i& c) const;
   bool cellOf(const Eigen::Vector3d& p, Eigen::Vector3i& c) const;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // min corner of block (0, 0, 0)
   double res_ = 0.4, diag_ = 0.0;                     // block size and diagonal
   float step_[26] = {};                               // Euclidean length of each block step
+  double hStep_[3] = {};                              // heuristic per straight, face, space diagonal
   bool valid_ = false, aimed_ = false;
+  GuideStrategy strategy_ = GuideStrategy::Auto;
   Eigen::Vector3i target_ = Eigen::Vector3i::Zero();  // the start's block (aimed_)
   mutable GuideBlocks blocks_;
   mutable std::priority_queue<Entry, std::vector<Entry>, Later> queue_;
