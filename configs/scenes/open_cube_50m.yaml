@@ -1,0 +1,110 @@
+# A large open map like the scanned one of issue #13 (a 50 m cube at 0.25 m, not shipped): ground,
+# 60 poles, 14 buildings and 25 floating beams, placed by a seeded script (docs/bench_notes/guide.md).
+# For the guide benchmark: adaptive vs max-size front-end time on open pairs.
+name: open_cube_50m
+map:
+  resolution: 0.25
+  primitives:
+    - {type: box, centre: [25, 25, 0.25], size: [50, 50, 0.5]}
+    - {type: cylinder, centre: [13.91, 33.52, 9.29], radius: 0.46, height: 17.59}
+    - {type: cylinder, centre: [10.54, 12.61, 4.3], radius: 0.22, height: 7.6}
+    - {type: cylinder, centre: [35.77, 7.99, 4.21], radius: 0.39, height: 7.42}
+    - {type: cylinder, centre: [15.55, 21.85, 7.37], radius: 0.53, height: 13.73}
+    - {type: cylinder, centre: [2.66, 14.69, 9.47], radius: 0.22, height: 17.94}
+    - {type: cylinder, centre: [39.25, 39.08, 8.46], radius: 0.52, height: 15.92}
+    - {type: cylinder, centre: [45.67, 38.51, 9.3], radius: 0.27, height: 17.6}
+    - {type: cylinder, centre: [24.39, 36.73, 5.94], radius: 0.4, height: 10.87}
+    - {type: cylinder, centre: [18.75, 21.77, 3.44], radius: 0.29, height: 5.88}
+    - {type: cylinder, centre: [39.7, 38.72, 8.03], radius: 0.59, height: 15.05}
+    - {type: cylinder, centre: [27.49, 36.43, 7.91], radius: 0.21, height: 14.83}
+    - {type: cylinder, centre: [22.4, 10.13, 6.68], radius: 0.24, height: 12.36}
+    - {type: cylinder, centre: [13.65, 23.14, 5.67], radius: 0.42, height: 10.33}
+    - {type: cylinder, centre: [8.02, 24.58, 4.39], radius: 0.26, height: 7.77}
+    - {type: cylinder, centre: [10.95, 18.86, 7.71], radius: 0.18, height: 14.42}
+    - {type: cylinder, centre: [45.87, 19.93, 9.96], radius: 0.47, height: 18.93}
+    - {type: cylinder, centre: [3.99, 8.52, 9.21], radius: 0.51, height: 17.41}
+    - {type: cylinder, centre: [31.4, 9.35, 9.45], radius: 0.34, height: 17.89}
+    - {type: cylinder, centre: [42.76, 38.95, 9.33], radius: 0.24, height: 17.66}
+    - {type: cylinder, centre: [19.24, 34.96, 10.27], radius: 0.21, height: 19.54}
+    - {type: cylinder, centre: [29.76, 35.24, 7.44], radius: 0.25, height: 13.88}
+    - {type: cylinder, centre: [28.72, 29.2, 8.32], radius: 0.31, height: 15.64}
+    - {type: cylinder, centre: [17.7, 15.58, 7.97], radius: 0.22, height: 14.94}
+    - {type: cylinder, centre: [7.16, 12.38, 7.65], radius: 0.18, height: 14.3}
+    - {type: cylinder, centre: [27.58, 26.99, 6.02], radius: 0.17, height: 11.03}
+    - {type: cylinder, centre: [17.78, 6.26, 10.48], radius: 0.15, height: 19.97}
+    - {type: cylinder, centre: [7.59, 15.87, 7.28], radius: 0.27, height: 13.56}
+    - {type: cylinder, centre: [5.56, 23.61, 9.18], radius: 0.32, height: 17.35}
+    - {type: cylinder, centre: [2.26, 17.4, 10.26], radius: 0.37, height: 19.52}
+    - {type: cylinder, centre: [25.77, 23.81, 4.87], radius: 0.45, height: 8.74}
+    - {type: cylinder, centre: [3.46, 25.06, 8.41], radius: 0.56, height: 15.81}
+    - {type: cylinder, centre: [13.88, 33.47, 4.57], radius: 0.53, height: 8.14}
+    - {type: cylinder, centre: [29.05, 18.36, 4.8], radius: 0.26, height: 8.6}
+    - {type: cylinder, centre: [11.38, 18.14, 5.68], radius: 0.17, height: 10.36}
+    - {type: cylinder, centre: [5.99, 36.87, 2.53], radius: 0.42, height: 4.07}
+    - {type: cylinder, centre: [37.6, 10.76, 6.94], radius: 0.37, height: 12.87}
+    - {type: cylinder, centre: [17.31, 15.31, 3.6], radius: 0.35, height: 6.19}
+    - {type: cylinder, centre: [41.72, 7.15, 4.25], radius: 0.52, height: 7.49}
+    - {type: cylinder, centre: [15.95, 19.86, 3.53], radius: 0.17, height: 6.05}
+    - {type: cylinder, centre: [18.61, 22.33, 10.42], radius: 0.54, height: 19.84}
+    - {type: cylinder, centre: [4, 26.61, 8.93], radius: 0.21, height: 16.86}
+    - {type: cylinder, centre: [16.84, 43.07, 3.51], radius: 0.4, height: 6.01}
+    - {type: cylinder, centre: [2.23, 13.41, 3.7], radius: 0.54, height: 6.4}
+    - {type: cylinder, centre: [24.03, 19.1, 8.91], radius: 0.31, height: 16.83}
+    - {type: cylinder, centre: [11.83, 35.05, 9.98], radius: 0.45, height: 18.97}
+    - {type: cylinder, centre: [25.92, 44.34, 7.09], radius: 0.35, height: 13.17}
+    - {type: cylinder, centre: [30.55, 40.62, 3.42], radius: 0.55, height: 5.85}
+    - {type: cylinder, centre: [8.31, 26.56, 6.77], radius: 0.52, height: 12.54}
+    - {type: cylinder, centre: [15.78, 46.25, 3.2], radius: 0.28, height: 5.39}
+    - {type: cylinder, centre: [4.4, 3.4, 3.36], radius: 0.48, height: 5.71}
+    - {type: cylinder, centre: [34.94, 41.85, 8.97], radius: 0.6, height: 16.95}
+    - {type: cylinder, centre: [21.52, 30.62, 8.23], radius: 0.52, height: 15.46}
+    - {type: cylinder, centre: [15.36, 37.05, 4.97], radius: 0.2, height: 8.94}
+    - {type: cylinder, centre: [47.82, 23.68, 8.78], radius: 0.27, height: 16.56}
+    - {type: cylinder, centre: [22.71, 2.17, 4.57], radius: 0.16, height: 8.14}
+    - {type: cylinder, centre: [17.27, 45.11, 9.3], radius: 0.26, height: 17.6}
+    - {type: cylinder, centre: [41.26, 21.14, 8.59], radius: 0.6, height: 16.19}
+    - {type: cylinder, centre: [24.27, 14.03, 9.72], radius: 0.36, height: 18.43}
+    - {type: cylinder, centre: [26.69, 10.92, 6.31], radius: 0.32, height: 11.62}
+    - {type: cylinder, centre: [10.77, 28.36, 9.07], radius: 0.17, height: 17.14}
+    - {type: box, centre: [11.51, 8.32, 7.31], size: [4.94, 3.54, 13.62]}
+    - {type: box, centre: [24.87, 25.9, 6.47], size: [6.17, 3.07, 11.94]}
+    - {type: box, centre: [31.26, 21.99, 7.17], size: [6.8, 2.11, 13.35]}
+    - {type: box, centre: [10.02, 39.27, 5], size: [2.77, 2.27, 9.01]}
+    - {type: box, centre: [42.89, 14.81, 3.46], size: [4.43, 5.04, 5.92]}
+    - {type: box, centre: [26.27, 4.4, 4.04], size: [4.25, 5.8, 7.08]}
+    - {type: box, centre: [13.26, 6.13, 7.48], size: [5.5, 4.14, 13.97]}
+    - {type: box, centre: [35.1, 8.22, 6.9], size: [6.57, 6.66, 12.8]}
+    - {type: box, centre: [38.91, 32.62, 5.54], size: [5.6, 5.34, 10.09]}
+    - {type: box, centre: [14.8, 9.61, 2.34], size: [5.63, 4.98, 3.68]}
+    - {type: box, centre: [30.95, 29.62, 7.26], size: [4.56, 5.88, 13.52]}
+    - {type: box, centre: [20.01, 38.22, 4.48], size: [4.5, 4.86, 7.97]}
+    - {type: box, centre: [43.19, 22.67, 6.03], size: [6.76, 3.69, 11.07]}
+    - {type: box, centre: [42.33, 32.71, 4.87], size: [3.88, 2.39, 8.74]}
+    - {type: box, centre: [21.23, 38.82, 24.18], size: [0.4, 0.23, 5.39]}
+    - {type: box, centre: [5.68, 14.02, 3.09], size: [0.26, 5.19, 0.35]}
+    - {type: box, centre: [44.07, 15.96, 8.5], size: [2.77, 0.13, 0.13]}
+    - {type: box, centre: [27.4, 30.63, 11.46], size: [0.4, 2.33, 0.16]}
+    - {type: box, centre: [27.88, 41.87, 20.81], size: [7.12, 0.31, 0.34]}
+    - {type: box, centre: [7.9, 18.34, 4.4], size: [0.35, 2.55, 0.32]}
+    - {type: box, centre: [16.41, 16.09, 10.08], size: [0.34, 0.31, 3.7]}
+    - {type: box, centre: [34.49, 7.27, 20.6], size: [3.53, 0.36, 0.39]}
+    - {type: box, centre: [30.48, 7.41, 16.31], size: [5.27, 0.11, 0.37]}
+    - {type: box, centre: [34.24, 13.27, 11.96], size: [2.53, 0.1, 0.37]}
+    - {type: box, centre: [36.85, 40.65, 10.26], size: [5.79, 0.38, 0.31]}
+    - {type: box, centre: [13.73, 9.65, 27.45], size: [6.48, 0.21, 0.33]}
+    - {type: box, centre: [9.51, 10.04, 7.57], size: [4.59, 0.12, 0.39]}
+    - {type: box, centre: [24.64, 27.27, 25.07], size: [0.29, 6.74, 0.11]}
+    - {type: box, centre: [43.12, 20.61, 5.17], size: [6.51, 0.15, 0.39]}
+    - {type: box, centre: [37.45, 22.38, 17.48], size: [0.33, 0.32, 7.35]}
+    - {type: box, centre: [4.91, 34.8, 3.73], size: [0.39, 4.55, 0.18]}
+    - {type: box, centre: [11.39, 42.96, 13.81], size: [0.28, 6.52, 0.16]}
+    - {type: box, centre: [5.51, 20.73, 24.68], size: [0.32, 0.27, 2.23]}
+    - {type: box, centre: [3.73, 26.09, 21.5], size: [0.22, 7.19, 0.25]}
+    - {type: box, centre: [6.79, 45.64, 18.84], size: [5.05, 0.38, 0.25]}
+    - {type: box, centre: [34.28, 24.52, 7.78], size: [5.36, 0.11, 0.31]}
+    - {type: box, centre: [23.48, 4.57, 25.38], size: [7.78, 0.32, 0.25]}
+    - {type: box, centre: [9.83, 39.26, 29.27], size: [4.86, 0.12, 0.15]}
+    - {type: box, centre: [32.31, 24.74, 19.3], size: [6.32, 0.24, 0.13]}
+bounds: {min: [0, 0, 0], max: [50, 50, 50]}
+start: {position: [3.0, 3.0, 5.0]}
+goal: {position: [45.0, 40.0, 12.0]}
