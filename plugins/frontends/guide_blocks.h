@@ -2,7 +2,7 @@
 // Per-block state of the guide grid (guide_distance_field.h): a block is 2 x 2 x 2 cells; its
 // openness (which cells the smallest body fits, its clearance estimate, its step-cost factor) is
 // computed from the distance field the first time the block is touched, and the blocks live in
-// tiles of 8 x 8 x 8 allocated on first touch. So time and memory follow the region the guide
+// tiles of 4 x 4 x 4 allocated on first touch. So time and memory follow the region the guide
 // search visits (a corridor between start and goal), not the scene bounds.
 #include <Eigen/Core>
 #include <cstdint>
@@ -73,7 +73,7 @@ class GuideBlocks {
   }
 
  private:
-  static constexpr int kTileBits = 3, kTileMask = (1 << kTileBits) - 1, kTileSize = 1 << (3 * kTileBits);
+  static constexpr int kTileBits = 2, kTileMask = (1 << kTileBits) - 1, kTileSize = 1 << (3 * kTileBits);
   struct Tile {
     GuideBlock blocks[kTileSize];
   };
