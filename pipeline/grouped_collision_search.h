@@ -14,6 +14,15 @@
 // the octree and inside the bounds, every pose of the window is free; otherwise the window is
 // split (next inflation) and, at the end, every pose is checked on its own. The first
 // failure reported is therefore the same pose as with one query per pose.
+//
+// Between poses. Pose j may carry a sweep bound s_j (sweep_bound.h): every body of the
+// trajectory between pose j and pose j + 1 lies within s_j of body j. A window then admits pose j
+// only when its spread plus s_j fits the inflation, so a free window clears the whole time span
+// of its poses, not just the poses; and the last level checks each pose grown by the sweep
+// tolerance (or by a coarser sweep level, when its sweep fits that one and the grown body is
+// free). A pose whose sweep exceeds the tolerance and is not cleared is returned as a hit between poses for
+// the caller to refine (the verifier resamples that interval finer and searches it); a pose that is free
+// while its grown body is not is a contact between poses: the check is conservative there, never optimistic.
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -31,7 +40,33 @@ class GroupedCollisionSearch {
    *  @param inflations window inflations, m, decreasing (non-positive ones are skipped; empty:
    *  one query per pose). */
   GroupedCollisionSearch(const FclCollisionChecker& checker, const Scene* scene,
-                         const std::vector<double>& inflations);
+                         const std::vector<double>& inflations, double sweepTolerance = 0.0);
+  /** Outcome of a search. */
+  struct Hit {
+    /** First pose whose (grown) body collides, -1 when all are free. */
+    std::ptrdiff_t index = -1;
+    /** True when pose `index` itself is free and only its sweep to the next pose may touch. */
+    bool betweenPoses = false;
+    /** For a hit between poses: the sweep level whose grown body collided (-1: none covered
+     *  the sweep). */
+    int sweepLevel = -1;
+  };
+  /** The checker of sweep level `level` (its shape grown by sweepLevel(level)) and the pose
+   *  grown to match: what collided at a hit between poses, to name the part. */
+  const FclCollisionChecker& sweptChecker(int level) const {
+    return *swept_[static_cast<std::size_t>(level)];
+  }
+  BodyPose sweptPose(const BodyPose& pose, int level) const {
+    BodyPose grown = pose;
+    grown.radius += sweepLevels_[static_cast<std::size_t>(level)];
+    return grown;
+  }
+  /** First collision of the bodies swept between the poses: sweeps[j] bounds how far the body
+   *  moves from pose j before pose j + 1 (<= the sweep tolerance; empty: poses only). */
+  Hit firstSweptCollision(const std::vector<BodyPose>& poses, const std::vector<double>& sweeps,
+                          std::size_t begin, std::size_t& fclQueries) const;
+  /** The sweep tolerance, m. */
+  double sweepTolerance() const { return sweepTolerance_; }
   /** Index of the first pose where checker.inCollision holds, or -1 when every pose is free.
    *  `fclQueries` is increased by the queries made (window and single-pose). */
   std::ptrdiff_t firstCollision(const std::vector<BodyPose>& poses, std::size_t& fclQueries) const;
@@ -40,13 +75,21 @@ class GroupedCollisionSearch {
   // Bound on how far any body point of pose a lies from the body of reference pose b.
   double spread(const BodyPose& a, const BodyPose& b) const;
   // Earliest colliding pose in [begin, end) at inflation `level` (levels_.size(): exact).
-  std::ptrdiff_t first(const std::vector<BodyPose>& poses, std::size_t begin, std::size_t end,
-                       std::size_t level, std::size_t& fclQueries) const;
+  Hit first(const std::vector<BodyPose>& poses, const std::vector<double>& sweeps, std::size_t begin,
+            std::size_t end, std::size_t level, std::size_t& fclQueries) const;
+  // The last level: pose j exact, then grown by the sweep tolerance when it sweeps.
+  Hit single(const std::vector<BodyPose>& poses, const std::vector<double>& sweeps, std::size_t j,
+             std::size_t& fclQueries) const;
 
   const FclCollisionChecker& checker_;
   double halfHeight_ = 0.0, payloadRadius_ = 0.0;
   std::vector<std::unique_ptr<FclCollisionChecker>> inflated_;
   std::vector<double> levels_;
+  // Single-pose sweep levels, increasing: the tolerance, and a coarser one that clears the
+  // verifier's unrefined steps near obstacles without resampling them.
+  std::vector<std::unique_ptr<FclCollisionChecker>> swept_;
+  std::vector<double> sweepLevels_;
+  double sweepTolerance_ = 0.0;
 };
 
 }  // namespace morphplan

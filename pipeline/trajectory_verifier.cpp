@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <variant>
 
 #include "core/flatness.h"
 #include "pipeline/grouped_collision_search.h"
+#include "pipeline/sweep_bound.h"
 #include "pipeline/verification_checks.h"
 
 namespace morphplan {
@@ -17,6 +19,24 @@ std::string where(double t, const Eigen::Vector3d& p) {
   char buf[128];
   std::snprintf(buf, sizeof(buf), "t = %.3f s, p = (%.3f, %.3f, %.3f)", t, p.x(), p.y(), p.z());
   return buf;
+}
+
+// The body's reach for the sweep bound: half the cylinder height and the payload's farthest point.
+SweptBody sweptBodyOf(const PlanningProblem& problem) {
+  SweptBody body;
+  if (problem.collision.checker) {
+    const BodyShape& shape = problem.collision.checker->shape();
+    body.halfHeight = 0.5 * shape.height;
+    if (shape.payload) {
+      const Payload& pl = *shape.payload;
+      body.payloadRadius = pl.offset.norm() + (pl.shape == Payload::Shape::Box
+                                                   ? 0.5 * pl.size.norm()
+                                                   : std::hypot(0.5 * pl.size.x(), 0.5 * pl.size.z()));
+    }
+  } else if (problem.robot) {
+    body.halfHeight = 0.5 * problem.robot->height();
+  }
+  return body;
 }
 
 struct Failure {
@@ -30,6 +50,8 @@ struct Failure {
 struct DenseSamples {
   std::vector<double> times;
   std::vector<BodyPose> poses;
+  // sweeps[j]: bound on the body's motion from pose j to pose j + 1 (sweep_bound.h).
+  std::vector<double> sweeps;
   std::optional<Failure> failure;
 };
 
@@ -43,6 +65,84 @@ std::optional<Failure> failedSampleCheck(const VerificationInput& in, const Traj
   return std::nullopt;
 }
 
+// Shortest step an interval is refined to, s: bounds the sample count (the sweep bound shrinks
+// linearly with the step, so only a body already touching at the tolerance gets here).
+constexpr double kMinSweepStepS = 1e-6;
+
+// Where global time t is for the sweep bound: the piece of the interval that starts at t (at, or
+// a rounding error before, a piece's end, the next piece, at a local time a rounding error below
+// 0 where its polynomial is just as exact) and the time left in it.
+struct PieceTime {
+  std::size_t piece = 0;
+  double local = 0.0, remaining = 0.0;
+};
+
+PieceTime pieceTimeAt(const PiecewiseTrajectory& trajectory, double t) {
+  PieceTime at;
+  trajectory.locate(t, at.piece, at.local);
+  const std::vector<TrajectoryPiece>& pieces = trajectory.pieces();
+  at.remaining = pieces[at.piece].duration - at.local;
+  if (at.remaining < 1e-9 && at.piece + 1 < pieces.size()) {
+    at.local -= pieces[at.piece].duration;
+    ++at.piece;
+    at.remaining = pieces[at.piece].duration - at.local;
+  }
+  return at;
+}
+
+// The time of the sample after the one at t with speed `speed`: at most maxStep and maxTravel of
+// travel later and never past the end of t's piece (the sweep bound holds within one piece);
+// `sweep` gets the bound on the body's motion over the step.
+double nextSampleTime(const VerificationInput& in, double t, double speed, const SweptBody& body,
+                      double& sweep) {
+  const PiecewiseTrajectory& trajectory = in.trajectory;
+  const VerificationOptions& options = in.options;
+  const PieceTime at = pieceTimeAt(trajectory, t);
+  double step = std::min(options.maxStep, options.maxTravel / std::max(speed, 1e-9));
+  step = std::min(step, std::max(at.remaining, 0.0));
+  sweep = options.sweepTolerance > 0.0
+              ? sweptDistanceBound(trajectory.pieces()[at.piece], at.local, step, options.yaw, body)
+              : 0.0;
+  const double next = std::min(trajectory.duration(), t + step);
+  // A step lost to rounding would repeat the sample forever.
+  return next > t ? next : std::nextafter(t, trajectory.duration() + 1.0);
+}
+
+BodyPose poseAt(const PiecewiseTrajectory& trajectory, double t, double yaw) {
+  BodyPose pose;
+  const Eigen::Vector4d s = trajectory.evaluate(t);
+  pose.position = s.head<3>();
+  pose.radius = s(3);
+  pose.rotation = attitudeFromAcceleration(trajectory.evaluate(t, 2).head<3>(), yaw);
+  return pose;
+}
+
+// The interval [t0, t1] (one piece) resampled so that the body moves at most the sweep tolerance
+// between samples (steps halved where the bound is larger, down to kMinSweepStepS; where the
+// bound is infinite it stays so and the search reports it). The samples end before t1.
+DenseSamples refineInterval(const VerificationInput& in, double t0, double t1, const SweptBody& body) {
+  const VerificationOptions& options = in.options;
+  const PiecewiseTrajectory& trajectory = in.trajectory;
+  DenseSamples out;
+  double t = t0;
+  while (t < t1) {
+    const PieceTime at = pieceTimeAt(trajectory, t);
+    const TrajectoryPiece& piece = trajectory.pieces()[at.piece];
+    double step = std::min(t1 - t, std::max(at.remaining, 0.0));
+    double sweep = sweptDistanceBound(piece, at.local, step, options.yaw, body);
+    while (sweep > options.sweepTolerance && std::isfinite(sweep) && step > kMinSweepStepS) {
+      step *= 0.5;
+      sweep = sweptDistanceBound(piece, at.local, step, options.yaw, body);
+    }
+    out.times.push_back(t);
+    out.poses.push_back(poseAt(trajectory, t, options.yaw));
+    out.sweeps.push_back(sweep);
+    const double next = t + step;
+    t = next > t ? next : std::nextafter(t, t1 + 1.0);
+  }
+  return out;
+}
+
 DenseSamples sampleUntilFailure(const VerificationInput& in) {
   const PiecewiseTrajectory& trajectory = in.trajectory;
   const VerificationOptions& options = in.options;
@@ -50,6 +150,8 @@ DenseSamples sampleUntilFailure(const VerificationInput& in) {
   DenseSamples out;
   out.times.reserve(static_cast<std::size_t>(T / options.maxStep) + 2);
   out.poses.reserve(out.times.capacity());
+  out.sweeps.reserve(out.times.capacity());
+  const SweptBody body = sweptBodyOf(in.problem);
   double t = 0.0;
   while (true) {
     TrajectorySample x;
@@ -65,9 +167,13 @@ DenseSamples sampleUntilFailure(const VerificationInput& in) {
     pose.rotation = attitudeFromAcceleration(x.a.head<3>(), options.yaw);
     out.times.push_back(t);
     out.poses.push_back(pose);
-    if (t >= T) break;
-    const double step = std::min(options.maxStep, options.maxTravel / std::max(x.v.head<3>().norm(), 1e-9));
-    t = std::min(T, t + step);
+    if (t >= T) {
+      out.sweeps.push_back(0.0);
+      break;
+    }
+    double sweep = 0.0;
+    t = nextSampleTime(in, t, x.v.head<3>().norm(), body, sweep);
+    out.sweeps.push_back(sweep);
   }
   return out;
 }
@@ -80,6 +186,93 @@ std::optional<Failure> failedPoseCheck(const FclCollisionChecker& checker, const
     if (fn && !(*fn)(checker, pose, detail)) return Failure{check.name, {t, pose.position, detail}};
   }
   return std::nullopt;
+}
+
+// Failure at a colliding pose: the first pose check naming the part, else the whole body (the
+// search's exact query is the whole shape; the pose checks name its parts).
+Failure poseFailure(const FclCollisionChecker& checker, const BodyPose& pose, double t) {
+  if (std::optional<Failure> failure = failedPoseCheck(checker, pose, t)) return *failure;
+  return Failure{"collision", {t, pose.position, "body"}};
+}
+
+// Failure between pose j of `samples` and the next (at time t1), found by `hit`: named by the pose
+// checks on the grown body that collided (body or payload).
+Failure betweenPosesFailure(const GroupedCollisionSearch& search, const GroupedCollisionSearch::Hit& hit,
+                            const DenseSamples& samples, double t1, double tolerance) {
+  const auto j = static_cast<std::size_t>(hit.index);
+  char detail[200];
+  if (std::isfinite(samples.sweeps[j]))
+    std::snprintf(detail, sizeof(detail),
+                  "within %.1f mm of an obstacle between t = %.4f and %.4f s, swept check", 1e3 * tolerance,
+                  samples.times[j], t1);
+  else
+    std::snprintf(detail, sizeof(detail),
+                  "attitude not bounded between t = %.4f and %.4f s (thrust near zero or along the heading): "
+                  "the sweep cannot be cleared",
+                  samples.times[j], t1);
+  std::string check = "collision", part = "body";
+  if (hit.sweepLevel >= 0)
+    if (std::optional<Failure> named =
+            failedPoseCheck(search.sweptChecker(hit.sweepLevel),
+                            search.sweptPose(samples.poses[j], hit.sweepLevel), samples.times[j])) {
+      check = named->check;
+      part = named->at.detail;
+    }
+  return Failure{check, {samples.times[j], samples.poses[j].position, part + ", " + detail}};
+}
+
+// How far after a near contact, s, the coarse poses are searched for the real contact it leads to.
+constexpr double kContactLookaheadS = 0.05;
+
+// The first collision along the samples, the bodies between them included: a hit between two
+// poses whose sweep exceeds the tolerance is resampled finer (refineInterval) and searched
+// again, so the fine sampling is paid for only near obstacles. Counts poses and queries in res.
+std::optional<Failure> firstCollisionFailure(const VerificationInput& in, const FclCollisionChecker& checker,
+                                             const DenseSamples& samples, VerificationResult& res) {
+  const VerificationOptions& options = in.options;
+  const GroupedCollisionSearch search(checker, in.problem.scene.get(), options.windowInflations,
+                                      options.sweepTolerance);
+  const SweptBody body = sweptBodyOf(in.problem);
+  std::size_t from = 0;
+  while (true) {
+    const GroupedCollisionSearch::Hit hit =
+        search.firstSweptCollision(samples.poses, samples.sweeps, from, res.fclQueries);
+    if (hit.index < 0) {
+      res.posesChecked += samples.poses.size() - from;
+      return std::nullopt;
+    }
+    const auto j = static_cast<std::size_t>(hit.index);
+    res.posesChecked += j + 1 - from;
+    if (!hit.betweenPoses) return poseFailure(checker, samples.poses[j], samples.times[j]);
+    const double t1 = j + 1 < samples.times.size() ? samples.times[j + 1] : samples.times[j];
+    const double sweep = samples.sweeps[j];
+    if (!(sweep > options.sweepTolerance && std::isfinite(sweep) && t1 > samples.times[j]))
+      return betweenPosesFailure(search, hit, samples, t1, options.sweepTolerance);
+    const DenseSamples fine = refineInterval(in, samples.times[j], t1, body);
+    const GroupedCollisionSearch::Hit sub =
+        search.firstSweptCollision(fine.poses, fine.sweeps, 0, res.fclQueries);
+    // fine.poses[0] is pose j again.
+    res.posesChecked += (sub.index < 0 ? fine.poses.size() : static_cast<std::size_t>(sub.index) + 1) - 1;
+    if (sub.index >= 0) {
+      const auto k = static_cast<std::size_t>(sub.index);
+      if (!sub.betweenPoses) return poseFailure(checker, fine.poses[k], fine.times[k]);
+      // A near contact is usually the approach to a real one just after it: report that pose
+      // when one of the next few is in collision, the near contact otherwise.
+      for (std::size_t n = k + 1; n < fine.poses.size(); ++n) {
+        ++res.fclQueries;
+        if (checker.inCollision(fine.poses[n])) return poseFailure(checker, fine.poses[n], fine.times[n]);
+      }
+      for (std::size_t n = j + 1; n < samples.poses.size() && samples.times[n] <= t1 + kContactLookaheadS;
+           ++n) {
+        ++res.fclQueries;
+        if (checker.inCollision(samples.poses[n]))
+          return poseFailure(checker, samples.poses[n], samples.times[n]);
+      }
+      return betweenPosesFailure(search, sub, fine, k + 1 < fine.times.size() ? fine.times[k + 1] : t1,
+                                 options.sweepTolerance);
+    }
+    from = j + 1;
+  }
 }
 
 }  // namespace
@@ -110,18 +303,9 @@ VerificationResult verifyTrajectory(const PlanningProblem& problem, const Piecew
   // The first colliding pose before the first sample failing a sample check wins: a sample's
   // sample checks come before its collision checks, as in one combined sweep.
   const DenseSamples samples = sampleUntilFailure(in);
-  if (const FclCollisionChecker* checker = problem.collision.checker.get()) {
-    const GroupedCollisionSearch search(*checker, problem.scene.get(), options.windowInflations);
-    const std::ptrdiff_t hit = search.firstCollision(samples.poses, res.fclQueries);
-    res.posesChecked = hit >= 0 ? static_cast<std::size_t>(hit) + 1 : samples.poses.size();
-    if (hit >= 0) {
-      const std::size_t j = static_cast<std::size_t>(hit);
-      std::optional<Failure> failure = failedPoseCheck(*checker, samples.poses[j], samples.times[j]);
-      // The search's exact query is the whole shape; the pose checks name its parts.
-      if (!failure) failure = Failure{"collision", {samples.times[j], samples.poses[j].position, "body"}};
+  if (const FclCollisionChecker* checker = problem.collision.checker.get())
+    if (std::optional<Failure> failure = firstCollisionFailure(in, *checker, samples, res))
       return finish(failure);
-    }
-  }
   return finish(samples.failure);
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Exact verification of an optimised trajectory: dense samples (<= 1 cm of travel and <= 5 ms
-// apart), every pose (p, r, R from flatness) through the FCL checker for body and payload, every
-// dynamic limit with a small tolerance. A trajectory is a success only after this passes.
+// apart, and close enough that no body point moves more than the sweep tolerance between them),
+// every pose (p, r, R from flatness) through the FCL checker for body and payload, grown by the
+// sweep tolerance so the bodies between the poses are covered too, every dynamic limit with a
+// small tolerance. A trajectory is a success only after this passes.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -29,6 +31,11 @@ struct VerificationOptions {
   /** Inflations (m, decreasing) of the grouped collision pre-check (grouped_collision_search.h);
    *  empty = one FCL query per pose. Either way the verdict is the per-pose exact one. */
   std::vector<double> windowInflations{0.10, 0.03};
+  /** Largest distance, m, any body point may move between two checked poses (sweep_bound.h):
+   *  the sampling is refined until it holds, and each pose is checked grown by it, so the
+   *  verdict covers the whole trajectory, not only its samples. A body closer than this to an
+   *  obstacle between two poses fails (conservative). 0: the poses only. */
+  double sweepTolerance = 0.003;
 };
 
 /** Outcome; on failure names the check and where it failed. */

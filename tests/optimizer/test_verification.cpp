@@ -77,11 +77,22 @@ TEST(Verification, CatchesARadiusOutsideTheMode) {
 // The grouped (inflated-window) collision check against one FCL query per pose: the same
 // verdict, the same first failing pose, on colliding and on free trajectories, with and
 // without payload; and fewer FCL queries on a free one.
+// Compared at the poses only (sweepTolerance 0), where the grouping must not change a thing; the
+// swept check (the default) must never pass what the poses-only check fails.
 void expectSameVerdict(const PlanningProblem& p, const PiecewiseTrajectory& traj, const std::string& what) {
-  VerificationOptions single;
+  VerificationOptions grouped;
+  grouped.sweepTolerance = 0.0;
+  VerificationOptions single = grouped;
   single.windowInflations.clear();
-  const VerificationResult a = verifyTrajectory(p, traj);
+  const VerificationResult swept = verifyTrajectory(p, traj);
+  const VerificationResult a = verifyTrajectory(p, traj, grouped);
   const VerificationResult b = verifyTrajectory(p, traj, single);
+  if (swept.passed) {
+    EXPECT_TRUE(a.passed) << what << ": the swept check passed what the poses fail";
+  }
+  if (!a.passed) {
+    EXPECT_EQ(swept.failedCheck, a.failedCheck) << what << ": " << swept.message;
+  }
   EXPECT_EQ(a.passed, b.passed) << what << ": " << a.message << " vs " << b.message;
   EXPECT_EQ(a.failedCheck, b.failedCheck) << what;
   EXPECT_EQ(a.time, b.time) << what;
@@ -102,7 +113,9 @@ TEST(Verification, GroupedCollisionCheckGivesTheSingleQueryVerdict) {
   options.frontendType = "ompl_rrtconnect";
   const PlanRunResult run = runPlanPipeline(p, cfg, registry, options);
   ASSERT_TRUE(run.success()) << run.record.message;
-  const VerificationResult free = verifyTrajectory(p, run.record.trajectory);
+  VerificationOptions posesOnly;
+  posesOnly.sweepTolerance = 0.0;
+  const VerificationResult free = verifyTrajectory(p, run.record.trajectory, posesOnly);
   ASSERT_TRUE(free.passed);
   EXPECT_LT(free.fclQueries, free.posesChecked / 2) << "the grouping saves nothing";
   expectSameVerdict(p, run.record.trajectory, "plan");
