@@ -65,10 +65,15 @@ bool ReachabilityCellTest::ballPasses(const Eigen::Vector3i& v) const {
 
 bool ReachabilityCellTest::segmentPasses(const Eigen::Vector3i& v) const {
   if (field_.voxelDistance(v.x(), v.y(), v.z()) >= quickPass_) return true;
-  for (int a = 0; a < subdivisions_; ++a)
-    for (int b = 0; b < subdivisions_; ++b)
-      for (std::size_t k = 0; k < directions_.size(); ++k)
-        if (segmentFrom(v, a, b, k)) return true;
+  // Neighbouring voxels along a wall pass with the same direction: try the last success first.
+  if (segmentFrom(v, lastPass_.a, lastPass_.b, lastPass_.k)) return true;
+  for (std::size_t k = 0; k < directions_.size(); ++k)
+    for (int a = 0; a < subdivisions_; ++a)
+      for (int b = 0; b < subdivisions_; ++b)
+        if (segmentFrom(v, a, b, k)) {
+          lastPass_ = {a, b, k};
+          return true;
+        }
   return false;
 }
 

@@ -12,7 +12,8 @@
 
 namespace morphplan {
 
-/** The per-voxel necessary condition of the reachability check. */
+/** The per-voxel necessary condition of the reachability check (one per check: it remembers
+ *  the last passing choice, so it is not thread-safe). */
 class ReachabilityCellTest {
  public:
   /** For a body whose centre needs `bodyClearance` from every occupied voxel, inside `bounds`;
@@ -52,6 +53,12 @@ class ReachabilityCellTest {
   double chord_ = 0.0;
   /** Offsets s along the segment, endpoints first. */
   std::vector<double> offsets_;
+  /** Centre sub-square and direction of the last voxel that passed the segment test. */
+  struct Choice {
+    int a = 0, b = 0;
+    std::size_t k = 0;
+  };
+  mutable Choice lastPass_;
 };
 
 }  // namespace morphplan

@@ -96,6 +96,7 @@ void startRecord(PlanRecord& rec, const PlanningProblem& problem, const Pipeline
  *  query proven unreachable ends as `unreachable` before any search; false when it does. */
 bool passReachabilityPrecheck(PlanRecord& rec, const std::string& frontendType,
                               const PlanningProblem& problem, const PlanRunOptions& options) {
+  if (!options.reachabilityCheck) return true;
   const ReachabilityPrecheck check = runReachabilityPrecheck(problem, options.verification.radiusTolerance);
   rec.metrics["reachability_time_s"] = check.wallTimeS;
   if (options.verbose)

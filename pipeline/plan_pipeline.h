@@ -21,6 +21,9 @@ struct PlanRunOptions {
   std::optional<std::string> frontendType;
   /** Stop after the front-end (`--frontend-only`). */
   bool frontendOnly = false;
+  /** Run the reachability pre-check (pipeline/reachability_precheck.h) before the front-end;
+   *  off only to test the check against the planners themselves. */
+  bool reachabilityCheck = true;
   /** Verification sampling and tolerances. */
   VerificationOptions verification;
   /** Progress lines on stderr. */

@@ -81,3 +81,30 @@ ScenePtr sealedGoalScene() {
 }
 
 }  // namespace morphplan::test
+
+namespace morphplan::test {
+
+ScenePtr enclosedRoomScene(bool goalInside) {
+  auto scene = std::make_shared<Scene>(*sealedGoalScene());
+  const Eigen::Vector3d outside(1.0, 0.0, 1.0), inside(5.0, 0.0, 1.0);
+  scene->name = goalInside ? "enclosed_goal" : "enclosed_start";
+  scene->start = EndpointState{goalInside ? outside : inside, std::nullopt};
+  scene->goal = EndpointState{goalInside ? inside : outside, std::nullopt};
+  return scene;
+}
+
+ScenePtr shaftScene() {
+  const double res = 0.025, hole = 0.5 * kShaftHoleDiameter;
+  auto tree = std::make_shared<octomap::OcTree>(res);
+  for (double x = 0.5 * res; x < 1.2; x += res)
+    for (double y = 0.5 * res; y < 1.2; y += res)
+      for (double z = 1.0 + 0.5 * res; z < 1.1; z += res)
+        if (std::hypot(x - 0.6, y - 0.6) >= hole) tree->updateNode(octomap::point3d(x, y, z), true);
+  auto scene = std::make_shared<Scene>(octreeScene(tree, {0.0, 0.0, 0.0}, {1.2, 1.2, 1.5}));
+  scene->name = "shaft";
+  scene->start = EndpointState{{0.6, 0.6, 0.5}, std::nullopt};
+  scene->goal = EndpointState{{0.6, 0.6, 1.3}, std::nullopt};
+  return scene;
+}
+
+}  // namespace morphplan::test

@@ -43,4 +43,19 @@ ScenePtr wallScene();
 /** The point (5, 0, 1) sealed in a hollow box (no path reaches it). 0.05 m. */
 ScenePtr sealedGoalScene();
 
+/** The enclosed-room scene of the reachability tests: sealedGoalScene() with its start and goal
+ *  set, (1, 0, 1) outside and (5, 0, 1) inside the room; goalInside = false swaps them (the
+ *  start is enclosed). */
+ScenePtr enclosedRoomScene(bool goalInside);
+
+/** Diameter of shaftScene()'s hole: 2 r_max - 0.06 m (the check's voxel slack at 0.025 m is below
+ *  0.02 m), 2 r_min + 0.1 m. */
+constexpr double kShaftHoleDiameter = 0.36;
+
+/** A vertical shaft: bounds [0, 1.2] x [0, 1.2] x [0, 1.5], a 0.1 m floor slab at z = 1.05 over
+ *  the whole cross-section with one round hole of kShaftHoleDiameter centred at (0.6, 0.6); start
+ *  (0.6, 0.6, 0.5) below, goal (0.6, 0.6, 1.3) above (the smaller side). Any attitude of the body
+ *  has a horizontal diameter 2 r, so only a body shrunk below the hole gets through. 0.025 m. */
+ScenePtr shaftScene();
+
 }  // namespace morphplan::test

@@ -142,3 +142,47 @@ TEST(PlanCli, UnknownOptimizerParameterIsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+/** An enclosed room (hollow box) around the goal, as a scene YAML in the work directory. */
+std::string enclosedGoalScene() {
+  const fs::path path = workDir() / "enclosed_goal.yaml";
+  std::ofstream out(path);
+  out << "name: enclosed_goal\nmap:\n  resolution: 0.05\n  primitives:\n"
+         "    - {type: box, centre: [5.6, 0, 1], size: [0.1, 1.3, 1.3]}\n"
+         "    - {type: box, centre: [4.4, 0, 1], size: [0.1, 1.3, 1.3]}\n"
+         "    - {type: box, centre: [5, 0.6, 1], size: [1.3, 0.1, 1.3]}\n"
+         "    - {type: box, centre: [5, -0.6, 1], size: [1.3, 0.1, 1.3]}\n"
+         "    - {type: box, centre: [5, 0, 1.6], size: [1.3, 1.3, 0.1]}\n"
+         "    - {type: box, centre: [5, 0, 0.4], size: [1.3, 1.3, 0.1]}\n"
+         "bounds: {min: [0, -3, 0], max: [6, 3, 2]}\n"
+         "start: {position: [1.0, 0, 1.0]}\ngoal: {position: [5.0, 0, 1.0]}\n";
+  return path.string();
+}
+
+TEST(PlanCli, EnclosedGoalIsUnreachableWithExitOne) {
+  const std::string scene = enclosedGoalScene();
+  for (const char* pipeline : {"shape_adaptive.yaml", "ompl_rrtconnect.yaml"}) {
+    for (const char* extra : {"", " --frontend-only"}) {
+      const fs::path out = workDir() / "unreachable.json";
+      fs::remove(out);
+      const CliRun r = run("plan --scene '" + scene + "' --pipeline '" + kPipelines + pipeline + "' --out '" +
+                           out.string() + "'" + extra);
+      EXPECT_EQ(r.code, 1) << pipeline << extra << ": " << r.err;
+      EXPECT_NE(r.err.find("status unreachable"), std::string::npos) << r.err;
+      const auto j = readJson(out);
+      EXPECT_EQ(j["status"], "unreachable") << pipeline << extra;
+      EXPECT_NE(j["message"].get<std::string>().find("the goal (5.00, 0.00, 1.00)"), std::string::npos)
+          << j["message"];
+      EXPECT_TRUE(j["metrics"].contains("reachability_time_s"));
+    }
+  }
+  // A start outside the bounds is still bad input (exit 2), checked before reachability.
+  const CliRun bad =
+      run("plan --scene '" + scene + "' --pipeline '" + kPipelines +
+          "shape_adaptive.yaml' --start 9,0,1 --out '" + (workDir() / "bad.json").string() + "'");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+}
+
+}  // namespace
