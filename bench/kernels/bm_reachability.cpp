@@ -26,11 +26,15 @@ struct Query {
 void addSealedRoom(octomap::OcTree& tree, const Eigen::Vector3d& c, double h) {
   const double res = tree.getResolution();
   const int n = static_cast<int>(h / res) + 1;
+  // On voxel centres: points on voxel faces could round into the same voxel and leave holes.
+  const Eigen::Vector3d centre = ((c / res).array().floor() + 0.5) * res;
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j)
       for (int k = -n; k <= n; ++k)
         if (std::abs(i) == n || std::abs(j) == n || std::abs(k) == n)
-          tree.updateNode(octomap::point3d(c.x() + i * res, c.y() + j * res, c.z() + k * res), true);
+          // A large log-odds step: one hit would not turn a scanned free voxel occupied.
+          tree.updateNode(octomap::point3d(centre.x() + i * res, centre.y() + j * res, centre.z() + k * res),
+                          10.0f);
 }
 
 Query geb079(bool sealedGoal) {
