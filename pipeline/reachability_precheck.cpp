@@ -55,7 +55,8 @@ ReachabilityPrecheck runReachabilityPrecheck(const PlanningProblem& problem, dou
   out.reachable = false;
   out.message = "the goal is reachable only by shrinking (use the adaptive mode): at the " +
                 std::string(toString(problem.radiusMode)) + " radius " + radiusText(problem.lowerRadius()) +
-                " " + atMode.message + ", but not at r_min " + radiusText(problem.robot->minRadius());
+                " " + atMode.message + ", while at r_min " + radiusText(problem.robot->minRadius()) +
+                " start and goal are connected";
   return out;
 }
 
