@@ -99,14 +99,17 @@ double percentile(std::vector<double> v, double q) {
 /** Opt-in campaign for docs/bench_notes/reach.md (run with --gtest_also_run_disabled_tests):
  *  MORPHPLAN_REACH_SEEDS seeds (default 1000, from MORPHPLAN_REACH_FIRST_SEED, default 1) of
  *  MORPHPLAN_REACH_PRESET (default narrow_gaps) at its shipped (default generator) size with
- *  MORPHPLAN_REACH_PIPELINE (default shape_adaptive.yaml). Prints the verdict counts, the false
+ *  MORPHPLAN_REACH_PIPELINE (default shape_adaptive.yaml); MORPHPLAN_REACH_EDT=separable builds the
+ *  field with the exact separable transform instead of the pipeline's. Prints the verdict counts, the false
  *  unreachable count and the check's wall-time percentiles. */
 TEST(PresetReachabilityCampaign, DISABLED_ShippedSize) {
   const std::string preset = envOr("MORPHPLAN_REACH_PRESET", "narrow_gaps");
   const std::string file = envOr("MORPHPLAN_REACH_PIPELINE", "shape_adaptive.yaml");
   const int seeds = std::stoi(envOr("MORPHPLAN_REACH_SEEDS", "1000"));
   const int first = std::stoi(envOr("MORPHPLAN_REACH_FIRST_SEED", "1"));
-  const PipelineConfig pipeline = test::shippedPipeline(file);
+  PipelineConfig pipeline = test::shippedPipeline(file);
+  // MORPHPLAN_REACH_EDT=separable: the exact transform, several times faster to build.
+  if (envOr("MORPHPLAN_REACH_EDT", "") == "separable") pipeline.fieldMethod = EdtMethod::Separable;
   const PluginRegistry registry = makeBuiltinRegistry();
   std::vector<double> times, fieldTimes;
   int unreachable = 0, falseUnreachable = 0;
@@ -127,8 +130,9 @@ TEST(PresetReachabilityCampaign, DISABLED_ShippedSize) {
     std::cout << "seed " << seed << ": " << check.message
               << "; planners without the check: " << toString(run.record.status) << "\n";
   }
-  std::cout << "campaign preset " << preset << " pipeline " << file << " seeds " << first << ".."
-            << first + seeds - 1 << ": unreachable " << unreachable << ", false unreachable "
+  std::cout << "campaign preset " << preset << " pipeline " << file << " edt "
+            << (pipeline.fieldMethod == EdtMethod::Separable ? "separable" : "dynamic_edt3d") << " seeds "
+            << first << ".." << first + seeds - 1 << ": unreachable " << unreachable << ", false unreachable "
             << falseUnreachable << "; check wall time p50 " << percentile(times, 0.5) << " s, p99 "
             << percentile(times, 0.99) << " s, max " << percentile(times, 1.0) << " s; field build p50 "
             << percentile(fieldTimes, 0.5) << " s\n";
