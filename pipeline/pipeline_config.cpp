@@ -47,6 +47,7 @@ RetryPolicy RetryPolicy::fromParams(const Params& block) {
   if (r.weightFactor < 1.0)
     throw InputError(block.context() + ".weight_factor", "must be >= 1 (a retry raises the penalty weights)");
   r.widenMarginOnCollision = block.getBool("widen_margin_on_collision", r.widenMarginOnCollision);
+  r.pinOnCollision = block.getBool("pin_on_collision", r.pinOnCollision);
   block.finish();
   return r;
 }

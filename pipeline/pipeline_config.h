@@ -28,6 +28,10 @@ struct RetryPolicy {
    *  k x kCornerRoundingVoxels field voxels (collision/distance_field.h), which raised weights
    *  cannot do: the field rounds obstacle corners outwards. */
   bool widenMarginOnCollision = true;
+  /** [pin_on_collision]: a retry after a collision also pins the trajectory to the front-end
+   *  path at the contact (attempt_repair.h, TrajectoryOptimizer::withPins); the pins of every
+   *  earlier collision are kept. */
+  bool pinOnCollision = true;
 
   /** Reads the `retry:` block (unknown keys are errors naming them). */
   static RetryPolicy fromParams(const Params& block);

@@ -6,6 +6,7 @@
 
 #include "collision/distance_field.h"
 #include "core/errors.h"
+#include "pipeline/attempt_repair.h"
 
 namespace morphplan {
 namespace {
@@ -68,7 +69,8 @@ nlohmann::json pipelineJson(const PipelineConfig& cfg, const Stages& stages) {
                         {"total", cfg.totalTimeBudgetS}};
   j["retry"] = {{"max_retries", cfg.retry.maxRetries},
                 {"weight_factor", cfg.retry.weightFactor},
-                {"widen_margin_on_collision", cfg.retry.widenMarginOnCollision}};
+                {"widen_margin_on_collision", cfg.retry.widenMarginOnCollision},
+                {"pin_on_collision", cfg.retry.pinOnCollision}};
   j["frontend"] = {{"type", stages.frontendType}, {"params", yamlToJson(stages.frontendParams)}};
   j["optimizer"] = {{"type", cfg.optimizer.type}, {"params", yamlToJson(cfg.optimizer.params)}};
   return j;
@@ -145,11 +147,23 @@ class AttemptLoop {
       TrajectoryOptimizerPtr raised =
           attempt > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, attempt)) : nullptr;
       const bool widen = attempt > 0 && collided && retry.widenMarginOnCollision && problem_.collision.field;
+      // The repair: pinned to the front-end path at every contact so far (attempt_repair.h).
+      TrajectoryOptimizerPtr pinned =
+          attempt > 0 && !pins_.empty() ? (raised ? *raised : base).withPins(pins_) : nullptr;
       // An optimizer without a stiffer variant would only repeat itself on an unchanged problem.
-      if (attempt > 0 && !raised && !widen) break;
-      TrajectoryOptimizer& optimizer = raised ? *raised : base;
-      const Outcome outcome =
-          runAttempt(optimizer, attemptProblem(problem_, cfg_, attempt, remaining, widen));
+      if (attempt > 0 && !raised && !widen && !pinned) break;
+      TrajectoryOptimizer& optimizer = pinned ? *pinned : raised ? *raised : base;
+      const PlanningProblem attemptP = attemptProblem(problem_, cfg_, attempt, remaining, widen);
+      const Outcome outcome = runAttempt(optimizer, attemptP);
+      if (outcome == Outcome::Collided && retry.pinOnCollision) {
+        const std::optional<PathPin> pin = pinForCollision(attemptP, run_.record.frontend, run_.verification);
+        if (pin) addPin(pins_, *pin);
+        if (options_.verbose)
+          std::cerr << "repair: "
+                    << (pin ? "pin at the front-end path's point nearest the contact"
+                            : "no collision-free front-end point near the contact")
+                    << ", " << pins_.size() << " pin(s)\n";
+      }
       if (outcome == Outcome::Verified || outcome == Outcome::TimedOut) break;
       // An optimizer failure leaves the last verification's verdict standing.
       if (outcome != Outcome::OptimizerFailed) collided = outcome == Outcome::Collided;
@@ -208,6 +222,8 @@ class AttemptLoop {
   const PlanRunOptions& options_;
   Clock::time_point t0_;
   VerificationOptions verification_;
+  /** The repair's pins, one per contact so far. */
+  std::vector<PathPin> pins_;
   double optimizerTime_ = 0.0, verifyTime_ = 0.0;
 };
 

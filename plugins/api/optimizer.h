@@ -1,7 +1,9 @@
 #pragma once
 // The trajectory-optimizer concept: a warm start from any front-end to a smooth trajectory.
+#include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/frontend_result.h"
 #include "core/trajectory.h"
@@ -31,6 +33,15 @@ struct ObjectiveWeights {
   double yaw = 0.0;
 };
 
+/** A point the optimised trajectory must pass through: a collision-free point of the front-end
+ *  path, pinned by the pipeline's repair after a collision (pipeline/attempt_repair.h). */
+struct PathPin {
+  /** Position, m, on the front-end path. */
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /** Radius there, m (the front-end's; held modes use their held radius). */
+  double radius = 0.211;
+};
+
 class TrajectoryOptimizer;
 /** Unique ownership of an optimizer instance. */
 using TrajectoryOptimizerPtr = std::unique_ptr<TrajectoryOptimizer>;
@@ -49,6 +60,11 @@ class TrajectoryOptimizer {
    *  the optimizer has no stiffer variant; the pipeline then retries this instance only when
    *  the problem itself changes (a margin widened after a collision). */
   virtual TrajectoryOptimizerPtr withPenaltiesRaised(double /*factor*/) const { return nullptr; }
+  /** A copy that makes its trajectory pass through `pins` (in any order; each is matched to its
+   *  place along the front-end path), everything else equal: the pipeline's repair of a retry
+   *  after a collision, which changes the problem where the contact was. The default, nullptr,
+   *  means the optimizer cannot pin; the pipeline then retries as without the repair. */
+  virtual TrajectoryOptimizerPtr withPins(const std::vector<PathPin>& /*pins*/) const { return nullptr; }
 };
 
 }  // namespace morphplan

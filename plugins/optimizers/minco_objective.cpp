@@ -1,5 +1,6 @@
 #include "plugins/optimizers/minco_objective.h"
 
+#include "plugins/optimizers/polynomial_extrema.h"
 #include "plugins/optimizers/time_map.h"
 
 namespace morphplan {
@@ -130,6 +131,32 @@ void samplePiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>
   }
 }
 
+// The radius-range term once more at each interior extremum of the piece's radius (the roots of
+// r', polynomial_extrema.h), weighted like one sample (T / K): samples alone let the quintic
+// bulge past a bound between them. By the envelope theorem dr(t*)/dc = basis(t*) (r'(t*) = 0),
+// and t* is in local time, so T enters only through the weight.
+void radiusExtremaPiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>& c, double T, int K,
+                        PenaltyBreakdown* samples, double& cost, Eigen::Matrix<double, 6, 4>& gc,
+                        double& gT) {
+  if (!penalty.radiusFree) return;
+  const Polynomial r = c.col(3);
+  // The ends are samples already; a rest boundary (r' = 0 there) is a root of r' that bisection
+  // puts a rounding error inside or outside: excluding a margin keeps the cost continuous.
+  const double edge = 1e-6 * T;
+  for (double t : realRoots(derivative(r), 0.0, T)) {
+    if (t <= edge || t >= T - edge) continue;
+    double slope = 0.0;
+    const double value = penalty.radiusRangeTerm(evaluatePolynomial(r, t), slope);
+    if (value == 0.0 && slope == 0.0) continue;
+    const double omega = T / K;
+    cost += omega * value;
+    if (samples) samples->radius += omega * value;
+    double tk = 1.0;
+    for (int k = 0; k < 6; ++k, tk *= t) gc(k, 3) += omega * slope * tk;
+    gT += value / K;
+  }
+}
+
 }  // namespace
 
 double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdown* breakdown) {
@@ -164,6 +191,8 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
     Eigen::Matrix<double, 6, 4> gc = Eigen::Matrix<double, 6, 4>::Zero();
     double gT = 0.0;
     samplePiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples, cost, gc, gT);
+    radiusExtremaPiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples, cost, gc,
+                       gT);
     partialCoeffs_.middleRows<6>(6 * i) += gc;
     partialTimes_(i) += gT;
   }
@@ -182,6 +211,11 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
     Eigen::Map<Eigen::Vector3d>(grad + pieces_ + 3 * i) = gradWaypoints_.col(i).head<3>();
   if (radiusFree_)
     for (int i = 0; i < n; ++i) grad[pieces_ + 3 * n + i] = gradWaypoints_(3, i);
+  for (int i : settings_.pinnedWaypoints) {
+    if (i < 0 || i >= n) continue;
+    Eigen::Map<Eigen::Vector3d>(grad + pieces_ + 3 * i).setZero();
+    if (radiusFree_) grad[pieces_ + 3 * n + i] = 0.0;
+  }
   return cost;
 }
 

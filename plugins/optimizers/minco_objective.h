@@ -4,6 +4,7 @@
 // SORR integrated with trapezoid weights; variables are the unconstrained time variables tau
 // (one per piece), the interior positions and, when the radius is free, the interior radii.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/trajectory.h"
 #include "plugins/optimizers/minco.h"
@@ -21,6 +22,10 @@ struct ObjectiveSettings {
   double positionEnergyWeight = 1.0, radiusEnergyWeight = 1.0;
   /** The sample integrand (limits, weights, safety, SORR). */
   SamplePenalty penalty;
+  /** Interior waypoints held where they start (pins of a repair, warm_start.h): their gradient
+   *  is zero, so L-BFGS never moves them (its directions are built from gradient differences
+   *  and steps, both zero in those coordinates). */
+  std::vector<int> pinnedWaypoints;
 };
 
 /** Cost split for reporting. */

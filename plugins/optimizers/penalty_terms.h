@@ -102,6 +102,17 @@ class SamplePenalty {
   double evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown = nullptr,
                   bool* active = nullptr) const;
 
+  /** Only the radius-range term at radius r (zero unless radiusFree); its slope d/dr. */
+  double radiusRangeTerm(double r, double& slope) const {
+    slope = 0.0;
+    if (!radiusFree) return 0.0;
+    double up = 0.0, down = 0.0;
+    const double value =
+        bound(r - rMax, weights.radiusRange, up) + bound(rMin - r, weights.radiusRange, down);
+    slope = up - down;
+    return value;
+  }
+
   /** Only the full-shape safety term (exposed for tests and benchmarks). */
   double safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP,
                     double& dR, Eigen::Vector3d& dA, bool* queriedBody = nullptr) const;

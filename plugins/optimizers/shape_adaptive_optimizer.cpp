@@ -2,12 +2,15 @@
 
 #include <lbfgs.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "plugins/optimizers/limit_guard.h"
+#include "plugins/optimizers/radius_reshape.h"
 #include "plugins/optimizers/time_map.h"
 
 namespace morphplan {
@@ -43,6 +46,12 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.maxIterations = params.getInt("max_iterations", o.maxIterations, 0, 1000000);
   o.radiusVariableScale = params.getPositive("radius_variable_scale", o.radiusVariableScale);
   o.timeScaling = params.getBool("initial_time_scaling", o.timeScaling);
+  o.limitGuard = params.getBool("limit_guard", o.limitGuard);
+  o.limitGuardTolerance = params.getPositive("limit_guard_tolerance", o.limitGuardTolerance, true);
+  o.radiusRangeInset = params.getPositive("radius_range_inset_m", o.radiusRangeInset, true);
+  if (o.radiusRangeInset >= 0.01)
+    throw InputError(params.context() + ".radius_range_inset_m",
+                     "must be < 0.01 m (a fraction of the range)");
   const std::string ls =
       params.getChoice("line_search", "backtracking_wolfe",
                        {"more_thuente", "backtracking_wolfe", "backtracking_strong_wolfe", "armijo"});
@@ -69,11 +78,18 @@ TrajectoryOptimizerPtr ShapeAdaptiveOptimizer::withPenaltiesRaised(double factor
   return std::make_unique<ShapeAdaptiveOptimizer>(std::move(raised));
 }
 
+TrajectoryOptimizerPtr ShapeAdaptiveOptimizer::withPins(const std::vector<PathPin>& pins) const {
+  ShapeAdaptiveOptions pinned = options_;
+  pinned.pins = pins;
+  return std::make_unique<ShapeAdaptiveOptimizer>(std::move(pinned));
+}
+
 MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,
                              const FrontEndResult& frontEnd, Eigen::VectorXd& x0) {
   WarmStartOptions wso = options.warmStart;
   wso.fallbackSpeed = 0.5 * problem.limits.maxVel;
-  WarmStart ws = makeWarmStart(frontEnd, wso);
+  std::vector<int> pinned;
+  WarmStart ws = makePinnedWarmStart(frontEnd, wso, options.pins, pinned);
   const int pieces = static_cast<int>(ws.durations.size());
   const bool radiusFree = problem.radiusMode == RadiusMode::Adaptive;
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
@@ -90,6 +106,7 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   ObjectiveSettings settings;
   settings.samplesPerPiece = options.samplesPerPiece;
   settings.timeWeight = options.timeWeight;
+  settings.pinnedWaypoints = pinned;
   SamplePenalty& pen = settings.penalty;
   pen.kind = options.penalty;
   pen.epsilon = options.penaltyEpsilon;
@@ -108,8 +125,11 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   pen.maxAcc = problem.limits.maxAcc;
   pen.maxRadiusRate = problem.limits.maxRadiusRate;
   pen.maxRadiusAcc = problem.limits.maxRadiusAcc;
-  pen.rMin = lo;
-  pen.rMax = hi;
+  // The inset keeps the penalty's soft violations inside the true range; the limit guard is the
+  // exact gate (limit_guard.h). Capped at a quarter of the range for very narrow ranges.
+  const double inset = std::min(options.radiusRangeInset, 0.25 * (hi - lo));
+  pen.rMin = lo + inset;
+  pen.rMax = hi - inset;
   pen.sorrReference = problem.robot ? problem.robot->maxRadius() : hi;
   pen.radiusFree = radiusFree;
   pen.margin = problem.safetyMargin;
@@ -202,6 +222,38 @@ void describeRun(std::ostream& msg, int ret, const SolverContext& ctx, const Min
     msg << "; converged (tolerance)";
   else if (ret == LBFGSERR_MAXIMUMITERATION)
     msg << "; stopped at the iteration cap " << options.maxIterations;
+}
+
+// The exact-extrema gate (limit_guard.h) on the solution x; its work goes into the message.
+// Where the radius left its range, the radius waypoints are first moved back (radius_reshape.h),
+// which leaves at most a small overshoot for the guard's affine map.
+PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,
+                                MincoObjective& objective, double* x, std::ostream& msg) {
+  LimitGuardSettings settings;
+  settings.rMin = problem.lowerRadius();
+  settings.rMax = problem.upperRadius();
+  settings.radiusFree = problem.radiusMode == RadiusMode::Adaptive;
+  settings.limits = problem.limits;
+  settings.dynamicTolerance = options.limitGuardTolerance;
+  PiecewiseTrajectory trajectory = objective.trajectory(x);
+  const TrajectoryExtrema e = trajectoryExtrema(trajectory);
+  if (settings.radiusFree && (e.minRadius < settings.rMin || e.maxRadius > settings.rMax)) {
+    const SamplePenalty& pen = objective.settings().penalty;
+    const RadiusReshape reshape = reshapeRadius(objective, x, pen.rMin, pen.rMax);
+    if (reshape.moves > 0) {
+      trajectory = objective.trajectory(x);
+      msg << "; limit guard: radius [" << e.minRadius << ", " << e.maxRadius << "] m, " << reshape.moves
+          << " radius waypoint move(s) into [" << pen.rMin << ", " << pen.rMax << "] m in " << reshape.rounds
+          << " round(s)";
+    }
+  }
+  const LimitGuardReport report = enforceLimits(trajectory, settings);
+  if (report.radiusScale != 1.0)
+    msg << "; limit guard: radius range [" << report.before.minRadius << ", " << report.before.maxRadius
+        << "] m mapped into [" << report.after.minRadius << ", " << report.after.maxRadius << "] m";
+  if (report.timeDilation != 1.0) msg << "; limit guard: time dilated by " << report.timeDilation;
+  if (!report.note.empty()) msg << "; limit guard: " << report.note;
+  return trajectory;
 }
 
 }  // namespace
@@ -315,7 +367,8 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
     msg << "; stopped at the wall-clock budget " << problem.timeBudgetS
         << " s before the tolerances or the iteration cap (safety cap; not reached on normal inputs)";
   } else {
-    result.trajectory = objective.trajectory(x);
+    result.trajectory =
+        options_.limitGuard ? guardLimits(problem, options_, objective, x, msg) : objective.trajectory(x);
     result.status = PlanStatus::Success;
   }
   lbfgs_free(x);

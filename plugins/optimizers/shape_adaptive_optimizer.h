@@ -3,6 +3,7 @@
 // any front-end, the objective of minco_objective.h, solved by L-BFGS (libLBFGS) within the
 // problem's time budget. Radius optimised (adaptive) or held (max_size, min_size, fixed).
 #include <string>
+#include <vector>
 
 #include "core/params.h"
 #include "plugins/api/optimizer.h"
@@ -52,6 +53,17 @@ struct ShapeAdaptiveOptions {
   int lineSearch = 2;
   /** [initial_time_scaling]: 1-D search of a uniform time scale of the warm start first. */
   bool timeScaling = false;
+  /** [limit_guard]: after the solver, the exact-extrema gate of limit_guard.h moves the
+   *  trajectory inside every limit the verifier checks (radius range, v, a, r', r''). */
+  bool limitGuard = true;
+  /** [limit_guard_tolerance]: the guard holds the dynamic limits to L (1 + tolerance); 0.05 is
+   *  the verifier's own tolerance (VerificationOptions::dynamicTolerance). */
+  double limitGuardTolerance = 0.05;
+  /** [radius_range_inset_m]: the radius-range penalty aims at [r_min + inset, r_max - inset],
+   *  so that the soft penalty's small violations stay inside the true range (m, >= 0). */
+  double radiusRangeInset = 5e-4;
+  /** Points the trajectory must pass through (set by withPins, not a YAML key). */
+  std::vector<PathPin> pins;
 
   /** Reads and validates every key once (unknown ones are rejected by the registry's
    *  Params::finish). */
@@ -74,6 +86,9 @@ class ShapeAdaptiveOptimizer : public TrajectoryOptimizer {
   ObjectiveWeights objectiveWeights() const override;
   /** The same options with penalty_scale multiplied by `factor`. */
   TrajectoryOptimizerPtr withPenaltiesRaised(double factor) const override;
+  /** The same options with `pins` as hard waypoints (makePinnedWarmStart, pinned in the
+   *  objective). */
+  TrajectoryOptimizerPtr withPins(const std::vector<PathPin>& pins) const override;
   /** Options in use. */
   const ShapeAdaptiveOptions& options() const { return options_; }
 

@@ -2,8 +2,10 @@
 // Turns any front-end result into the optimizer's initial guess: interior waypoints and piece
 // durations at a chosen piece count, resampled in time along the front-end path.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/frontend_result.h"
+#include "plugins/api/optimizer.h"
 
 namespace morphplan {
 
@@ -29,5 +31,14 @@ struct WarmStartOptions {
  *  where the front-end gives velocities, linear otherwise. Radii are taken as given (the caller
  *  overrides them in the fixed modes). InputError when fewer than two waypoints. */
 WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& options);
+
+/** The warm start through `pins` (the repair of a retry, plugins/api/optimizer.h): each pin is
+ *  placed at the point of the front-end path nearest to it, the path is split there, each part
+ *  is resampled by makeWarmStart (at least one piece each) and the pin becomes the interior
+ *  waypoint between the parts, at the front-end's time of that point. `pinned` receives the
+ *  pins' waypoint indices (columns of the result), ascending. Pins at the path's ends, or
+ *  within 1 mm of arc length of another pin, are dropped. */
+WarmStart makePinnedWarmStart(const FrontEndResult& result, const WarmStartOptions& options,
+                              const std::vector<PathPin>& pins, std::vector<int>& pinned);
 
 }  // namespace morphplan

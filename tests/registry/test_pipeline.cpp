@@ -91,6 +91,7 @@ TEST(PipelineRetry, DefaultsAreTheFormerBehaviour) {
   EXPECT_EQ(cfg.retry.maxRetries, 2);
   EXPECT_DOUBLE_EQ(cfg.retry.weightFactor, 10.0);
   EXPECT_TRUE(cfg.retry.widenMarginOnCollision);
+  EXPECT_TRUE(cfg.retry.pinOnCollision);
   const PipelineConfig empty = loadPipeline(writeTemp("empty_retry.yaml", "retry: {}\n"));
   EXPECT_EQ(empty.retry.maxRetries, 2);
 }
@@ -102,6 +103,11 @@ TEST(PipelineRetry, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(cfg.retry.weightFactor, 3.5);
   EXPECT_FALSE(cfg.retry.widenMarginOnCollision);
   EXPECT_EQ(loadPipeline(writeTemp("retry0.yaml", "retry: {max_retries: 0}\n")).retry.maxRetries, 0);
+  EXPECT_FALSE(
+      loadPipeline(writeTemp("nopin.yaml", "retry: {pin_on_collision: false}\n")).retry.pinOnCollision);
+  EXPECT_NE(
+      errorOf(writeTemp("pinbad.yaml", "retry: {pin_on_collision: 2}\n")).find("retry.pin_on_collision"),
+      std::string::npos);
 }
 
 TEST(PipelineRetry, BadValuesAndUnknownKeysNameTheKey) {
