@@ -10,7 +10,6 @@
 
 #include "core/errors.h"
 #include "plugins/optimizers/limit_guard.h"
-#include "plugins/optimizers/radius_reshape.h"
 #include "plugins/optimizers/time_map.h"
 
 namespace morphplan {
@@ -48,6 +47,7 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.timeScaling = params.getBool("initial_time_scaling", o.timeScaling);
   o.limitGuard = params.getBool("limit_guard", o.limitGuard);
   o.limitGuardTolerance = params.getPositive("limit_guard_tolerance", o.limitGuardTolerance, true);
+  o.radiusPolishFactor = params.getPositive("radius_polish_factor", o.radiusPolishFactor);
   o.radiusRangeInset = params.getPositive("radius_range_inset_m", o.radiusRangeInset, true);
   if (o.radiusRangeInset >= 0.01)
     throw InputError(params.context() + ".radius_range_inset_m",
@@ -224,29 +224,15 @@ void describeRun(std::ostream& msg, int ret, const SolverContext& ctx, const Min
     msg << "; stopped at the iteration cap " << options.maxIterations;
 }
 
-// The exact-extrema gate (limit_guard.h) on the solution x; its work goes into the message.
-// Where the radius left its range, the radius waypoints are first moved back (radius_reshape.h),
-// which leaves at most a small overshoot for the guard's affine map.
+// The exact-extrema gate (limit_guard.h) on a solved trajectory; its work goes into the message.
 PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,
-                                MincoObjective& objective, double* x, std::ostream& msg) {
+                                PiecewiseTrajectory trajectory, std::ostream& msg) {
   LimitGuardSettings settings;
   settings.rMin = problem.lowerRadius();
   settings.rMax = problem.upperRadius();
   settings.radiusFree = problem.radiusMode == RadiusMode::Adaptive;
   settings.limits = problem.limits;
   settings.dynamicTolerance = options.limitGuardTolerance;
-  PiecewiseTrajectory trajectory = objective.trajectory(x);
-  const TrajectoryExtrema e = trajectoryExtrema(trajectory);
-  if (settings.radiusFree && (e.minRadius < settings.rMin || e.maxRadius > settings.rMax)) {
-    const SamplePenalty& pen = objective.settings().penalty;
-    const RadiusReshape reshape = reshapeRadius(objective, x, pen.rMin, pen.rMax);
-    if (reshape.moves > 0) {
-      trajectory = objective.trajectory(x);
-      msg << "; limit guard: radius [" << e.minRadius << ", " << e.maxRadius << "] m, " << reshape.moves
-          << " radius waypoint move(s) into [" << pen.rMin << ", " << pen.rMax << "] m in " << reshape.rounds
-          << " round(s)";
-    }
-  }
   const LimitGuardReport report = enforceLimits(trajectory, settings);
   if (report.radiusScale != 1.0)
     msg << "; limit guard: radius range [" << report.before.minRadius << ", " << report.before.maxRadius
@@ -254,6 +240,33 @@ PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdapt
   if (report.timeDilation != 1.0) msg << "; limit guard: time dilated by " << report.timeDilation;
   if (!report.note.empty()) msg << "; limit guard: " << report.note;
   return trajectory;
+}
+
+// Whether the exact radius range of x leaves [r_min, r_max] (adaptive only).
+bool radiusOutside(const PlanningProblem& problem, MincoObjective& objective, const double* x) {
+  if (problem.radiusMode != RadiusMode::Adaptive) return false;
+  const TrajectoryExtrema e = trajectoryExtrema(objective.trajectory(x));
+  return e.minRadius < problem.lowerRadius() || e.maxRadius > problem.upperRadius();
+}
+
+// L-BFGS on `objective` from x (unscaled, overwritten with the result); the libLBFGS status.
+int runSolver(MincoObjective& objective, double* x, const PlanningProblem& problem,
+              const ShapeAdaptiveOptions& options, SolverContext& ctx) {
+  const int n = objective.dimension();
+  lbfgs_parameter_t param = solverParameters(options);
+  ctx.objective = &objective;
+  ctx.scale = Eigen::VectorXd::Ones(n);
+  // Diagonal scaling of the radius variables (the solver sees r / scale): their range
+  // (0.08 m) and curvature differ from the positions' by orders of magnitude.
+  if (problem.radiusMode == RadiusMode::Adaptive && objective.pieceCount() > 1)
+    ctx.scale.tail(objective.pieceCount() - 1).setConstant(options.radiusVariableScale);
+  ctx.xBuffer.resize(n);
+  ctx.gBuffer.resize(n);
+  for (int i = 0; i < n; ++i) x[i] /= ctx.scale(i);
+  lbfgsfloatval_t fx = 0.0;
+  const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
+  for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
+  return ret;
 }
 
 }  // namespace
@@ -324,34 +337,40 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
 
   if (options_.timeScaling) scaleTimes(objective, x0);
 
-  lbfgs_parameter_t param = solverParameters(options_);
-
   lbfgsfloatval_t* x = lbfgs_malloc(n);
   if (!x) {
     result.message = "out of memory";
     return result;
   }
   SolverContext ctx;
-  ctx.objective = &objective;
   ctx.start = t0;
   ctx.budget = problem.timeBudgetS;
-  ctx.scale = Eigen::VectorXd::Ones(n);
-  // Diagonal scaling of the radius variables (the solver sees r / scale): their range
-  // (0.08 m) and curvature differ from the positions' by orders of magnitude.
-  if (problem.radiusMode == RadiusMode::Adaptive && objective.pieceCount() > 1)
-    ctx.scale.tail(objective.pieceCount() - 1).setConstant(options_.radiusVariableScale);
-  ctx.xBuffer.resize(n);
-  ctx.gBuffer.resize(n);
-  for (int i = 0; i < n; ++i) x[i] = x0(i) / ctx.scale(i);
-  lbfgsfloatval_t fx = 0.0;
-  const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
-
-  const bool usable = isUsableExit(ret);
-  for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
+  for (int i = 0; i < n; ++i) x[i] = x0(i);
+  const int ret = runSolver(objective, x, problem, options_, ctx);
+  bool usable = isUsableExit(ret);
+  std::ostringstream polishMsg;
+  // The soft safety term can push the radius far outside its range (rim points moving away from
+  // an obstacle over or under the ring), and raising every weight keeps that balance. The
+  // polish re-solves from the solution with only the radius-range weight raised, so the whole
+  // trajectory (positions too) makes room for a radius inside its range.
+  if (usable && !ctx.timedOut && options_.limitGuard && options_.radiusPolishFactor > 1.0 &&
+      radiusOutside(problem, objective, x)) {
+    ShapeAdaptiveOptions polish = options_;
+    polish.weights.radiusRange *= options_.radiusPolishFactor;
+    Eigen::VectorXd unused;
+    MincoObjective stiff = makeObjective(problem, polish, warmStart, unused);
+    const int before = ctx.iterations;
+    const int polishRet = runSolver(stiff, x, problem, polish, ctx);
+    usable = isUsableExit(polishRet);
+    polishMsg << "; radius polish (radius-range weight x" << options_.radiusPolishFactor << "): lbfgs status "
+              << polishRet << " after " << ctx.iterations << " iterations";
+    ctx.iterations += before;
+  }
   ObjectiveBreakdown breakdown;
   const double cost = objective.evaluate(x, nullptr, &breakdown);
   std::ostringstream msg;
   describeRun(msg, ret, ctx, objective, breakdown, cost, options_);
+  msg << polishMsg.str();
   result.iterations = ctx.iterations;
   result.cost = cost;
   if (!usable || !std::isfinite(cost) || ctx.nonFinite) {
@@ -367,8 +386,8 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
     msg << "; stopped at the wall-clock budget " << problem.timeBudgetS
         << " s before the tolerances or the iteration cap (safety cap; not reached on normal inputs)";
   } else {
-    result.trajectory =
-        options_.limitGuard ? guardLimits(problem, options_, objective, x, msg) : objective.trajectory(x);
+    result.trajectory = options_.limitGuard ? guardLimits(problem, options_, objective.trajectory(x), msg)
+                                            : objective.trajectory(x);
     result.status = PlanStatus::Success;
   }
   lbfgs_free(x);

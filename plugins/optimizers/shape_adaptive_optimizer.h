@@ -59,6 +59,9 @@ struct ShapeAdaptiveOptions {
   /** [limit_guard_tolerance]: the guard holds the dynamic limits to L (1 + tolerance); 0.05 is
    *  the verifier's own tolerance (VerificationOptions::dynamicTolerance). */
   double limitGuardTolerance = 0.05;
+  /** [radius_polish_factor]: when the solved radius leaves its range (exact extrema), L-BFGS is
+   *  run again from the solution with weight_radius_range times this (> 0; <= 1 disables). */
+  double radiusPolishFactor = 100.0;
   /** [radius_range_inset_m]: the radius-range penalty aims at [r_min + inset, r_max - inset],
    *  so that the soft penalty's small violations stay inside the true range (m, >= 0). */
   double radiusRangeInset = 5e-4;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/scene_generator.h"
 #include "pipeline/attempt_repair.h"
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/plan_pipeline.h"
@@ -121,6 +122,25 @@ TEST(AttemptRepair, PinIsTheFreeFrontEndPointNearestTheContact) {
   EXPECT_TRUE(addPin(pins, *pin));
   EXPECT_FALSE(addPin(pins, PathPin{pin->position + Eigen::Vector3d(0.01, 0, 0), 0.131}));
   EXPECT_EQ(pins.size(), 1u);
+}
+
+// Regression (issue #13, "failed without repair"): Table I scene narrow_gaps seed 5645 (the
+// bench's full size), max_size. The first attempt collides at t = 21.8 s; one retry with raised
+// weights and a wider margin collides again at the same place, the pinned retry verifies.
+TEST(AttemptRepair, RegressionNarrowGaps5645MaxSizeVerifiesAfterOnePinnedRetry) {
+  const std::uint64_t seed = 5645;
+  const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", seed));
+  PipelineConfig cfg = test::shippedPipeline("max_size.yaml");
+  cfg.retry.maxRetries = 1;
+  const PlanningProblem p = test::makeProblem(scene, cfg, seed);
+  const PluginRegistry registry = makeBuiltinRegistry();
+  const PlanRunResult pinned = runPlanPipeline(p, cfg, registry);
+  EXPECT_TRUE(pinned.success()) << pinned.record.message;
+  EXPECT_EQ(pinned.record.attempts, 2);
+  cfg.retry.pinOnCollision = false;
+  const PlanRunResult unpinned = runPlanPipeline(p, cfg, registry);
+  EXPECT_EQ(unpinned.record.status, PlanStatus::VerificationFailed);
+  EXPECT_EQ(unpinned.verification.failedCheck, "collision") << unpinned.record.message;
 }
 
 }  // namespace

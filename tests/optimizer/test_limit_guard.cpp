@@ -196,5 +196,28 @@ TEST(LimitGuard, OptimisedPlansOnRandomScenesHoldEveryLimitAt1ms) {
   EXPECT_GE(checked, 20);
 }
 
+// Regression (issue #13, "failed by a hair"): Table I scene narrow_gaps seed 5741 (full size),
+// adaptive, ended `radius_range (radius 0.2121 outside [0.1310, 0.2110] m)` after every retry.
+// With the guard (polish, map, dilation) it verifies and holds every limit at 1 ms; without, the
+// same failure.
+TEST(LimitGuard, RegressionNarrowGaps5741RadiusRangeVerifies) {
+  const std::uint64_t seed = 5741;
+  const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", seed));
+  PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
+  const PlanningProblem p = test::makeProblem(scene, cfg, seed);
+  const PluginRegistry registry = makeBuiltinRegistry();
+  const PlanRunResult run = runPlanPipeline(p, cfg, registry);
+  ASSERT_TRUE(run.success()) << run.record.message;
+  LimitGuardSettings s;
+  s.rMin = p.lowerRadius();
+  s.rMax = p.upperRadius();
+  s.limits = p.limits;
+  s.dynamicTolerance = 0.05;
+  EXPECT_EQ(violationAt1ms(run.record.trajectory, s), "");
+  cfg.optimizer.params["limit_guard"] = false;
+  const PlanRunResult unguarded = runPlanPipeline(p, cfg, registry);
+  EXPECT_EQ(unguarded.verification.failedCheck, "radius_range") << unguarded.record.message;
+}
+
 }  // namespace
 }  // namespace morphplan
