@@ -147,15 +147,21 @@ class AttemptLoop {
       TrajectoryOptimizerPtr raised =
           attempt > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, attempt)) : nullptr;
       const bool widen = attempt > 0 && collided && retry.widenMarginOnCollision && problem_.collision.field;
-      // The repair: pinned to the front-end path at every contact so far (attempt_repair.h).
-      TrajectoryOptimizerPtr pinned =
-          attempt > 0 && !pins_.empty() ? (raised ? *raised : base).withPins(pins_) : nullptr;
+      // The repair: pinned to the front-end path at every contact so far (attempt_repair.h), once
+      // a contact repeats (within 1 m of an earlier one: the stiffer retry re-converged to it)
+      // and always on the last retry; a first retry is the unpinned stiffer one, which keeps
+      // the trajectories (and costs) of plans it already repairs.
+      const bool usePins = attempt > 0 && !pins_.empty() && (repeated_ || attempt == retry.maxRetries);
+      TrajectoryOptimizerPtr pinned = usePins ? (raised ? *raised : base).withPins(pins_) : nullptr;
       // An optimizer without a stiffer variant would only repeat itself on an unchanged problem.
       if (attempt > 0 && !raised && !widen && !pinned) break;
       TrajectoryOptimizer& optimizer = pinned ? *pinned : raised ? *raised : base;
       const PlanningProblem attemptP = attemptProblem(problem_, cfg_, attempt, remaining, widen);
       const Outcome outcome = runAttempt(optimizer, attemptP);
       if (outcome == Outcome::Collided && retry.pinOnCollision) {
+        for (const Eigen::Vector3d& c : contacts_)
+          repeated_ = repeated_ || (c - run_.verification.position).norm() < 1.0;
+        contacts_.push_back(run_.verification.position);
         const std::optional<PathPin> pin = pinForCollision(attemptP, run_.record.frontend, run_.verification);
         if (pin) addPin(pins_, *pin);
         if (options_.verbose)
@@ -224,6 +230,9 @@ class AttemptLoop {
   VerificationOptions verification_;
   /** The repair's pins, one per contact so far. */
   std::vector<PathPin> pins_;
+  /** Contact positions so far, and whether one repeated within 1 m. */
+  std::vector<Eigen::Vector3d> contacts_;
+  bool repeated_ = false;
   double optimizerTime_ = 0.0, verifyTime_ = 0.0;
 };
 

@@ -78,17 +78,23 @@ PiecewiseTrajectory dilateTime(const PiecewiseTrajectory& trajectory, double s) 
 
 namespace {
 
+// The affine map's target range for extrema e (a violated side lands 1 nm inside its bound).
+void mapTarget(const TrajectoryExtrema& e, const LimitGuardSettings& s, double& lo, double& hi,
+               double& scale) {
+  lo = e.minRadius < s.rMin ? s.rMin + 1e-9 : e.minRadius;
+  hi = e.maxRadius > s.rMax ? s.rMax - 1e-9 : e.maxRadius;
+  const double span = e.maxRadius - e.minRadius;
+  scale = span > 0.0 ? std::max(0.0, hi - lo) / span : 0.0;
+}
+
 // The affine radius map [min, max] -> [max(min, rMin), min(max, rMax)]: the side that is inside
 // stays where it is, so an overshoot above r_max only shrinks the body (never a new contact).
 // Returns the slope, or 1 when nothing is outside or the map would move a boundary radius too far.
 double mapRadius(PiecewiseTrajectory& trajectory, const TrajectoryExtrema& e, const LimitGuardSettings& s,
                  std::string& note) {
   if (e.minRadius >= s.rMin && e.maxRadius <= s.rMax) return 1.0;
-  // A violated side lands a nanometre inside its bound, so rounding cannot leave it outside.
-  const double lo = e.minRadius < s.rMin ? s.rMin + 1e-9 : e.minRadius;
-  const double hi = e.maxRadius > s.rMax ? s.rMax - 1e-9 : e.maxRadius;
-  const double span = e.maxRadius - e.minRadius;
-  const double scale = span > 0.0 ? std::max(0.0, hi - lo) / span : 0.0;
+  double lo = 0.0, hi = 0.0, scale = 1.0;
+  mapTarget(e, s, lo, hi, scale);
   auto mapped = [&](double r) { return lo + scale * (r - e.minRadius); };
   const double T = trajectory.duration();
   const double r0 = trajectory.evaluate(0.0)(3), r1 = trajectory.evaluate(T)(3);
@@ -128,6 +134,18 @@ bool inside(const TrajectoryExtrema& e, const LimitGuardSettings& s) {
 }
 
 }  // namespace
+
+double radiusMapReach(const PiecewiseTrajectory& trajectory, const LimitGuardSettings& settings) {
+  if (trajectory.empty() || !settings.radiusFree) return 0.0;
+  const TrajectoryExtrema e = trajectoryExtrema(trajectory);
+  if (e.minRadius >= settings.rMin && e.maxRadius <= settings.rMax) return 0.0;
+  double lo = 0.0, hi = 0.0, scale = 1.0;
+  mapTarget(e, settings, lo, hi, scale);
+  auto mapped = [&](double r) { return lo + scale * (r - e.minRadius); };
+  const double r0 = trajectory.evaluate(0.0)(3), r1 = trajectory.evaluate(trajectory.duration())(3);
+  return std::max({settings.rMin - e.minRadius, e.maxRadius - settings.rMax, std::abs(mapped(r0) - r0),
+                   std::abs(mapped(r1) - r1)});
+}
 
 LimitGuardReport enforceLimits(PiecewiseTrajectory& trajectory, const LimitGuardSettings& settings) {
   LimitGuardReport report;

@@ -58,6 +58,10 @@ struct LimitGuardReport {
  *  ends moving (it would change those boundary velocities). */
 LimitGuardReport enforceLimits(PiecewiseTrajectory& trajectory, const LimitGuardSettings& settings);
 
+/** How far the guard's radius map would move the trajectory: the larger of the radius range's
+ *  excess beyond [rMin, rMax] and the shift of either boundary radius, m (0 when inside). */
+double radiusMapReach(const PiecewiseTrajectory& trajectory, const LimitGuardSettings& settings);
+
 /** `trajectory` with every duration times s (> 0): sigma_new(t) = sigma(t / s). */
 PiecewiseTrajectory dilateTime(const PiecewiseTrajectory& trajectory, double s);
 

@@ -242,11 +242,14 @@ PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdapt
   return trajectory;
 }
 
-// Whether the exact radius range of x leaves [r_min, r_max] (adaptive only).
-bool radiusOutside(const PlanningProblem& problem, MincoObjective& objective, const double* x) {
+// Whether the radius of x leaves its range by more than the guard's map should repair: the
+// excess or a boundary radius shift beyond LimitGuardSettings::maxBoundaryRadiusShift (1 mm).
+bool radiusNeedsPolish(const PlanningProblem& problem, MincoObjective& objective, const double* x) {
   if (problem.radiusMode != RadiusMode::Adaptive) return false;
-  const TrajectoryExtrema e = trajectoryExtrema(objective.trajectory(x));
-  return e.minRadius < problem.lowerRadius() || e.maxRadius > problem.upperRadius();
+  LimitGuardSettings settings;
+  settings.rMin = problem.lowerRadius();
+  settings.rMax = problem.upperRadius();
+  return radiusMapReach(objective.trajectory(x), settings) > settings.maxBoundaryRadiusShift;
 }
 
 // L-BFGS on `objective` from x (unscaled, overwritten with the result); the libLBFGS status.
@@ -354,7 +357,7 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
   // polish re-solves from the solution with only the radius-range weight raised, so the whole
   // trajectory (positions too) makes room for a radius inside its range.
   if (usable && !ctx.timedOut && options_.limitGuard && options_.radiusPolishFactor > 1.0 &&
-      radiusOutside(problem, objective, x)) {
+      radiusNeedsPolish(problem, objective, x)) {
     ShapeAdaptiveOptions polish = options_;
     polish.weights.radiusRange *= options_.radiusPolishFactor;
     Eigen::VectorXd unused;

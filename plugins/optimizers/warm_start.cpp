@@ -97,59 +97,51 @@ PathPlace placeOf(const std::vector<Waypoint>& w, const std::vector<double>& arc
 WarmStart makePinnedWarmStart(const FrontEndResult& result, const WarmStartOptions& options,
                               const std::vector<PathPin>& pins, std::vector<int>& pinned) {
   pinned.clear();
+  WarmStart ws = makeWarmStart(result, options);
   const auto& w = result.waypoints;
-  if (pins.empty() || w.size() < 2) return makeWarmStart(result, options);
-  std::vector<double> arc(w.size(), 0.0);
-  for (std::size_t i = 1; i < w.size(); ++i) arc[i] = arc[i - 1] + (w[i].p - w[i - 1].p).norm();
-  const double tolerance = 1e-3;
-  std::vector<PathPlace> places;
-  for (const PathPin& pin : pins) places.push_back(placeOf(w, arc, pin));
-  std::sort(places.begin(), places.end(),
-            [](const PathPlace& a, const PathPlace& b) { return a.arc < b.arc; });
-  std::vector<PathPlace> kept;
-  for (const PathPlace& p : places)
-    if (p.arc > tolerance && p.arc < arc.back() - tolerance &&
-        (kept.empty() || p.arc > kept.back().arc + tolerance))
-      kept.push_back(p);
-  if (kept.empty()) return makeWarmStart(result, options);
-
-  // The parts between consecutive places: the front-end's own waypoints strictly between them,
-  // bracketed by the places' points.
-  WarmStartOptions partOptions = options;
-  partOptions.minPieces = 1;
-  std::vector<Eigen::Vector4d> waypoints;
-  std::vector<double> durations;
-  std::size_t next = 1;
-  Waypoint from = w.front();
-  for (std::size_t k = 0; k <= kept.size(); ++k) {
-    const bool last = k == kept.size();
-    const double until = last ? std::numeric_limits<double>::infinity() : kept[k].arc - 1e-9;
-    FrontEndResult part = result;
-    part.waypoints = {from};
-    while (next + 1 < w.size() && arc[next] < until) part.waypoints.push_back(w[next++]);
-    if (last) {
-      part.waypoints.push_back(w.back());
-    } else {
-      part.waypoints.push_back(kept[k].point);
-      // Waypoints the place passed over (within 1 nm of it) are dropped with it.
-      while (next + 1 < w.size() && arc[next] <= kept[k].arc + 1e-9) ++next;
+  if (pins.empty() || w.size() < 2) return ws;
+  const std::size_t n = w.size();
+  std::vector<double> arc(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (w[i].p - w[i - 1].p).norm();
+  // The warm start's own clock (makeWarmStart): front-end times when they increase, else arc
+  // length at the fallback speed.
+  bool timesUsable = true;
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(w[i].t > w[i - 1].t) || !std::isfinite(w[i].t)) timesUsable = false;
+  const double speed = std::max(1e-3, options.fallbackSpeed);
+  for (const PathPin& pin : pins) {
+    const PathPlace place = placeOf(w, arc, pin);
+    const double t = timesUsable ? place.point.t - w[0].t : place.arc / speed;
+    // The piece [t0, t1] that contains the pin's time: split it there, or where the pin is
+    // within a quarter piece of an interior waypoint, that waypoint becomes the pin (no piece
+    // shorter than a quarter of its neighbours).
+    const int m = static_cast<int>(ws.durations.size());
+    double t0 = 0.0;
+    int k = 0;
+    while (k + 1 < m && t0 + ws.durations(k) < t) t0 += ws.durations(k++);
+    const double d = ws.durations(k), u = (t - t0) / d;
+    const Eigen::Vector4d q = (Eigen::Vector4d() << pin.position, pin.radius).finished();
+    int index = -1;
+    if (u < 0.25 && k > 0) {
+      index = k - 1;
+    } else if (u > 0.75 && k + 1 < m) {
+      index = k;
+    } else if (u >= 0.25 && u <= 0.75) {
+      Eigen::Matrix4Xd waypoints(4, m);
+      waypoints << ws.waypoints.leftCols(k), q, ws.waypoints.rightCols(m - 1 - k);
+      Eigen::VectorXd durations(m + 1);
+      durations << ws.durations.head(k), u * d, (1.0 - u) * d, ws.durations.tail(m - 1 - k);
+      ws.waypoints = waypoints;
+      ws.durations = durations;
+      for (int& i : pinned) i += i >= k ? 1 : 0;
+      index = k;
     }
-    const WarmStart ws = makeWarmStart(part, partOptions);
-    for (Eigen::Index i = 0; i < ws.waypoints.cols(); ++i) waypoints.push_back(ws.waypoints.col(i));
-    for (Eigen::Index i = 0; i < ws.durations.size(); ++i) durations.push_back(ws.durations(i));
-    if (!last) {
-      pinned.push_back(static_cast<int>(waypoints.size()));
-      waypoints.push_back((Eigen::Vector4d() << kept[k].point.p, kept[k].point.r).finished());
-      from = kept[k].point;
-    }
+    if (index < 0 || std::find(pinned.begin(), pinned.end(), index) != pinned.end()) continue;
+    ws.waypoints.col(index) = q;
+    pinned.push_back(index);
   }
-  WarmStart out;
-  out.waypoints.resize(4, static_cast<Eigen::Index>(waypoints.size()));
-  for (std::size_t i = 0; i < waypoints.size(); ++i)
-    out.waypoints.col(static_cast<Eigen::Index>(i)) = waypoints[i];
-  out.durations =
-      Eigen::Map<const Eigen::VectorXd>(durations.data(), static_cast<Eigen::Index>(durations.size()));
-  return out;
+  std::sort(pinned.begin(), pinned.end());
+  return ws;
 }
 
 }  // namespace morphplan

@@ -32,12 +32,12 @@ struct WarmStartOptions {
  *  overrides them in the fixed modes). InputError when fewer than two waypoints. */
 WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& options);
 
-/** The warm start through `pins` (the repair of a retry, plugins/api/optimizer.h): each pin is
- *  placed at the point of the front-end path nearest to it, the path is split there, each part
- *  is resampled by makeWarmStart (at least one piece each) and the pin becomes the interior
- *  waypoint between the parts, at the front-end's time of that point. `pinned` receives the
- *  pins' waypoint indices (columns of the result), ascending. Pins at the path's ends, or
- *  within 1 mm of arc length of another pin, are dropped. */
+/** The warm start through `pins` (the repair of a retry, plugins/api/optimizer.h): makeWarmStart,
+ *  then each pin is placed at the time of the front-end path point nearest to it, and the piece
+ *  containing that time is split there with the pin as the new interior waypoint; within a
+ *  quarter piece of an interior waypoint, that waypoint becomes the pin instead (no short
+ *  pieces). Pins in the first or last quarter piece of the path are dropped. `pinned` receives
+ *  the pins' waypoint indices (columns of the result), ascending. */
 WarmStart makePinnedWarmStart(const FrontEndResult& result, const WarmStartOptions& options,
                               const std::vector<PathPin>& pins, std::vector<int>& pinned);
 

@@ -45,16 +45,19 @@ TEST(PinnedWarmStart, PinsBecomeWaypointsAtTheFrontEndTimeOfTheirPlace) {
   const Eigen::Vector4d first = ws.waypoints.col(pinned[0]), second = ws.waypoints.col(pinned[1]);
   EXPECT_EQ(first, (Eigen::Vector4d() << pins[1].position, pins[1].radius).finished());
   EXPECT_EQ(second, (Eigen::Vector4d() << pins[0].position, pins[0].radius).finished());
-  // Its time is the front-end's at the nearest path point (x = 1.6 -> t = 2.2 s, 4.05 -> 7.1 s).
-  EXPECT_NEAR(ws.durations.head(pinned[0] + 1).sum(), 2.2, 1e-12);
+  // Five 2 s pieces. x = 4.05 is t = 7.1 s, inside the piece [6, 8] s: split there. x = 1.6 is
+  // t = 2.2 s, within a quarter piece of the waypoint at 2 s: that waypoint becomes the pin.
+  EXPECT_EQ(ws.durations.size(), 6);
+  EXPECT_NEAR(ws.durations.head(pinned[0] + 1).sum(), 2.0, 1e-12);
   EXPECT_NEAR(ws.durations.head(pinned[1] + 1).sum(), 7.1, 1e-12);
   EXPECT_NEAR(ws.durations.sum(), 10.0, 1e-12);
+  EXPECT_GE(ws.durations.minCoeff(), 0.25 * 2.0);
   // Without pins it is the plain warm start.
   const WarmStart plain = makePinnedWarmStart(straightPath(), options, {}, pinned);
   EXPECT_TRUE(pinned.empty());
   EXPECT_EQ(plain.waypoints, makeWarmStart(straightPath(), options).waypoints);
-  // Pins at the ends of the path are dropped.
-  makePinnedWarmStart(straightPath(), options, {{Eigen::Vector3d(0.2, 0.0, 1.0), 0.2}}, pinned);
+  // Pins in the first or last quarter piece are dropped.
+  makePinnedWarmStart(straightPath(), options, {{Eigen::Vector3d(0.6, 0.0, 1.0), 0.2}}, pinned);
   EXPECT_TRUE(pinned.empty());
 }
 
@@ -132,6 +135,8 @@ TEST(AttemptRepair, RegressionNarrowGaps5645MaxSizeVerifiesAfterOnePinnedRetry) 
   const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", seed));
   PipelineConfig cfg = test::shippedPipeline("max_size.yaml");
   cfg.retry.maxRetries = 1;
+  // Budgets no loaded machine reaches: the runs end on their tolerances (deterministic).
+  cfg.frontendTimeBudgetS = cfg.optimizerTimeBudgetS = cfg.totalTimeBudgetS = 60.0;
   const PlanningProblem p = test::makeProblem(scene, cfg, seed);
   const PluginRegistry registry = makeBuiltinRegistry();
   const PlanRunResult pinned = runPlanPipeline(p, cfg, registry);

@@ -167,7 +167,8 @@ TEST(LimitGuard, RefusesToMoveTheBoundaryRadiusFarther) {
 // holds every limit at 1 ms resampling, exactly.
 TEST(LimitGuard, OptimisedPlansOnRandomScenesHoldEveryLimitAt1ms) {
   const PluginRegistry registry = makeBuiltinRegistry();
-  const PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
+  PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
+  cfg.frontendTimeBudgetS = cfg.optimizerTimeBudgetS = cfg.totalTimeBudgetS = 60.0;
   int checked = 0;
   for (std::uint64_t seed = 101; seed < 125; ++seed) {
     const ScenePtr scene =
@@ -204,6 +205,8 @@ TEST(LimitGuard, RegressionNarrowGaps5741RadiusRangeVerifies) {
   const std::uint64_t seed = 5741;
   const ScenePtr scene = std::make_shared<Scene>(generateScene("narrow_gaps", seed));
   PipelineConfig cfg = test::shippedPipeline("shape_adaptive.yaml");
+  // Budgets no loaded machine reaches: the runs end on their tolerances (deterministic).
+  cfg.frontendTimeBudgetS = cfg.optimizerTimeBudgetS = cfg.totalTimeBudgetS = 60.0;
   const PlanningProblem p = test::makeProblem(scene, cfg, seed);
   const PluginRegistry registry = makeBuiltinRegistry();
   const PlanRunResult run = runPlanPipeline(p, cfg, registry);
