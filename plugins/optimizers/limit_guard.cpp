@@ -81,8 +81,10 @@ namespace {
 // The affine map's target range for extrema e (a violated side lands 1 nm inside its bound).
 void mapTarget(const TrajectoryExtrema& e, const LimitGuardSettings& s, double& lo, double& hi,
                double& scale) {
-  lo = e.minRadius < s.rMin ? s.rMin + 1e-9 : e.minRadius;
-  hi = e.maxRadius > s.rMax ? s.rMax - 1e-9 : e.maxRadius;
+  // A side within 1 nm of (or beyond) its bound lands 1 nm inside it, so rounding in the map
+  // cannot leave an end a few ulp outside.
+  lo = std::max(e.minRadius, s.rMin + 1e-9);
+  hi = std::min(e.maxRadius, s.rMax - 1e-9);
   const double span = e.maxRadius - e.minRadius;
   scale = span > 0.0 ? std::max(0.0, hi - lo) / span : 0.0;
 }

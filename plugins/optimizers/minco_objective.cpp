@@ -139,14 +139,20 @@ void radiusExtremaPiece(const SamplePenalty& penalty, const Eigen::Matrix<double
                         PenaltyBreakdown* samples, double& cost, Eigen::Matrix<double, 6, 4>& gc,
                         double& gT) {
   if (!penalty.radiusFree) return;
-  const Polynomial r = c.col(3);
+  double r[6], dr[5], roots[4];
+  for (int k = 0; k < 6; ++k) r[k] = c(k, 3);
+  for (int k = 0; k < 5; ++k) dr[k] = (k + 1) * r[k + 1];
   // The ends are samples already; a rest boundary (r' = 0 there) is a root of r' that bisection
   // puts a rounding error inside or outside: excluding a margin keeps the cost continuous.
   const double edge = 1e-6 * T;
-  for (double t : realRoots(derivative(r), 0.0, T)) {
+  const int count = realRootsSmall(dr, 4, 0.0, T, roots);
+  for (int j = 0; j < count; ++j) {
+    const double t = roots[j];
     if (t <= edge || t >= T - edge) continue;
     double slope = 0.0;
-    const double value = penalty.radiusRangeTerm(evaluatePolynomial(r, t), slope);
+    double rt = r[5];
+    for (int k = 4; k >= 0; --k) rt = rt * t + r[k];
+    const double value = penalty.radiusRangeTerm(rt, slope);
     if (value == 0.0 && slope == 0.0) continue;
     const double omega = T / K;
     cost += omega * value;

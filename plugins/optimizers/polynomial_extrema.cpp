@@ -52,7 +52,84 @@ double bisect(const Polynomial& p, double lo, double hi, double flo, double tole
 
 }  // namespace
 
+namespace {
+
+double hornerSmall(const double* c, int degree, double t) {
+  double v = c[degree];
+  for (int k = degree - 1; k >= 0; --k) v = v * t + c[k];
+  return v;
+}
+
+// The root in [lo, hi] (p monotone there, sign change): Newton steps, safeguarded by bisection
+// whenever a step leaves the bracket, so it converges in a few steps where bisection needs ~45.
+double bisectSmall(const double* c, int degree, double lo, double hi, double flo, double tolerance) {
+  double t = 0.5 * (lo + hi);
+  for (int it = 0; it < 200 && hi - lo > tolerance; ++it) {
+    double f = c[degree], df = 0.0;
+    for (int k = degree - 1; k >= 0; --k) {
+      df = df * t + f;
+      f = f * t + c[k];
+    }
+    if (f == 0.0) return t;
+    if ((f < 0.0) == (flo < 0.0)) {
+      lo = t;
+      flo = f;
+    } else {
+      hi = t;
+    }
+    const double newton = df != 0.0 ? t - f / df : lo - 1.0;
+    const double next = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
+    if (std::abs(next - t) <= tolerance) return next;
+    t = next;
+  }
+  return t;
+}
+
+}  // namespace
+
+int realRootsSmall(const double* input, int degree, double a, double b, double* roots) {
+  while (degree > 0 && input[degree] == 0.0) --degree;
+  if (degree <= 0 || b < a) return 0;
+  if (degree == 1) {
+    const double t = -input[0] / input[1];
+    if (t >= a && t <= b) {
+      roots[0] = t;
+      return 1;
+    }
+    return 0;
+  }
+  // The same isolation as realRoots, on stack arrays.
+  double d[kSmallDegree], critical[kSmallDegree];
+  for (int k = 1; k <= degree; ++k) d[k - 1] = k * input[k];
+  const int nc = realRootsSmall(d, degree - 1, a, b, critical);
+  double knots[kSmallDegree + 2];
+  int nk = 0;
+  knots[nk++] = a;
+  for (int i = 0; i < nc; ++i)
+    if (critical[i] > knots[nk - 1]) knots[nk++] = critical[i];
+  if (b > knots[nk - 1]) knots[nk++] = b;
+  const double tolerance = std::max(b - a, 1e-300) * 1e-13;
+  int count = 0;
+  double fPrev = hornerSmall(input, degree, knots[0]);
+  if (fPrev == 0.0) roots[count++] = knots[0];
+  for (int i = 1; i < nk && count < degree; ++i) {
+    const double f = hornerSmall(input, degree, knots[i]);
+    if (f == 0.0) {
+      if (count == 0 || roots[count - 1] < knots[i]) roots[count++] = knots[i];
+    } else if (fPrev != 0.0 && (f < 0.0) != (fPrev < 0.0)) {
+      roots[count++] = bisectSmall(input, degree, knots[i - 1], knots[i], fPrev, tolerance);
+    }
+    fPrev = f;
+  }
+  return count;
+}
+
 std::vector<double> realRoots(const Polynomial& input, double a, double b) {
+  if (input.size() - 1 <= kSmallDegree && input.size() >= 1) {
+    double roots[kSmallDegree];
+    const int n = realRootsSmall(input.data(), static_cast<int>(input.size()) - 1, a, b, roots);
+    return std::vector<double>(roots, roots + n);
+  }
   const Polynomial p = trimmed(input);
   std::vector<double> roots;
   if (p.size() <= 1 || b < a) return roots;

@@ -24,6 +24,14 @@ Polynomial multiply(const Polynomial& p, const Polynomial& q);
  *  has none. Each root is located to within (b - a) 1e-13. */
 std::vector<double> realRoots(const Polynomial& p, double a, double b);
 
+/** The largest degree realRootsSmall takes. */
+constexpr int kSmallDegree = 8;
+
+/** realRoots for degree <= kSmallDegree without heap allocation (the optimizer calls it per
+ *  piece and objective evaluation): c[0..degree] lowest order first; writes the roots ascending
+ *  into roots (room for `degree`) and returns their count. */
+int realRootsSmall(const double* c, int degree, double a, double b, double* roots);
+
 /** Smallest and largest value of p on [a, b], and where they are attained. */
 struct PolynomialRange {
   double min = 0.0, max = 0.0;
