@@ -67,19 +67,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 10.986277396021066
-      energy_kj: 4.3758059527050115
+      duration_s: 11.074524121746368
+      energy_kj: 4.406928869108029
       frontend_cost: 129.43839950712533
       frontend_expanded_nodes: 54
       frontend_path_length_m: 14.269041790595905
-      max_acc: 0.7224749311573139
-      max_speed: 2.000023196721897
-      min_clearance_m: 0.043863368392433336
-      pce: 1.3312960143414836
-      rce: 0.17763173547356043
-      sorr: 0.6596009460549636
-      time_cost: 10.986277396021066
-      total_cost: 13.154806091891073
+      max_acc: 0.7017601147594775
+      max_speed: 2.0000361268436895
+      min_clearance_m: 0.041371544607447436
+      pce: 1.2471653247855223
+      rce: 0.1892355277903283
+      sorr: 0.6231207246102424
+      time_cost: 11.074524121746368
+      total_cost: 13.13404569893246
   kinodynamic_astar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -135,19 +135,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.189069739535858
-      energy_kj: 3.2248571770358696
+      duration_s: 8.187043963156105
+      energy_kj: 3.2255385584070457
       frontend_cost: 73.24940274224384
       frontend_expanded_nodes: 17
       frontend_path_length_m: 6.621260718865305
-      max_acc: 0.6016984812228554
-      max_speed: 1.4087749251494486
-      min_clearance_m: 0.04003814643055954
-      pce: 1.6521619162466947
-      rce: 0.0012639724802128733
-      sorr: 0.0912653797713001
-      time_cost: 8.189069739535858
-      total_cost: 9.933761008034066
+      max_acc: 0.6000945731554046
+      max_speed: 1.40911111824873
+      min_clearance_m: 0.036900454510790305
+      pce: 1.6703197514159962
+      rce: 0.00040827831010532714
+      sorr: 0.10731871452745419
+      time_cost: 8.187043963156105
+      total_cost: 9.965090707409662
   kinodynamic_astar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -259,19 +259,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.401614239675233
-      energy_kj: 6.853701756415536
+      duration_s: 17.44572585057205
+      energy_kj: 6.86879977129879
       frontend_cost: 19.76569655378486
       frontend_expanded_nodes: 20000
       frontend_path_length_m: 18.23402742661838
-      max_acc: 0.6841715634764578
-      max_speed: 1.4318665041544545
-      min_clearance_m: 0.030839610118853097
-      pce: 3.52652263264366
-      rce: 0.0010781540391988842
-      sorr: 0.20291998061093752
-      time_cost: 17.401614239675233
-      total_cost: 21.13213500696903
+      max_acc: 0.6808789640425413
+      max_speed: 1.4346510567403308
+      min_clearance_m: 0.029798251560091443
+      pce: 3.5208197054723556
+      rce: 0.0016293802618930287
+      sorr: 0.17820652480981455
+      time_cost: 17.44572585057205
+      total_cost: 21.146381461116114
   ompl_bitstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -327,19 +327,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.17567586462987
-      energy_kj: 3.2188244249318863
+      duration_s: 8.144496798532435
+      energy_kj: 3.2082233599897263
       frontend_cost: 6.544080857378848
       frontend_expanded_nodes: 20003
       frontend_path_length_m: 6.375799322732063
-      max_acc: 0.6028912069737137
-      max_speed: 1.405138069541507
-      min_clearance_m: 0.039900690725341276
-      pce: 1.6351746495173072
-      rce: 0.0013494921337884854
-      sorr: 0.08280277601669336
-      time_cost: 8.17567586462987
-      total_cost: 9.89500278229766
+      max_acc: 0.6056099459563654
+      max_speed: 1.403154674152635
+      min_clearance_m: 0.03862264052443543
+      pce: 1.64926008876231
+      rce: 0.00042138196360478773
+      sorr: 0.10054341116938124
+      time_cost: 8.144496798532435
+      total_cost: 9.89472168042773
   ompl_bitstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -393,12 +393,12 @@ combinations:
       total_cost: 12.6600619556754
   ompl_fmt/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL FMT: Timeout"
     attempts: 0
   ompl_fmt/minco_shape_adaptive/grasp_transport/fixed:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL FMT: Timeout"
     attempts: 0
   ompl_fmt/minco_shape_adaptive/grasp_transport/max_size:
@@ -408,26 +408,26 @@ combinations:
     attempts: 0
   ompl_fmt/minco_shape_adaptive/grasp_transport/min_size:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL FMT: Timeout"
     attempts: 0
   ompl_fmt/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.61491195273781
-      energy_kj: 5.401982009890007
+      duration_s: 13.653749769361427
+      energy_kj: 5.417555537054647
       frontend_cost: 19.11255430525451
       frontend_expanded_nodes: 13736
       frontend_path_length_m: 17.063933633413697
-      max_acc: 0.7632467962003573
-      max_speed: 1.8454701581193895
-      min_clearance_m: 0.030040365336471225
-      pce: 2.7877945016632077
-      rce: 0.0351605595404951
-      sorr: 0.56093422498742
-      time_cost: 13.61491195273781
-      total_cost: 16.998801238928934
+      max_acc: 0.7758694529304924
+      max_speed: 1.861728445040574
+      min_clearance_m: 0.03074291010692807
+      pce: 2.7806788789820325
+      rce: 0.03421708016786011
+      sorr: 0.5655910376954911
+      time_cost: 13.653749769361427
+      total_cost: 17.03423676620681
   ompl_fmt/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -483,19 +483,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.157667927762084
-      energy_kj: 3.211684524604716
+      duration_s: 8.156531529300576
+      energy_kj: 3.2117175894372996
       frontend_cost: 6.555280358710794
       frontend_expanded_nodes: 7755
       frontend_path_length_m: 6.34062064936469
-      max_acc: 0.6063969824172921
-      max_speed: 1.40556289806207
-      min_clearance_m: 0.03977657933216521
-      pce: 1.6449839202898822
-      rce: 0.001406515360263567
-      sorr: 0.08179090447913281
-      time_cost: 8.157667927762084
-      total_cost: 9.885849267891363
+      max_acc: 0.6047697027817153
+      max_speed: 1.4009397466095488
+      min_clearance_m: 0.03842939059803177
+      pce: 1.6599075604994995
+      rce: 0.00046531068417587234
+      sorr: 0.08709404616565347
+      time_cost: 8.156531529300576
+      total_cost: 9.903998446649904
   ompl_fmt/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -549,12 +549,12 @@ combinations:
       total_cost: 13.917239717282873
   ompl_informed_rrtstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL InformedRRTstar: Approximate solution"
     attempts: 0
   ompl_informed_rrtstar/minco_shape_adaptive/grasp_transport/fixed:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL InformedRRTstar: Approximate solution"
     attempts: 0
   ompl_informed_rrtstar/minco_shape_adaptive/grasp_transport/max_size:
@@ -564,26 +564,26 @@ combinations:
     attempts: 0
   ompl_informed_rrtstar/minco_shape_adaptive/grasp_transport/min_size:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL InformedRRTstar: Approximate solution"
     attempts: 0
   ompl_informed_rrtstar/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.44498111704316
-      energy_kj: 6.11802104575201
+      duration_s: 15.457544955487494
+      energy_kj: 6.120368893634618
       frontend_cost: 16.654427071420695
       frontend_expanded_nodes: 60282
       frontend_path_length_m: 16.337398199551778
-      max_acc: 0.7773508362593775
-      max_speed: 1.7149826463330786
-      min_clearance_m: 0.03407563647084271
-      pce: 3.1573055400047965
-      rce: 0.022215809892605732
-      sorr: 0.5495790450986621
-      time_cost: 15.44498111704316
-      total_cost: 19.174081512039223
+      max_acc: 0.7819840267460494
+      max_speed: 1.721068355410041
+      min_clearance_m: 0.03355248860996248
+      pce: 3.183014676174955
+      rce: 0.018877286851929874
+      sorr: 0.5209794640058248
+      time_cost: 15.457544955487494
+      total_cost: 19.180416382520203
   ompl_informed_rrtstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -639,19 +639,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.15543547836066
-      energy_kj: 3.210640797732813
+      duration_s: 8.150156622426517
+      energy_kj: 3.2092811912426624
       frontend_cost: 6.334832689710677
       frontend_expanded_nodes: 60025
       frontend_path_length_m: 6.317268748307022
-      max_acc: 0.6057241836300004
-      max_speed: 1.4063052596631405
-      min_clearance_m: 0.03880719095109194
-      pce: 1.6412844824879305
-      rce: 0.0015088990159118298
-      sorr: 0.07992851351952812
-      time_cost: 8.15543547836066
-      total_cost: 9.878157373384031
+      max_acc: 0.6072811451264536
+      max_speed: 1.4028981037517232
+      min_clearance_m: 0.038865200080620506
+      pce: 1.6627400540371653
+      rce: 0.00036156091910448016
+      sorr: 0.08757906886087094
+      time_cost: 8.150156622426517
+      total_cost: 9.900837306243657
   ompl_informed_rrtstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -763,19 +763,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 18.0119493153126
-      energy_kj: 7.0891353452922985
+      duration_s: 18.032749652750226
+      energy_kj: 7.096647708975606
       frontend_cost: 22.65310846506025
       frontend_expanded_nodes: 3788
       frontend_path_length_m: 19.65068688641353
-      max_acc: 0.8518108965580514
-      max_speed: 1.512660997201994
-      min_clearance_m: 0.036625554714850246
-      pce: 3.6207630190117457
-      rce: 0.004955585798509894
-      sorr: 0.11527958347713824
-      time_cost: 18.0119493153126
-      total_cost: 21.75294750359999
+      max_acc: 0.8468482721673584
+      max_speed: 1.521899398032693
+      min_clearance_m: 0.037355538397451885
+      pce: 3.6189903832506567
+      rce: 0.003840971024877418
+      sorr: 0.10788819110225016
+      time_cost: 18.032749652750226
+      total_cost: 21.76346919812801
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -831,19 +831,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.171859521700561
-      energy_kj: 3.2176713353170596
+      duration_s: 8.162722568968366
+      energy_kj: 3.214994799834235
       frontend_cost: 7.066928508366311
       frontend_expanded_nodes: 1001
       frontend_path_length_m: 6.8079561656820164
-      max_acc: 0.6051007801890644
-      max_speed: 1.4113063945889277
-      min_clearance_m: 0.038588653025219945
-      pce: 1.6485932979441458
-      rce: 0.0013194294879027332
-      sorr: 0.08626383286616247
-      time_cost: 8.171859521700561
-      total_cost: 9.908036081998773
+      max_acc: 0.6062298465632885
+      max_speed: 1.4062615168575932
+      min_clearance_m: 0.03919716786964976
+      pce: 1.6696659072183466
+      rce: 0.0003312284028699572
+      sorr: 0.09626371994208315
+      time_cost: 8.162722568968366
+      total_cost: 9.928983424531665
   ompl_lazyprmstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -955,19 +955,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 18.281596009168997
-      energy_kj: 7.197669817575087
+      duration_s: 18.241935525705575
+      energy_kj: 7.182928926637387
       frontend_cost: 23.946917962361074
       frontend_expanded_nodes: 20260
       frontend_path_length_m: 17.854100650010963
-      max_acc: 0.6895941568515384
-      max_speed: 1.4267566120548907
-      min_clearance_m: 0.030761210488844646
-      pce: 3.6986243458563592
-      rce: 0.0028569532353622815
-      sorr: 0.18975400519185415
-      time_cost: 18.281596009168997
-      total_cost: 22.172831313452573
+      max_acc: 0.6965178414081106
+      max_speed: 1.4201256245373415
+      min_clearance_m: 0.034172368594896696
+      pce: 3.7231501264580356
+      rce: 0.0015696882051861039
+      sorr: 0.19870600333745733
+      time_cost: 18.241935525705575
+      total_cost: 22.165361343706255
   ompl_prmstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -1023,19 +1023,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.18480902751742
-      energy_kj: 3.220915487655362
+      duration_s: 8.213302903277757
+      energy_kj: 3.2319851490932785
       frontend_cost: 8.388173604380995
       frontend_expanded_nodes: 20032
       frontend_path_length_m: 6.7686305889598435
-      max_acc: 0.6012306397953414
-      max_speed: 1.399492224189925
-      min_clearance_m: 0.03811615767593093
-      pce: 1.63735262724222
-      rce: 0.0012436183645044285
-      sorr: 0.06652712598418191
-      time_cost: 8.18480902751742
-      total_cost: 9.889932399108327
+      max_acc: 0.5983274145839509
+      max_speed: 1.39256594732691
+      min_clearance_m: 0.037675185463057585
+      pce: 1.6347260316592704
+      rce: 0.00042105101658687194
+      sorr: 0.06574451613464101
+      time_cost: 8.213302903277757
+      total_cost: 9.914194502088256
   ompl_prmstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -1089,12 +1089,12 @@ combinations:
       total_cost: 12.647679398949457
   ompl_rrtconnect/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTConnect: Approximate solution"
     attempts: 0
   ompl_rrtconnect/minco_shape_adaptive/grasp_transport/fixed:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTConnect: Approximate solution"
     attempts: 0
   ompl_rrtconnect/minco_shape_adaptive/grasp_transport/max_size:
@@ -1104,26 +1104,26 @@ combinations:
     attempts: 0
   ompl_rrtconnect/minco_shape_adaptive/grasp_transport/min_size:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTConnect: Approximate solution"
     attempts: 0
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: success
-    attempts: 1
+    attempts: 2
     metrics:
-      duration_s: 17.732394075320258
-      energy_kj: 6.9965199092933625
+      duration_s: 18.66540892993501
+      energy_kj: 7.421043694035928
       frontend_cost: 38.056127544471295
       frontend_expanded_nodes: 2179
       frontend_path_length_m: 19.845669815171174
-      max_acc: 0.8465294428738501
-      max_speed: 1.819638612193115
-      min_clearance_m: 0.0325560441038006
-      pce: 3.6118384965977675
-      rce: 0.02075325384434386
-      sorr: 0.3228882918864764
-      time_cost: 17.732394075320258
-      total_cost: 21.687874117648846
+      max_acc: 0.8347395978743148
+      max_speed: 1.7393430491129824
+      min_clearance_m: 0.10229149063056736
+      pce: 4.130910417753979
+      rce: 0.02411336769530609
+      sorr: 0.9572646140766846
+      time_cost: 18.66540892993501
+      total_cost: 23.777697329460977
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -1179,19 +1179,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.539367492761377
-      energy_kj: 3.3555144123990135
+      duration_s: 8.51263654101286
+      energy_kj: 3.3460581404968006
       frontend_cost: 9.663928555103798
       frontend_expanded_nodes: 286
       frontend_path_length_m: 7.032221386996822
-      max_acc: 0.6258084514121526
-      max_speed: 1.4010723540901755
-      min_clearance_m: 0.045145999424622094
-      pce: 1.6963185408241834
-      rce: 2.3223546294229818e-05
-      sorr: 0.003777011680475088
-      time_cost: 8.539367492761377
-      total_cost: 10.23948626881233
+      max_acc: 0.6307223624458905
+      max_speed: 1.4065470054652478
+      min_clearance_m: 0.0407809185054696
+      pce: 1.7229691582251203
+      rce: 0.0013712845940469973
+      sorr: 0.014562468190431246
+      time_cost: 8.51263654101286
+      total_cost: 10.251539452022458
   ompl_rrtconnect/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -1245,12 +1245,12 @@ combinations:
       total_cost: 14.672115081227618
   ompl_rrtstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTstar: Approximate solution"
     attempts: 0
   ompl_rrtstar/minco_shape_adaptive/grasp_transport/fixed:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTstar: Approximate solution"
     attempts: 0
   ompl_rrtstar/minco_shape_adaptive/grasp_transport/max_size:
@@ -1260,26 +1260,26 @@ combinations:
     attempts: 0
   ompl_rrtstar/minco_shape_adaptive/grasp_transport/min_size:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL RRTstar: Approximate solution"
     attempts: 0
   ompl_rrtstar/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.44498111704316
-      energy_kj: 6.11802104575201
+      duration_s: 15.457544955487494
+      energy_kj: 6.120368893634618
       frontend_cost: 16.654427071420695
       frontend_expanded_nodes: 60107
       frontend_path_length_m: 16.337398199551778
-      max_acc: 0.7773508362593775
-      max_speed: 1.7149826463330786
-      min_clearance_m: 0.03407563647084271
-      pce: 3.1573055400047965
-      rce: 0.022215809892605732
-      sorr: 0.5495790450986621
-      time_cost: 15.44498111704316
-      total_cost: 19.174081512039223
+      max_acc: 0.7819840267460494
+      max_speed: 1.721068355410041
+      min_clearance_m: 0.03355248860996248
+      pce: 3.183014676174955
+      rce: 0.018877286851929874
+      sorr: 0.5209794640058248
+      time_cost: 15.457544955487494
+      total_cost: 19.180416382520203
   ompl_rrtstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -1335,19 +1335,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.181499365755894
-      energy_kj: 3.2203611693414524
+      duration_s: 8.151300267879492
+      energy_kj: 3.2101402957233707
       frontend_cost: 6.393699110650416
       frontend_expanded_nodes: 60027
       frontend_path_length_m: 6.392561436408338
-      max_acc: 0.6014145159934547
-      max_speed: 1.4006836392133233
-      min_clearance_m: 0.03812135689309632
-      pce: 1.6448037902034616
-      rce: 0.0014043926518284068
-      sorr: 0.0745275421341849
-      time_cost: 8.181499365755894
-      total_cost: 9.902235090745368
+      max_acc: 0.607731701367286
+      max_speed: 1.4063052573174648
+      min_clearance_m: 0.039289993118889914
+      pce: 1.6616024470634325
+      rce: 0.00036104032348665237
+      sorr: 0.09206147577464548
+      time_cost: 8.151300267879492
+      total_cost: 9.905325231041056
   ompl_rrtstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
@@ -1401,7 +1401,7 @@ combinations:
       total_cost: 12.645658689386192
   ompl_sst/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
-    reason: "the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits"
+    reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
     observed: "OMPL SST: Approximate solution"
     attempts: 0
   ompl_sst/minco_shape_adaptive/grasp_transport/fixed:
@@ -1445,7 +1445,7 @@ combinations:
       total_cost: 13.460389238075345
   ompl_sst/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: no_path
-    reason: "SST draws radius accelerations at random (docs/FRONTENDS.md), so in adaptive mode its tree does not get through the two walls of the 16 m corridor (a 0.40 m gap at a small radius or the open end) within 100,000 state checks; in the fixed-radius modes, with the radius pinned, it does"
+    reason: SST draws radius accelerations at random (docs/FRONTENDS.md), so in adaptive mode its tree does not get through the two walls of the 16 m corridor (a 0.40 m gap at a small radius or the open end) within 100,000 state checks; in the fixed-radius modes, with the radius pinned, it does
     observed: "OMPL SST: Approximate solution"
     attempts: 0
   ompl_sst/minco_shape_adaptive/narrow_gaps/fixed:
@@ -1503,19 +1503,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.522289688452073
-      energy_kj: 3.3491619502755676
+      duration_s: 8.517506060879182
+      energy_kj: 3.3474446517815566
       frontend_cost: 187.36404345410244
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 14.437252071978689
-      max_acc: 0.628108246272418
-      max_speed: 1.4011165270716661
-      min_clearance_m: 0.04518747927637995
-      pce: 1.704431158107138
-      rce: 0.001112914893048862
-      sorr: 0.007468619340548976
-      time_cost: 8.522289688452073
-      total_cost: 10.23530238079281
+      max_acc: 0.6296608266280986
+      max_speed: 1.399950187234619
+      min_clearance_m: 0.03992913169782396
+      pce: 1.7094589949609151
+      rce: 0.006055212397707832
+      sorr: 0.009318272158342786
+      time_cost: 8.517506060879182
+      total_cost: 10.242338540396148
   ompl_sst/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
