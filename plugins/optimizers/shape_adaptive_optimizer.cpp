@@ -2,12 +2,14 @@
 
 #include <lbfgs.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "plugins/optimizers/limit_guard.h"
 #include "plugins/optimizers/time_map.h"
 
 namespace morphplan {
@@ -43,6 +45,13 @@ ShapeAdaptiveOptions ShapeAdaptiveOptions::fromParams(const Params& params) {
   o.maxIterations = params.getInt("max_iterations", o.maxIterations, 0, 1000000);
   o.radiusVariableScale = params.getPositive("radius_variable_scale", o.radiusVariableScale);
   o.timeScaling = params.getBool("initial_time_scaling", o.timeScaling);
+  o.limitGuard = params.getBool("limit_guard", o.limitGuard);
+  o.limitGuardTolerance = params.getPositive("limit_guard_tolerance", o.limitGuardTolerance, true);
+  o.radiusPolishFactor = params.getPositive("radius_polish_factor", o.radiusPolishFactor);
+  o.radiusRangeInset = params.getPositive("radius_range_inset_m", o.radiusRangeInset, true);
+  if (o.radiusRangeInset >= 0.01)
+    throw InputError(params.context() + ".radius_range_inset_m",
+                     "must be < 0.01 m (a fraction of the range)");
   const std::string ls =
       params.getChoice("line_search", "backtracking_wolfe",
                        {"more_thuente", "backtracking_wolfe", "backtracking_strong_wolfe", "armijo"});
@@ -69,11 +78,18 @@ TrajectoryOptimizerPtr ShapeAdaptiveOptimizer::withPenaltiesRaised(double factor
   return std::make_unique<ShapeAdaptiveOptimizer>(std::move(raised));
 }
 
+TrajectoryOptimizerPtr ShapeAdaptiveOptimizer::withPins(const std::vector<PathPin>& pins) const {
+  ShapeAdaptiveOptions pinned = options_;
+  pinned.pins = pins;
+  return std::make_unique<ShapeAdaptiveOptimizer>(std::move(pinned));
+}
+
 MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,
                              const FrontEndResult& frontEnd, Eigen::VectorXd& x0) {
   WarmStartOptions wso = options.warmStart;
   wso.fallbackSpeed = 0.5 * problem.limits.maxVel;
-  WarmStart ws = makeWarmStart(frontEnd, wso);
+  std::vector<int> pinned;
+  WarmStart ws = makePinnedWarmStart(frontEnd, wso, options.pins, pinned);
   const int pieces = static_cast<int>(ws.durations.size());
   const bool radiusFree = problem.radiusMode == RadiusMode::Adaptive;
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
@@ -90,6 +106,7 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   ObjectiveSettings settings;
   settings.samplesPerPiece = options.samplesPerPiece;
   settings.timeWeight = options.timeWeight;
+  settings.pinnedWaypoints = pinned;
   SamplePenalty& pen = settings.penalty;
   pen.kind = options.penalty;
   pen.epsilon = options.penaltyEpsilon;
@@ -108,8 +125,11 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   pen.maxAcc = problem.limits.maxAcc;
   pen.maxRadiusRate = problem.limits.maxRadiusRate;
   pen.maxRadiusAcc = problem.limits.maxRadiusAcc;
-  pen.rMin = lo;
-  pen.rMax = hi;
+  // The inset keeps the penalty's soft violations inside the true range; the limit guard is the
+  // exact gate (limit_guard.h). Capped at a quarter of the range for very narrow ranges.
+  const double inset = std::min(options.radiusRangeInset, 0.25 * (hi - lo));
+  pen.rMin = lo + inset;
+  pen.rMax = hi - inset;
   pen.sorrReference = problem.robot ? problem.robot->maxRadius() : hi;
   pen.radiusFree = radiusFree;
   pen.margin = problem.safetyMargin;
@@ -204,6 +224,54 @@ void describeRun(std::ostream& msg, int ret, const SolverContext& ctx, const Min
     msg << "; stopped at the iteration cap " << options.maxIterations;
 }
 
+// The exact-extrema gate (limit_guard.h) on a solved trajectory; its work goes into the message.
+PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdaptiveOptions& options,
+                                PiecewiseTrajectory trajectory, std::ostream& msg) {
+  LimitGuardSettings settings;
+  settings.rMin = problem.lowerRadius();
+  settings.rMax = problem.upperRadius();
+  settings.radiusFree = problem.radiusMode == RadiusMode::Adaptive;
+  settings.limits = problem.limits;
+  settings.dynamicTolerance = options.limitGuardTolerance;
+  const LimitGuardReport report = enforceLimits(trajectory, settings);
+  if (report.radiusScale != 1.0)
+    msg << "; limit guard: radius range [" << report.before.minRadius << ", " << report.before.maxRadius
+        << "] m mapped into [" << report.after.minRadius << ", " << report.after.maxRadius << "] m";
+  if (report.timeDilation != 1.0) msg << "; limit guard: time dilated by " << report.timeDilation;
+  if (!report.note.empty()) msg << "; limit guard: " << report.note;
+  return trajectory;
+}
+
+// Whether the radius of x leaves its range by more than the guard's map should repair: the
+// excess or a boundary radius shift beyond LimitGuardSettings::maxBoundaryRadiusShift (1 mm).
+bool radiusNeedsPolish(const PlanningProblem& problem, MincoObjective& objective, const double* x) {
+  if (problem.radiusMode != RadiusMode::Adaptive) return false;
+  LimitGuardSettings settings;
+  settings.rMin = problem.lowerRadius();
+  settings.rMax = problem.upperRadius();
+  return radiusMapReach(objective.trajectory(x), settings) > settings.maxBoundaryRadiusShift;
+}
+
+// L-BFGS on `objective` from x (unscaled, overwritten with the result); the libLBFGS status.
+int runSolver(MincoObjective& objective, double* x, const PlanningProblem& problem,
+              const ShapeAdaptiveOptions& options, SolverContext& ctx) {
+  const int n = objective.dimension();
+  lbfgs_parameter_t param = solverParameters(options);
+  ctx.objective = &objective;
+  ctx.scale = Eigen::VectorXd::Ones(n);
+  // Diagonal scaling of the radius variables (the solver sees r / scale): their range
+  // (0.08 m) and curvature differ from the positions' by orders of magnitude.
+  if (problem.radiusMode == RadiusMode::Adaptive && objective.pieceCount() > 1)
+    ctx.scale.tail(objective.pieceCount() - 1).setConstant(options.radiusVariableScale);
+  ctx.xBuffer.resize(n);
+  ctx.gBuffer.resize(n);
+  for (int i = 0; i < n; ++i) x[i] /= ctx.scale(i);
+  lbfgsfloatval_t fx = 0.0;
+  const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
+  for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
+  return ret;
+}
+
 }  // namespace
 
 void scaleTimes(MincoObjective& objective, Eigen::VectorXd& x) {
@@ -272,34 +340,40 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
 
   if (options_.timeScaling) scaleTimes(objective, x0);
 
-  lbfgs_parameter_t param = solverParameters(options_);
-
   lbfgsfloatval_t* x = lbfgs_malloc(n);
   if (!x) {
     result.message = "out of memory";
     return result;
   }
   SolverContext ctx;
-  ctx.objective = &objective;
   ctx.start = t0;
   ctx.budget = problem.timeBudgetS;
-  ctx.scale = Eigen::VectorXd::Ones(n);
-  // Diagonal scaling of the radius variables (the solver sees r / scale): their range
-  // (0.08 m) and curvature differ from the positions' by orders of magnitude.
-  if (problem.radiusMode == RadiusMode::Adaptive && objective.pieceCount() > 1)
-    ctx.scale.tail(objective.pieceCount() - 1).setConstant(options_.radiusVariableScale);
-  ctx.xBuffer.resize(n);
-  ctx.gBuffer.resize(n);
-  for (int i = 0; i < n; ++i) x[i] = x0(i) / ctx.scale(i);
-  lbfgsfloatval_t fx = 0.0;
-  const int ret = lbfgs(n, x, &fx, evaluateCallback, progressCallback, &ctx, &param);
-
-  const bool usable = isUsableExit(ret);
-  for (int i = 0; i < n; ++i) x[i] *= ctx.scale(i);
+  for (int i = 0; i < n; ++i) x[i] = x0(i);
+  const int ret = runSolver(objective, x, problem, options_, ctx);
+  bool usable = isUsableExit(ret);
+  std::ostringstream polishMsg;
+  // The soft safety term can push the radius far outside its range (rim points moving away from
+  // an obstacle over or under the ring), and raising every weight keeps that balance. The
+  // polish re-solves from the solution with only the radius-range weight raised, so the whole
+  // trajectory (positions too) makes room for a radius inside its range.
+  if (usable && !ctx.timedOut && options_.limitGuard && options_.radiusPolishFactor > 1.0 &&
+      radiusNeedsPolish(problem, objective, x)) {
+    ShapeAdaptiveOptions polish = options_;
+    polish.weights.radiusRange *= options_.radiusPolishFactor;
+    Eigen::VectorXd unused;
+    MincoObjective stiff = makeObjective(problem, polish, warmStart, unused);
+    const int before = ctx.iterations;
+    const int polishRet = runSolver(stiff, x, problem, polish, ctx);
+    usable = isUsableExit(polishRet);
+    polishMsg << "; radius polish (radius-range weight x" << options_.radiusPolishFactor << "): lbfgs status "
+              << polishRet << " after " << ctx.iterations << " iterations";
+    ctx.iterations += before;
+  }
   ObjectiveBreakdown breakdown;
   const double cost = objective.evaluate(x, nullptr, &breakdown);
   std::ostringstream msg;
   describeRun(msg, ret, ctx, objective, breakdown, cost, options_);
+  msg << polishMsg.str();
   result.iterations = ctx.iterations;
   result.cost = cost;
   if (!usable || !std::isfinite(cost) || ctx.nonFinite) {
@@ -315,7 +389,8 @@ OptimizerResult ShapeAdaptiveOptimizer::optimize(const PlanningProblem& problem,
     msg << "; stopped at the wall-clock budget " << problem.timeBudgetS
         << " s before the tolerances or the iteration cap (safety cap; not reached on normal inputs)";
   } else {
-    result.trajectory = objective.trajectory(x);
+    result.trajectory = options_.limitGuard ? guardLimits(problem, options_, objective.trajectory(x), msg)
+                                            : objective.trajectory(x);
     result.status = PlanStatus::Success;
   }
   lbfgs_free(x);

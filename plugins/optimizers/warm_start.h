@@ -2,8 +2,10 @@
 // Turns any front-end result into the optimizer's initial guess: interior waypoints and piece
 // durations at a chosen piece count, resampled in time along the front-end path.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/frontend_result.h"
+#include "plugins/api/optimizer.h"
 
 namespace morphplan {
 
@@ -29,5 +31,14 @@ struct WarmStartOptions {
  *  where the front-end gives velocities, linear otherwise. Radii are taken as given (the caller
  *  overrides them in the fixed modes). InputError when fewer than two waypoints. */
 WarmStart makeWarmStart(const FrontEndResult& result, const WarmStartOptions& options);
+
+/** The warm start through `pins` (the repair of a retry, plugins/api/optimizer.h): makeWarmStart,
+ *  then each pin is placed at the time of the front-end path point nearest to it, and the piece
+ *  containing that time is split there with the pin as the new interior waypoint; within a
+ *  quarter piece of an interior waypoint, that waypoint becomes the pin instead (no short
+ *  pieces). Pins in the first or last quarter piece of the path are dropped. `pinned` receives
+ *  the pins' waypoint indices (columns of the result), ascending. */
+WarmStart makePinnedWarmStart(const FrontEndResult& result, const WarmStartOptions& options,
+                              const std::vector<PathPin>& pins, std::vector<int>& pinned);
 
 }  // namespace morphplan
