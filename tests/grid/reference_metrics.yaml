@@ -67,138 +67,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 11.074524121746368
-      energy_kj: 4.406928869108029
+      duration_s: 10.97326942348582
+      energy_kj: 4.364825231042886
       frontend_cost: 129.43839950712533
       frontend_expanded_nodes: 54
       frontend_path_length_m: 14.269041790595905
-      max_acc: 0.7017601147594775
-      max_speed: 2.0000361268436895
-      min_clearance_m: 0.041371544607447436
-      pce: 1.2471653247855223
-      rce: 0.1892355277903283
-      sorr: 0.6231207246102424
-      time_cost: 11.074524121746368
-      total_cost: 13.13404569893246
+      max_acc: 0.7363321069413665
+      max_speed: 2.000056344495784
+      min_clearance_m: 0.03967942308455543
+      pce: 1.350739528129357
+      rce: 0.1887125674215634
+      sorr: 0.594795714338599
+      time_cost: 10.97326942348582
+      total_cost: 13.10751723337534
   kinodynamic_astar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.188704272697665
-      energy_kj: 6.124125311305024
+      duration_s: 15.261066585103633
+      energy_kj: 6.153345806787556
       frontend_cost: 175.22173167963246
       frontend_expanded_nodes: 1830
       frontend_path_length_m: 16.1218483326832
-      max_acc: 0.7122292992575345
-      max_speed: 1.6848029812726437
-      min_clearance_m: 0.03742386571265405
-      pce: 3.3785400330305166
+      max_acc: 0.695648339063002
+      max_speed: 1.7572492892695346
+      min_clearance_m: 0.032786734770977446
+      pce: 3.3699261233199245
       rce: 0
-      sorr: 1.7204608083197057
-      time_cost: 15.188704272697665
-      total_cost: 20.28770511404789
+      sorr: 1.7286574602698852
+      time_cost: 15.261066585103633
+      total_cost: 20.35965016869344
   kinodynamic_astar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 18.766151291330694
-      energy_kj: 7.372223408786262
+      duration_s: 18.76937998450067
+      energy_kj: 7.373238465915881
       frontend_cost: 161.7109104054412
       frontend_expanded_nodes: 343
       frontend_path_length_m: 16.61230148827538
-      max_acc: 0.732175180360492
-      max_speed: 1.6436910206927957
-      min_clearance_m: 0.03572951820929739
-      pce: 3.720658953899735
+      max_acc: 0.7305706607775722
+      max_speed: 1.6081030892585986
+      min_clearance_m: 0.037018633302238244
+      pce: 3.6815434399760054
       rce: 0
       sorr: 0
-      time_cost: 18.766151291330694
-      total_cost: 22.48681024523043
+      time_cost: 18.76937998450067
+      total_cost: 22.450923424476677
   kinodynamic_astar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.740012160311643
-      energy_kj: 5.940317627559332
+      duration_s: 13.753660758096585
+      energy_kj: 5.946182402661018
       frontend_cost: 177.21561211650328
       frontend_expanded_nodes: 507
       frontend_path_length_m: 15.73400390043219
-      max_acc: 0.8428290331497399
-      max_speed: 1.887004029555164
-      min_clearance_m: 0.03811424339811788
-      pce: 3.897320325692434
+      max_acc: 0.8591062416056575
+      max_speed: 1.8891794512576883
+      min_clearance_m: 0.03919619220105923
+      pce: 3.8995595921051436
       rce: 0
-      sorr: 5.925478616338885
-      time_cost: 13.740012160311643
-      total_cost: 23.562811102342962
+      sorr: 5.931364671850512
+      time_cost: 13.753660758096585
+      total_cost: 23.584585022052238
   kinodynamic_astar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.187043963156105
-      energy_kj: 3.2255385584070457
+      duration_s: 8.16193508467369
+      energy_kj: 3.2157350474263278
       frontend_cost: 73.24940274224384
       frontend_expanded_nodes: 17
       frontend_path_length_m: 6.621260718865305
-      max_acc: 0.6000945731554046
-      max_speed: 1.40911111824873
-      min_clearance_m: 0.036900454510790305
-      pce: 1.6703197514159962
-      rce: 0.00040827831010532714
-      sorr: 0.10731871452745419
-      time_cost: 8.187043963156105
-      total_cost: 9.965090707409662
+      max_acc: 0.6045905923602539
+      max_speed: 1.4122841399148838
+      min_clearance_m: 0.02671939390369985
+      pce: 1.667200997306518
+      rce: 0.0003830556202364364
+      sorr: 0.10780273984643322
+      time_cost: 8.16193508467369
+      total_cost: 9.937321877446877
   kinodynamic_astar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.942678032768902
-      energy_kj: 3.2020093804983367
+      duration_s: 7.945322059315104
+      energy_kj: 3.2030836276118566
       frontend_cost: 76.80881712678692
       frontend_expanded_nodes: 11
       frontend_path_length_m: 6.621260718865305
-      max_acc: 0.6354652031185857
-      max_speed: 1.4490612324885193
-      min_clearance_m: 0.04040372557500565
-      pce: 1.7661853538690395
+      max_acc: 0.6362303513198461
+      max_speed: 1.4512646768009119
+      min_clearance_m: 0.04152413635388447
+      pce: 1.7643698212594807
       rce: 0
-      sorr: 0.8996861103581719
-      time_cost: 7.942678032768902
-      total_cost: 10.608549496996114
+      sorr: 0.8999856055597196
+      time_cost: 7.945322059315104
+      total_cost: 10.609677486134304
   kinodynamic_astar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.321995128151134
-      energy_kj: 3.268601178916728
+      duration_s: 8.325720147520087
+      energy_kj: 3.2700547570512755
       frontend_cost: 74.21048002868777
       frontend_expanded_nodes: 34
       frontend_path_length_m: 6.6335069155543245
-      max_acc: 0.5876211370987366
-      max_speed: 1.3731234417754994
-      min_clearance_m: 0.03607336818151262
-      pce: 1.6618117261898242
+      max_acc: 0.5860343436870155
+      max_speed: 1.3723899877125951
+      min_clearance_m: 0.03621771358767116
+      pce: 1.6649147591715778
       rce: 0
       sorr: 0
-      time_cost: 8.321995128151134
-      total_cost: 9.983806854340958
+      time_cost: 8.325720147520087
+      total_cost: 9.990634906691666
   kinodynamic_astar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.049163174189099
-      energy_kj: 3.477893791899488
+      duration_s: 8.047665801829002
+      energy_kj: 3.4772188982860905
       frontend_cost: 88.73689322608831
       frontend_expanded_nodes: 8
       frontend_path_length_m: 6.479744047858192
-      max_acc: 0.6134787394478255
-      max_speed: 1.3666614257559098
-      min_clearance_m: 0.03610990758873857
-      pce: 2.297599761942387
+      max_acc: 0.6180819096735026
+      max_speed: 1.3564879326151125
+      min_clearance_m: 0.04017226650723008
+      pce: 2.29689554292168
       rce: 0
-      sorr: 3.4712592471966377
-      time_cost: 8.049163174189099
-      total_cost: 13.818022183328123
+      sorr: 3.470613494645696
+      time_cost: 8.047665801829002
+      total_cost: 13.815174839396377
   ompl_bitstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: success
     attempts: 1
@@ -259,138 +259,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.44572585057205
-      energy_kj: 6.86879977129879
+      duration_s: 17.404306290414972
+      energy_kj: 6.854796972681752
       frontend_cost: 19.76569655378486
       frontend_expanded_nodes: 20000
       frontend_path_length_m: 18.23402742661838
-      max_acc: 0.6808789640425413
-      max_speed: 1.4346510567403308
-      min_clearance_m: 0.029798251560091443
-      pce: 3.5208197054723556
-      rce: 0.0016293802618930287
-      sorr: 0.17820652480981455
-      time_cost: 17.44572585057205
-      total_cost: 21.146381461116114
+      max_acc: 0.6819833128277908
+      max_speed: 1.4399335098837436
+      min_clearance_m: 0.029307423769621053
+      pce: 3.556033259024448
+      rce: 0.001538373974686142
+      sorr: 0.20244002047988782
+      time_cost: 17.404306290414972
+      total_cost: 21.164317943893995
   ompl_bitstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.544803554401291
-      energy_kj: 5.463135026336888
+      duration_s: 13.604160722903064
+      energy_kj: 5.4868323866207245
       frontend_cost: 28.876672423210255
       frontend_expanded_nodes: 20001
       frontend_path_length_m: 16.452545331022062
-      max_acc: 0.8071507430736272
-      max_speed: 1.8962274309572613
-      min_clearance_m: 0.036956555984136524
-      pce: 3.049794180521866
+      max_acc: 0.8094418358985517
+      max_speed: 1.874352804209144
+      min_clearance_m: 0.03805221123995649
+      pce: 2.991100978543753
       rce: 0
-      sorr: 1.5342522478122866
-      time_cost: 13.544803554401291
-      total_cost: 18.128849982735446
+      sorr: 1.5409757760519749
+      time_cost: 13.604160722903064
+      total_cost: 18.136237477498792
   ompl_bitstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 16.47593044652085
-      energy_kj: 6.471586439073263
+      duration_s: 16.482511944355355
+      energy_kj: 6.474115789083712
       frontend_cost: 16.36834676865554
       frontend_expanded_nodes: 20000
       frontend_path_length_m: 16.368346768655538
-      max_acc: 0.703634814671269
-      max_speed: 1.5038354390098747
-      min_clearance_m: 0.03091136349790792
-      pce: 3.338790562387147
+      max_acc: 0.6986312886099288
+      max_speed: 1.5060001654996047
+      min_clearance_m: 0.031992896338644994
+      pce: 3.2993619483775496
       rce: 0
       sorr: 0
-      time_cost: 16.47593044652085
-      total_cost: 19.814721008907995
+      time_cost: 16.482511944355355
+      total_cost: 19.781873892732904
   ompl_bitstar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.494608440190916
-      energy_kj: 5.40373628932754
+      duration_s: 12.528417641281766
+      energy_kj: 5.418350894590848
       frontend_cost: 62.85768716194183
       frontend_expanded_nodes: 20010
       frontend_path_length_m: 16.22113894311253
-      max_acc: 0.8734380780550702
-      max_speed: 1.9600013820378435
-      min_clearance_m: 0.036229950701984245
-      pce: 3.5582398824077672
+      max_acc: 0.8519382327047847
+      max_speed: 1.9403474619311805
+      min_clearance_m: 0.036148210212016994
+      pce: 3.568174321382994
       rce: 0
-      sorr: 5.3883893455144
-      time_cost: 12.494608440190916
-      total_cost: 21.441237668113082
+      sorr: 5.402969805544542
+      time_cost: 12.528417641281766
+      total_cost: 21.499561768209304
   ompl_bitstar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.144496798532435
-      energy_kj: 3.2082233599897263
+      duration_s: 8.147918288578495
+      energy_kj: 3.209031047817694
       frontend_cost: 6.544080857378848
       frontend_expanded_nodes: 20003
       frontend_path_length_m: 6.375799322732063
-      max_acc: 0.6056099459563654
-      max_speed: 1.403154674152635
-      min_clearance_m: 0.03862264052443543
-      pce: 1.64926008876231
-      rce: 0.00042138196360478773
-      sorr: 0.10054341116938124
-      time_cost: 8.144496798532435
-      total_cost: 9.89472168042773
+      max_acc: 0.6053649727148367
+      max_speed: 1.4022118043194436
+      min_clearance_m: 0.038804606429814224
+      pce: 1.6512879854985203
+      rce: 0.00041531965488035127
+      sorr: 0.09467675782653012
+      time_cost: 8.147918288578495
+      total_cost: 9.894298351558426
   ompl_bitstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 9.221820594089353
-      energy_kj: 3.716172926974235
+      duration_s: 9.189594894411405
+      energy_kj: 3.7032239542880694
       frontend_cost: 11.42179611638774
       frontend_expanded_nodes: 20003
       frontend_path_length_m: 6.5075925466900495
-      max_acc: 0.6025623399959774
-      max_speed: 1.2077362273998662
-      min_clearance_m: 0.04231584929334073
-      pce: 2.0440724530880763
+      max_acc: 0.602123905113626
+      max_speed: 1.2066514448193386
+      min_clearance_m: 0.04431428939936916
+      pce: 2.0361563675381795
       rce: 0
-      sorr: 1.0445776432693683
-      time_cost: 9.221820594089353
-      total_cost: 12.310470690446797
+      sorr: 1.0409273613018315
+      time_cost: 9.189594894411405
+      total_cost: 12.266678623251416
   ompl_bitstar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.306232060949055
-      energy_kj: 3.2624160953222012
+      duration_s: 8.3069627168166
+      energy_kj: 3.2626984665278
       frontend_cost: 6.252267250014899
       frontend_expanded_nodes: 20000
       frontend_path_length_m: 6.252267250014899
-      max_acc: 0.5877400555187755
-      max_speed: 1.3719934799969686
-      min_clearance_m: 0.036614507363382134
-      pce: 1.6569114676640513
+      max_acc: 0.5876026468229503
+      max_speed: 1.3711752751547284
+      min_clearance_m: 0.0365645482135917
+      pce: 1.6561693435886888
       rce: 0
       sorr: 0
-      time_cost: 8.306232060949055
-      total_cost: 9.963143528613106
+      time_cost: 8.3069627168166
+      total_cost: 9.963132060405288
   ompl_bitstar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.372874989633718
-      energy_kj: 3.1866955636677514
+      duration_s: 7.370301956219549
+      energy_kj: 3.185572326230157
       frontend_cost: 24.667953308385055
       frontend_expanded_nodes: 20000
       frontend_path_length_m: 6.365845047427382
-      max_acc: 0.721340838435211
-      max_speed: 1.5545038322191458
-      min_clearance_m: 0.041687676786710835
-      pce: 2.1075818403489146
+      max_acc: 0.7234117948129642
+      max_speed: 1.552680585277258
+      min_clearance_m: 0.03945482877997166
+      pce: 2.1080955587830563
       rce: 0
-      sorr: 3.1796051256927687
-      time_cost: 7.372874989633718
-      total_cost: 12.6600619556754
+      sorr: 3.178495486611038
+      time_cost: 7.370301956219549
+      total_cost: 12.656893001613643
   ompl_fmt/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
     reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
@@ -415,138 +415,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.653749769361427
-      energy_kj: 5.417555537054647
+      duration_s: 13.633680113350461
+      energy_kj: 5.406140441093665
       frontend_cost: 19.11255430525451
       frontend_expanded_nodes: 13736
       frontend_path_length_m: 17.063933633413697
-      max_acc: 0.7758694529304924
-      max_speed: 1.861728445040574
-      min_clearance_m: 0.03074291010692807
-      pce: 2.7806788789820325
-      rce: 0.03421708016786011
-      sorr: 0.5655910376954911
-      time_cost: 13.653749769361427
-      total_cost: 17.03423676620681
+      max_acc: 0.7816731825236559
+      max_speed: 1.853624236044245
+      min_clearance_m: 0.031148099062316872
+      pce: 2.793596799476943
+      rce: 0.03931280288839719
+      sorr: 0.5262983430518392
+      time_cost: 13.633680113350461
+      total_cost: 16.99288805876764
   ompl_fmt/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.526361384615566
-      energy_kj: 5.455409155532858
+      duration_s: 13.58264171468084
+      energy_kj: 5.477958021494469
       frontend_cost: 27.980974118373112
       frontend_expanded_nodes: 15358
       frontend_path_length_m: 15.942219304050692
-      max_acc: 0.7932721620570877
-      max_speed: 1.8783382745143522
-      min_clearance_m: 0.0349940030620313
-      pce: 2.9899051566649315
+      max_acc: 0.7973143271136874
+      max_speed: 1.8766599623722637
+      min_clearance_m: 0.037173086726156955
+      pce: 2.9779964663130847
       rce: 0
-      sorr: 1.5321632591951244
-      time_cost: 13.526361384615566
-      total_cost: 18.04842980047562
+      sorr: 1.5385382665962555
+      time_cost: 13.58264171468084
+      total_cost: 18.09917644759018
   ompl_fmt/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.258307950880594
-      energy_kj: 5.993222975284142
+      duration_s: 15.223647104327515
+      energy_kj: 5.979632975707816
       frontend_cost: 16.059736707554315
       frontend_expanded_nodes: 16488
       frontend_path_length_m: 16.05973670755431
-      max_acc: 0.7117115023517071
-      max_speed: 1.4981122302175038
-      min_clearance_m: 0.027864966265486547
-      pce: 3.0040957793822516
+      max_acc: 0.712150058545852
+      max_speed: 1.523423004775549
+      min_clearance_m: 0.02860784531424087
+      pce: 3.0174004407393027
       rce: 0
       sorr: 0
-      time_cost: 15.258307950880594
-      total_cost: 18.262403730262847
+      time_cost: 15.223647104327515
+      total_cost: 18.241047545066817
   ompl_fmt/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.115350334797952
-      energy_kj: 5.236257959419699
+      duration_s: 12.105955223611119
+      energy_kj: 5.2321692975915735
       frontend_cost: 58.111965402671174
       frontend_expanded_nodes: 14181
       frontend_path_length_m: 14.996451623909328
-      max_acc: 0.7865591259472617
-      max_speed: 2.0000394818234772
-      min_clearance_m: 0.0412167853966742
-      pce: 3.077131623516987
+      max_acc: 0.7857921818178095
+      max_speed: 2.000175851335435
+      min_clearance_m: 0.039018385990371364
+      pce: 3.057468963702249
       rce: 0
-      sorr: 5.22483157224918
-      time_cost: 12.115350334797952
-      total_cost: 20.41731353056412
+      sorr: 5.220779863284705
+      time_cost: 12.105955223611119
+      total_cost: 20.384204050598072
   ompl_fmt/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.156531529300576
-      energy_kj: 3.2117175894372996
+      duration_s: 8.14333314665275
+      energy_kj: 3.2068791071392604
       frontend_cost: 6.555280358710794
       frontend_expanded_nodes: 7755
       frontend_path_length_m: 6.34062064936469
-      max_acc: 0.6047697027817153
-      max_speed: 1.4009397466095488
-      min_clearance_m: 0.03842939059803177
-      pce: 1.6599075604994995
-      rce: 0.00046531068417587234
-      sorr: 0.08709404616565347
-      time_cost: 8.156531529300576
-      total_cost: 9.903998446649904
+      max_acc: 0.6070382762531438
+      max_speed: 1.4021450214529654
+      min_clearance_m: 0.03959656690266904
+      pce: 1.6577791432690792
+      rce: 0.00044336058772208667
+      sorr: 0.09073201510725429
+      time_cost: 8.14333314665275
+      total_cost: 9.892287665616806
   ompl_fmt/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.912187286589259
-      energy_kj: 3.1897534321119942
+      duration_s: 7.915352147138589
+      energy_kj: 3.1910157395707244
       frontend_cost: 11.056246479428832
       frontend_expanded_nodes: 8197
       frontend_path_length_m: 6.299319877210368
-      max_acc: 0.6383965938394847
-      max_speed: 1.4467455106814129
-      min_clearance_m: 0.04091210292800687
-      pce: 1.760891232726766
+      max_acc: 0.6354785024925326
+      max_speed: 1.4438795205646036
+      min_clearance_m: 0.040564644615152315
+      pce: 1.7591976255087636
       rce: 0
-      sorr: 0.8962323507168972
-      time_cost: 7.912187286589259
-      total_cost: 10.569310870032922
+      sorr: 0.8965908420301081
+      time_cost: 7.915352147138589
+      total_cost: 10.57114061467746
   ompl_fmt/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.319014900606074
-      energy_kj: 3.26742705201317
+      duration_s: 8.319341874065074
+      energy_kj: 3.267570340316644
       frontend_cost: 6.385029409125316
       frontend_expanded_nodes: 8489
       frontend_path_length_m: 6.385029409125315
-      max_acc: 0.5860049892744505
-      max_speed: 1.372174362588016
-      min_clearance_m: 0.03606127752707028
-      pce: 1.660843539494213
+      max_acc: 0.5880365540957465
+      max_speed: 1.3756853175230728
+      min_clearance_m: 0.03652305276946203
+      pce: 1.6611727346861203
       rce: 0
       sorr: 0
-      time_cost: 8.319014900606074
-      total_cost: 9.979858440100287
+      time_cost: 8.319341874065074
+      total_cost: 9.980514608751195
   ompl_fmt/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.085142559942707
-      energy_kj: 3.493395924489953
+      duration_s: 8.092346978215524
+      energy_kj: 3.49652908868461
       frontend_cost: 24.31243132139758
       frontend_expanded_nodes: 7540
       frontend_path_length_m: 6.274098574893214
-      max_acc: 0.6129200932102439
-      max_speed: 1.3595369653824174
-      min_clearance_m: 0.03802258105064269
-      pce: 2.3453215424414164
+      max_acc: 0.6140244076717019
+      max_speed: 1.3653129359724574
+      min_clearance_m: 0.03705473228006799
+      pce: 2.3340836892107695
       rce: 0
-      sorr: 3.4867756148987508
-      time_cost: 8.085142559942707
-      total_cost: 13.917239717282873
+      sorr: 3.489882571859066
+      time_cost: 8.092346978215524
+      total_cost: 13.916313239285358
   ompl_informed_rrtstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
     reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
@@ -571,138 +571,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.457544955487494
-      energy_kj: 6.120368893634618
+      duration_s: 15.407185234566189
+      energy_kj: 6.1034566177825775
       frontend_cost: 16.654427071420695
       frontend_expanded_nodes: 60282
       frontend_path_length_m: 16.337398199551778
-      max_acc: 0.7819840267460494
-      max_speed: 1.721068355410041
-      min_clearance_m: 0.03355248860996248
-      pce: 3.183014676174955
-      rce: 0.018877286851929874
-      sorr: 0.5209794640058248
-      time_cost: 15.457544955487494
-      total_cost: 19.180416382520203
+      max_acc: 0.7802107722545809
+      max_speed: 1.7194063631792702
+      min_clearance_m: 0.0341183750633418
+      pce: 3.217888148313293
+      rce: 0.021601502540630615
+      sorr: 0.5508490851072088
+      time_cost: 15.407185234566189
+      total_cost: 19.19752397052732
   ompl_informed_rrtstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.30134433282413
-      energy_kj: 6.169441220016153
+      duration_s: 15.20282400570939
+      energy_kj: 6.130007841893421
       frontend_cost: 29.030343406130307
       frontend_expanded_nodes: 60084
       frontend_path_length_m: 16.54009971794802
-      max_acc: 0.7981493513179957
-      max_speed: 1.7562839942731725
-      min_clearance_m: 0.03748053391915273
-      pce: 3.3322266651749137
+      max_acc: 0.8182325797610227
+      max_speed: 1.7462890853998705
+      min_clearance_m: 0.03696867459808101
+      pce: 3.4397305856717213
       rce: 0
-      sorr: 1.7332198169503397
-      time_cost: 15.30134433282413
-      total_cost: 20.366790814949383
+      sorr: 1.7220601842008232
+      time_cost: 15.20282400570939
+      total_cost: 20.364614775581934
   ompl_informed_rrtstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 16.469709358208938
-      energy_kj: 6.469249035704301
+      duration_s: 16.505818350889754
+      energy_kj: 6.483360212586966
       frontend_cost: 17.10128097146776
       frontend_expanded_nodes: 60310
       frontend_path_length_m: 17.10128097146776
-      max_acc: 0.6823844391638922
-      max_speed: 1.5161479369849118
-      min_clearance_m: 0.0320259371617035
-      pce: 3.310465271035468
+      max_acc: 0.6968950119012368
+      max_speed: 1.4949030903019667
+      min_clearance_m: 0.030108421015498224
+      pce: 3.2714044407734177
       rce: 0
       sorr: 0
-      time_cost: 16.469709358208938
-      total_cost: 19.780174629244407
+      time_cost: 16.505818350889754
+      total_cost: 19.77722279166317
   ompl_informed_rrtstar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.410288936690794
-      energy_kj: 5.365533399449464
+      duration_s: 12.418628182026595
+      energy_kj: 5.36908659052032
       frontend_cost: 59.0965649672469
       frontend_expanded_nodes: 60071
       frontend_path_length_m: 15.25053871749778
-      max_acc: 0.7999072453330126
-      max_speed: 1.8764489280930463
-      min_clearance_m: 0.0350295210456067
-      pce: 3.5424855852589245
+      max_acc: 0.8003865171111971
+      max_speed: 1.8745880953754552
+      min_clearance_m: 0.03460410520868086
+      pce: 3.5275734764030675
       rce: 0
-      sorr: 5.352025955940906
-      time_cost: 12.410288936690794
-      total_cost: 21.304800477890623
+      sorr: 5.355622315197389
+      time_cost: 12.418628182026595
+      total_cost: 21.30182397362705
   ompl_informed_rrtstar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.150156622426517
-      energy_kj: 3.2092811912426624
+      duration_s: 8.130874880164544
+      energy_kj: 3.2048919696864266
       frontend_cost: 6.334832689710677
       frontend_expanded_nodes: 60025
       frontend_path_length_m: 6.317268748307022
-      max_acc: 0.6072811451264536
-      max_speed: 1.4028981037517232
-      min_clearance_m: 0.038865200080620506
-      pce: 1.6627400540371653
-      rce: 0.00036156091910448016
-      sorr: 0.08757906886087094
-      time_cost: 8.150156622426517
-      total_cost: 9.900837306243657
+      max_acc: 0.6028700836069841
+      max_speed: 1.402361722161994
+      min_clearance_m: 0.03902306280300884
+      pce: 1.6515059395673928
+      rce: 0.00038824889951511344
+      sorr: 0.1226224630775059
+      time_cost: 8.130874880164544
+      total_cost: 9.905391531708958
   ompl_informed_rrtstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.89713142025728
-      energy_kj: 3.1836910636760027
+      duration_s: 7.899121071334131
+      energy_kj: 3.1844859800113947
       frontend_cost: 11.007963390601091
       frontend_expanded_nodes: 60023
       frontend_path_length_m: 6.2718104599016105
-      max_acc: 0.6399554991813138
-      max_speed: 1.4480345321496468
-      min_clearance_m: 0.04139974810104331
-      pce: 1.756243185229156
+      max_acc: 0.6386904945850636
+      max_speed: 1.4464568921717793
+      min_clearance_m: 0.040592058154475204
+      pce: 1.7553007004366687
       rce: 0
-      sorr: 0.8945269367793635
-      time_cost: 7.89713142025728
-      total_cost: 10.5479015422658
+      sorr: 0.894752309308846
+      time_cost: 7.899121071334131
+      total_cost: 10.549174081079645
   ompl_informed_rrtstar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.30179285923105
-      energy_kj: 3.260682851378712
+      duration_s: 8.302337897141696
+      energy_kj: 3.2608961215686536
       frontend_cost: 6.259106971244089
       frontend_expanded_nodes: 60136
       frontend_path_length_m: 6.25910697124409
-      max_acc: 0.5895892025147925
-      max_speed: 1.3743279059449904
-      min_clearance_m: 0.036521720261493924
-      pce: 1.657156226694421
+      max_acc: 0.5899028131698896
+      max_speed: 1.3745229857611703
+      min_clearance_m: 0.03606479180869648
+      pce: 1.656788229958072
       rce: 0
       sorr: 0
-      time_cost: 8.30179285923105
-      total_cost: 9.958949085925472
+      time_cost: 8.302337897141696
+      total_cost: 9.959126127099768
   ompl_informed_rrtstar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.36265178645904
-      energy_kj: 3.1822907109585494
+      duration_s: 7.365426490332169
+      energy_kj: 3.1834764707707683
       frontend_cost: 24.25863476441164
       frontend_expanded_nodes: 60036
       frontend_path_length_m: 6.2602157780063585
-      max_acc: 0.7211254374958075
-      max_speed: 1.5526708292242675
-      min_clearance_m: 0.044528906376770816
-      pce: 2.1078106067967934
+      max_acc: 0.7191643080008386
+      max_speed: 1.5504925737732642
+      min_clearance_m: 0.04508360901842228
+      pce: 2.103523345839861
       rce: 0
-      sorr: 3.175196296130359
-      time_cost: 7.36265178645904
-      total_cost: 12.645658689386192
+      sorr: 3.176392907040927
+      time_cost: 7.365426490332169
+      total_cost: 12.645342743212957
   ompl_lazyprmstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: success
     attempts: 1
@@ -761,140 +761,140 @@ combinations:
       total_cost: 13.441992157925323
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: success
-    attempts: 1
+    attempts: 2
     metrics:
-      duration_s: 18.032749652750226
-      energy_kj: 7.096647708975606
+      duration_s: 18.847359280393768
+      energy_kj: 7.453314688753388
       frontend_cost: 22.65310846506025
       frontend_expanded_nodes: 3788
       frontend_path_length_m: 19.65068688641353
-      max_acc: 0.8468482721673584
-      max_speed: 1.521899398032693
-      min_clearance_m: 0.037355538397451885
-      pce: 3.6189903832506567
-      rce: 0.003840971024877418
-      sorr: 0.10788819110225016
-      time_cost: 18.032749652750226
-      total_cost: 21.76346919812801
+      max_acc: 0.8163136330960028
+      max_speed: 1.46746232022704
+      min_clearance_m: 0.1001977585541461
+      pce: 3.9676822802315588
+      rce: 0.021589823844200072
+      sorr: 0.5173256014663965
+      time_cost: 18.847359280393768
+      total_cost: 23.353956985935923
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.221280030312077
-      energy_kj: 6.137308156247797
+      duration_s: 15.33256507974411
+      energy_kj: 6.182010235718225
       frontend_cost: 29.067002027868643
       frontend_expanded_nodes: 4269
       frontend_path_length_m: 16.560986051353353
-      max_acc: 0.7779887875717653
-      max_speed: 1.7330934487605263
-      min_clearance_m: 0.030375793853690956
-      pce: 3.3853982726630365
+      max_acc: 0.7988476589464398
+      max_speed: 1.7453478746912967
+      min_clearance_m: 0.03189352442153512
+      pce: 3.329590719190438
       rce: 0
-      sorr: 1.7241507421861142
-      time_cost: 15.221280030312077
-      total_cost: 20.330829045161227
+      sorr: 1.7367562655182422
+      time_cost: 15.33256507974411
+      total_cost: 20.39891206445279
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 16.453213965705913
-      energy_kj: 6.462850826218598
+      duration_s: 16.512148306609895
+      energy_kj: 6.4858200102909604
       frontend_cost: 16.556324559559908
       frontend_expanded_nodes: 4622
       frontend_path_length_m: 16.55632455955991
-      max_acc: 0.689028767523593
-      max_speed: 1.5261098345347508
-      min_clearance_m: 0.029605764717612865
-      pce: 3.3267030571992895
+      max_acc: 0.683341677212927
+      max_speed: 1.4972801658109516
+      min_clearance_m: 0.031866363894188746
+      pce: 3.269126202861739
       rce: 0
       sorr: 0
-      time_cost: 16.453213965705913
-      total_cost: 19.779917022905202
+      time_cost: 16.512148306609895
+      total_cost: 19.781274509471633
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.412927199151287
-      energy_kj: 5.366615249415236
+      duration_s: 12.399022107248587
+      energy_kj: 5.360667530136484
       frontend_cost: 64.33908289106134
       frontend_expanded_nodes: 4460
       frontend_path_length_m: 16.60342993864544
-      max_acc: 0.8052915061995093
-      max_speed: 1.8913477410875672
-      min_clearance_m: 0.04279058514086913
-      pce: 3.5218585042417287
+      max_acc: 0.8204889633976499
+      max_speed: 1.912416030623796
+      min_clearance_m: 0.03899326513209191
+      pce: 3.5402744275100724
       rce: 0
-      sorr: 5.35316372551648
-      time_cost: 12.412927199151287
-      total_cost: 21.287949428909496
+      sorr: 5.347167055078682
+      time_cost: 12.399022107248587
+      total_cost: 21.28646358983734
   ompl_lazyprmstar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.162722568968366
-      energy_kj: 3.214994799834235
+      duration_s: 8.16484768692122
+      energy_kj: 3.2157466972594104
       frontend_cost: 7.066928508366311
       frontend_expanded_nodes: 1001
       frontend_path_length_m: 6.8079561656820164
-      max_acc: 0.6062298465632885
-      max_speed: 1.4062615168575932
-      min_clearance_m: 0.03919716786964976
-      pce: 1.6696659072183466
-      rce: 0.0003312284028699572
-      sorr: 0.09626371994208315
-      time_cost: 8.162722568968366
-      total_cost: 9.928983424531665
+      max_acc: 0.6028581737006663
+      max_speed: 1.4012551867391487
+      min_clearance_m: 0.03874464165164008
+      pce: 1.6721449483691224
+      rce: 0.0004083819395047023
+      sorr: 0.09551632764427025
+      time_cost: 8.16484768692122
+      total_cost: 9.932917344874118
   ompl_lazyprmstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.904261778309568
-      energy_kj: 3.186562183620402
+      duration_s: 7.916109159888731
+      energy_kj: 3.1913237267663686
       frontend_cost: 11.391086437543436
       frontend_expanded_nodes: 960
       frontend_path_length_m: 6.490095615470588
-      max_acc: 0.6381457923171197
-      max_speed: 1.4479473754156664
-      min_clearance_m: 0.04085690258612071
-      pce: 1.7579004519698822
+      max_acc: 0.6356999052045027
+      max_speed: 1.4446869570175407
+      min_clearance_m: 0.04158530782437484
+      pce: 1.7607463539263257
       rce: 0
-      sorr: 0.8953346094654933
-      time_cost: 7.904261778309568
-      total_cost: 10.557496839744942
+      sorr: 0.896676590672317
+      time_cost: 7.916109159888731
+      total_cost: 10.573532104487374
   ompl_lazyprmstar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.314804886118154
-      energy_kj: 3.2657917019071183
+      duration_s: 8.31994776861224
+      energy_kj: 3.26779582104364
       frontend_cost: 6.520795273250459
       frontend_expanded_nodes: 947
       frontend_path_length_m: 6.52079527325046
-      max_acc: 0.5900112358947127
-      max_speed: 1.3724504715938868
-      min_clearance_m: 0.03720398335615234
-      pce: 1.6558310242893488
+      max_acc: 0.5850342619011673
+      max_speed: 1.3676100936592428
+      min_clearance_m: 0.03630099063897905
+      pce: 1.658932405775692
       rce: 0
       sorr: 0
-      time_cost: 8.314804886118154
-      total_cost: 9.970635910407502
+      time_cost: 8.31994776861224
+      total_cost: 9.978880174387932
   ompl_lazyprmstar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.3746781214633845
-      energy_kj: 3.1874670644143492
+      duration_s: 7.375224977602401
+      energy_kj: 3.187706098040441
       frontend_cost: 25.331005073284228
       frontend_expanded_nodes: 792
       frontend_path_length_m: 6.536953086057388
-      max_acc: 0.7214868456542609
-      max_speed: 1.5526645657039724
-      min_clearance_m: 0.043788829459013315
-      pce: 2.1092976369450254
+      max_acc: 0.7217297321846442
+      max_speed: 1.5538973748740228
+      min_clearance_m: 0.043006032470308396
+      pce: 2.1093325853986973
       rce: 0
-      sorr: 3.180382739203647
-      time_cost: 7.3746781214633845
-      total_cost: 12.664358497612056
+      sorr: 3.1806185748292957
+      time_cost: 7.375224977602401
+      total_cost: 12.665176137830393
   ompl_prmstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: success
     attempts: 1
@@ -955,138 +955,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 18.241935525705575
-      energy_kj: 7.182928926637387
+      duration_s: 18.28916945809338
+      energy_kj: 7.198821004191203
       frontend_cost: 23.946917962361074
       frontend_expanded_nodes: 20260
       frontend_path_length_m: 17.854100650010963
-      max_acc: 0.6965178414081106
-      max_speed: 1.4201256245373415
-      min_clearance_m: 0.034172368594896696
-      pce: 3.7231501264580356
-      rce: 0.0015696882051861039
-      sorr: 0.19870600333745733
-      time_cost: 18.241935525705575
-      total_cost: 22.165361343706255
+      max_acc: 0.6854859703106656
+      max_speed: 1.4290063466502863
+      min_clearance_m: 0.03399209353002977
+      pce: 3.7341841116882404
+      rce: 0.0006915091383675094
+      sorr: 0.16888994496551116
+      time_cost: 18.28916945809338
+      total_cost: 22.1929350238855
   ompl_prmstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 14.299802733105683
-      energy_kj: 5.769210394426903
+      duration_s: 14.275099624755214
+      energy_kj: 5.759279504068558
       frontend_cost: 30.369108508646473
       frontend_expanded_nodes: 20207
       frontend_path_length_m: 17.302863972826966
-      max_acc: 0.8337520795977355
-      max_speed: 2.0000153305540107
-      min_clearance_m: 0.03277412137997796
-      pce: 3.129844177512743
+      max_acc: 0.8345816480977192
+      max_speed: 1.9998911752632895
+      min_clearance_m: 0.03165825362682524
+      pce: 3.1593093887286527
       rce: 0
-      sorr: 1.6197728079567055
-      time_cost: 14.299802733105683
-      total_cost: 19.04941971857513
+      sorr: 1.6169746278755195
+      time_cost: 14.275099624755214
+      total_cost: 19.051383641359386
   ompl_prmstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.43363042344308
-      energy_kj: 6.847950911324602
+      duration_s: 17.32504992089916
+      energy_kj: 6.805406965627467
       frontend_cost: 17.095557326047047
       frontend_expanded_nodes: 20019
       frontend_path_length_m: 17.095557326047043
-      max_acc: 0.729199948032257
-      max_speed: 1.4656828526719716
-      min_clearance_m: 0.03453817293576013
-      pce: 3.4704320039590337
+      max_acc: 0.743649429974142
+      max_speed: 1.4796814478600593
+      min_clearance_m: 0.03439903815211904
+      pce: 3.4767691116474593
       rce: 0
       sorr: 0
-      time_cost: 17.43363042344308
-      total_cost: 20.904062427402113
+      time_cost: 17.32504992089916
+      total_cost: 20.80181903254662
   ompl_prmstar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.502099613395721
-      energy_kj: 5.406962922022279
+      duration_s: 12.473350162882298
+      energy_kj: 5.394643459717533
       frontend_cost: 62.299561315379535
       frontend_expanded_nodes: 20089
       frontend_path_length_m: 16.077108235593453
-      max_acc: 0.8614681706607139
-      max_speed: 1.9617154886445287
-      min_clearance_m: 0.03540869974174948
-      pce: 3.5423529919681713
+      max_acc: 0.8657894462946459
+      max_speed: 1.9688787085968056
+      min_clearance_m: 0.03561386343357131
+      pce: 3.587197335853348
       rce: 0
-      sorr: 5.391619967592772
-      time_cost: 12.502099613395721
-      total_cost: 21.436072572956665
+      sorr: 5.379221561225795
+      time_cost: 12.473350162882298
+      total_cost: 21.439769059961442
   ompl_prmstar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.213302903277757
-      energy_kj: 3.2319851490932785
+      duration_s: 8.203232190165046
+      energy_kj: 3.2289156809649495
       frontend_cost: 8.388173604380995
       frontend_expanded_nodes: 20032
       frontend_path_length_m: 6.7686305889598435
-      max_acc: 0.5983274145839509
-      max_speed: 1.39256594732691
-      min_clearance_m: 0.037675185463057585
-      pce: 1.6347260316592704
-      rce: 0.00042105101658687194
-      sorr: 0.06574451613464101
-      time_cost: 8.213302903277757
-      total_cost: 9.914194502088256
+      max_acc: 0.5981248847785516
+      max_speed: 1.3950056174084449
+      min_clearance_m: 0.0377857874915935
+      pce: 1.634804734548812
+      rce: 0.0003999353657561647
+      sorr: 0.07531178106474319
+      time_cost: 8.203232190165046
+      total_cost: 9.913748641144357
   ompl_prmstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.928400913941264
-      energy_kj: 3.196272217856903
+      duration_s: 7.940190789814309
+      energy_kj: 3.200977785984633
       frontend_cost: 12.059271842147888
       frontend_expanded_nodes: 20051
       frontend_path_length_m: 6.870795695377162
-      max_acc: 0.6371551404674681
-      max_speed: 1.4499986152323459
-      min_clearance_m: 0.0404505966513227
-      pce: 1.7633105672016576
+      max_acc: 0.6346109409639754
+      max_speed: 1.4448675165656713
+      min_clearance_m: 0.040242980854526045
+      pce: 1.7632531095321384
       rce: 0
-      sorr: 0.8980689070103555
-      time_cost: 7.928400913941264
-      total_cost: 10.589780388153276
+      sorr: 0.8994043744082855
+      time_cost: 7.940190789814309
+      total_cost: 10.602848273754734
   ompl_prmstar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.339332937442837
-      energy_kj: 3.275430649989142
+      duration_s: 8.338141806183394
+      energy_kj: 3.2749558324549253
       frontend_cost: 6.739321827643225
       frontend_expanded_nodes: 20086
       frontend_path_length_m: 6.739321827643226
-      max_acc: 0.5859804919770036
-      max_speed: 1.3806137151492857
-      min_clearance_m: 0.0360910925739156
-      pce: 1.6649173469830252
+      max_acc: 0.5868428849161467
+      max_speed: 1.377539002584277
+      min_clearance_m: 0.038890672061496094
+      pce: 1.664136454090336
       rce: 0
       sorr: 0
-      time_cost: 8.339332937442837
-      total_cost: 10.004250284425861
+      time_cost: 8.338141806183394
+      total_cost: 10.00227826027373
   ompl_prmstar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.366132471086542
-      energy_kj: 3.183785270750241
+      duration_s: 7.368736668246258
+      energy_kj: 3.1849061154449347
       frontend_cost: 25.53550275478795
       frontend_expanded_nodes: 20030
       frontend_path_length_m: 6.589726041921753
-      max_acc: 0.7198779308311047
-      max_speed: 1.5515969767113218
-      min_clearance_m: 0.044833225322492516
-      pce: 2.104849561567133
+      max_acc: 0.7197870567959568
+      max_speed: 1.5510425539908779
+      min_clearance_m: 0.045191540177294764
+      pce: 2.1052546600566826
       rce: 0
-      sorr: 3.1766973662957834
-      time_cost: 7.366132471086542
-      total_cost: 12.647679398949457
+      sorr: 3.177820444965766
+      time_cost: 7.368736668246258
+      total_cost: 12.651811773268706
   ompl_rrtconnect/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
     reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
@@ -1111,138 +1111,138 @@ combinations:
     expect: success
     attempts: 2
     metrics:
-      duration_s: 18.66540892993501
-      energy_kj: 7.421043694035928
+      duration_s: 18.678202767892873
+      energy_kj: 7.425279555834153
       frontend_cost: 38.056127544471295
       frontend_expanded_nodes: 2179
       frontend_path_length_m: 19.845669815171174
-      max_acc: 0.8347395978743148
-      max_speed: 1.7393430491129824
-      min_clearance_m: 0.10229149063056736
-      pce: 4.130910417753979
-      rce: 0.02411336769530609
-      sorr: 0.9572646140766846
-      time_cost: 18.66540892993501
-      total_cost: 23.777697329460977
+      max_acc: 0.8220973055243184
+      max_speed: 1.7349786648023575
+      min_clearance_m: 0.10220101979398177
+      pce: 4.078082192278948
+      rce: 0.025673593723462854
+      sorr: 0.9495191713797692
+      time_cost: 18.678202767892873
+      total_cost: 23.731477725275052
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.556057416608972
-      energy_kj: 7.081354695406768
+      duration_s: 17.554182776098887
+      energy_kj: 7.080577487063758
       frontend_cost: 36.47336336403097
       frontend_expanded_nodes: 2100
       frontend_path_length_m: 20.780775992792528
-      max_acc: 0.8792727952599344
-      max_speed: 1.5833333618658225
-      min_clearance_m: 0.0437878177506405
-      pce: 3.8866312646368244
+      max_acc: 0.8749832407525316
+      max_speed: 1.5750881143315103
+      min_clearance_m: 0.04310209196790699
+      pce: 3.8793821924189196
       rce: 0
-      sorr: 1.9886165529067348
-      time_cost: 17.556057416608972
-      total_cost: 23.431305234152532
+      sorr: 1.9884042078984157
+      time_cost: 17.554182776098887
+      total_cost: 23.421969176416223
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.792392887413264
-      energy_kj: 6.992971303806241
+      duration_s: 17.820680216102755
+      energy_kj: 7.003954363505565
       frontend_cost: 20.131374542709906
       frontend_expanded_nodes: 2940
       frontend_path_length_m: 20.131374542709906
-      max_acc: 0.8426344524290308
-      max_speed: 1.5540494876432507
-      min_clearance_m: 0.0427125146669549
-      pce: 3.5974541782897886
+      max_acc: 0.8284684866684342
+      max_speed: 1.547029378744948
+      min_clearance_m: 0.04180925636272845
+      pce: 3.5537920558453826
       rce: 0
       sorr: 0
-      time_cost: 17.792392887413264
-      total_cost: 21.38984706570305
+      time_cost: 17.820680216102755
+      total_cost: 21.374472271948136
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 13.36343669868864
-      energy_kj: 5.775253505651306
+      duration_s: 13.34578390401113
+      energy_kj: 5.767551421030695
       frontend_cost: 62.62186731000175
       frontend_expanded_nodes: 1044
       frontend_path_length_m: 16.160282855500075
-      max_acc: 0.7949124437595196
-      max_speed: 2.000023972778156
-      min_clearance_m: 0.03986128723566208
-      pce: 3.356498990312853
+      max_acc: 0.7933553751546779
+      max_speed: 1.9999875882932088
+      min_clearance_m: 0.03464273778695713
+      pce: 3.3242090942896505
       rce: 0
-      sorr: 5.763077752405265
-      time_cost: 13.36343669868864
-      total_cost: 22.483013441406758
+      sorr: 5.75546485831482
+      time_cost: 13.34578390401113
+      total_cost: 22.4254578566156
   ompl_rrtconnect/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.51263654101286
-      energy_kj: 3.3460581404968006
+      duration_s: 8.513446026934085
+      energy_kj: 3.346417343291657
       frontend_cost: 9.663928555103798
       frontend_expanded_nodes: 286
       frontend_path_length_m: 7.032221386996822
-      max_acc: 0.6307223624458905
-      max_speed: 1.4065470054652478
-      min_clearance_m: 0.0407809185054696
-      pce: 1.7229691582251203
-      rce: 0.0013712845940469973
-      sorr: 0.014562468190431246
-      time_cost: 8.51263654101286
-      total_cost: 10.251539452022458
+      max_acc: 0.6303716906511019
+      max_speed: 1.4071433323219344
+      min_clearance_m: 0.040570640882755526
+      pce: 1.7222841482080187
+      rce: 0.001394294157413901
+      sorr: 0.014933899944054337
+      time_cost: 8.513446026934085
+      total_cost: 10.252058369243572
   ompl_rrtconnect/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.330731337051354
-      energy_kj: 3.359449901344424
+      duration_s: 8.332083226095872
+      energy_kj: 3.3599914314474053
       frontend_cost: 12.100181073664949
       frontend_expanded_nodes: 298
       frontend_path_length_m: 6.894103794313819
-      max_acc: 0.6515850286741496
-      max_speed: 1.430503097212813
-      min_clearance_m: 0.04173815880663296
-      pce: 1.8521001403968897
+      max_acc: 0.6514938145970757
+      max_speed: 1.4306005480657273
+      min_clearance_m: 0.0415434112862586
+      pce: 1.8506153162633507
       rce: 0
-      sorr: 0.9436418349263177
-      time_cost: 8.330731337051354
-      total_cost: 11.12647331237456
+      sorr: 0.9437949666270387
+      time_cost: 8.332083226095872
+      total_cost: 11.126493508986261
   ompl_rrtconnect/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 9.060423753693643
-      energy_kj: 3.559993289815582
+      duration_s: 9.057264630940683
+      energy_kj: 3.558757378542108
       frontend_cost: 8.195504682192396
       frontend_expanded_nodes: 302
       frontend_path_length_m: 8.195504682192393
-      max_acc: 0.7068701415882531
-      max_speed: 1.4896720657935136
-      min_clearance_m: 0.03475545185140084
-      pce: 1.8067080172477568
+      max_acc: 0.7033518270870773
+      max_speed: 1.4898239179743797
+      min_clearance_m: 0.03518431645279199
+      pce: 1.809340258462769
       rce: 0
       sorr: 0
-      time_cost: 9.060423753693643
-      total_cost: 10.8671317709414
+      time_cost: 9.057264630940683
+      total_cost: 10.866604889403451
   ompl_rrtconnect/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.546254205704495
-      energy_kj: 3.692874291236497
+      duration_s: 8.550196231163751
+      energy_kj: 3.694579156728799
       frontend_cost: 26.93583632184422
       frontend_expanded_nodes: 182
       frontend_path_length_m: 6.9510979696786945
-      max_acc: 0.6814564190059581
-      max_speed: 1.264318072495139
-      min_clearance_m: 0.03707287393573324
-      pce: 2.4402275620416436
+      max_acc: 0.6854630601036842
+      max_speed: 1.2633194064655682
+      min_clearance_m: 0.037550687211350166
+      pce: 2.438621862813037
       rce: 0
-      sorr: 3.6856333134814796
-      time_cost: 8.546254205704495
-      total_cost: 14.672115081227618
+      sorr: 3.6873333401843977
+      time_cost: 8.550196231163751
+      total_cost: 14.676151434161186
   ompl_rrtstar/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
     reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
@@ -1267,138 +1267,138 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.457544955487494
-      energy_kj: 6.120368893634618
+      duration_s: 15.407185234566189
+      energy_kj: 6.1034566177825775
       frontend_cost: 16.654427071420695
       frontend_expanded_nodes: 60107
       frontend_path_length_m: 16.337398199551778
-      max_acc: 0.7819840267460494
-      max_speed: 1.721068355410041
-      min_clearance_m: 0.03355248860996248
-      pce: 3.183014676174955
-      rce: 0.018877286851929874
-      sorr: 0.5209794640058248
-      time_cost: 15.457544955487494
-      total_cost: 19.180416382520203
+      max_acc: 0.7802107722545809
+      max_speed: 1.7194063631792702
+      min_clearance_m: 0.0341183750633418
+      pce: 3.217888148313293
+      rce: 0.021601502540630615
+      sorr: 0.5508490851072088
+      time_cost: 15.407185234566189
+      total_cost: 19.19752397052732
   ompl_rrtstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 15.30134433282413
-      energy_kj: 6.169441220016153
+      duration_s: 15.20282400570939
+      energy_kj: 6.130007841893421
       frontend_cost: 29.030343406130307
       frontend_expanded_nodes: 60084
       frontend_path_length_m: 16.54009971794802
-      max_acc: 0.7981493513179957
-      max_speed: 1.7562839942731725
-      min_clearance_m: 0.03748053391915273
-      pce: 3.3322266651749137
+      max_acc: 0.8182325797610227
+      max_speed: 1.7462890853998705
+      min_clearance_m: 0.03696867459808101
+      pce: 3.4397305856717213
       rce: 0
-      sorr: 1.7332198169503397
-      time_cost: 15.30134433282413
-      total_cost: 20.366790814949383
+      sorr: 1.7220601842008232
+      time_cost: 15.20282400570939
+      total_cost: 20.364614775581934
   ompl_rrtstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 16.469709358208938
-      energy_kj: 6.469249035704301
+      duration_s: 16.505818350889754
+      energy_kj: 6.483360212586966
       frontend_cost: 17.10128097146776
       frontend_expanded_nodes: 60310
       frontend_path_length_m: 17.10128097146776
-      max_acc: 0.6823844391638922
-      max_speed: 1.5161479369849118
-      min_clearance_m: 0.0320259371617035
-      pce: 3.310465271035468
+      max_acc: 0.6968950119012368
+      max_speed: 1.4949030903019667
+      min_clearance_m: 0.030108421015498224
+      pce: 3.2714044407734177
       rce: 0
       sorr: 0
-      time_cost: 16.469709358208938
-      total_cost: 19.780174629244407
+      time_cost: 16.505818350889754
+      total_cost: 19.77722279166317
   ompl_rrtstar/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 12.410288936690794
-      energy_kj: 5.365533399449464
+      duration_s: 12.418628182026595
+      energy_kj: 5.36908659052032
       frontend_cost: 59.0965649672469
       frontend_expanded_nodes: 60071
       frontend_path_length_m: 15.25053871749778
-      max_acc: 0.7999072453330126
-      max_speed: 1.8764489280930463
-      min_clearance_m: 0.0350295210456067
-      pce: 3.5424855852589245
+      max_acc: 0.8003865171111971
+      max_speed: 1.8745880953754552
+      min_clearance_m: 0.03460410520868086
+      pce: 3.5275734764030675
       rce: 0
-      sorr: 5.352025955940906
-      time_cost: 12.410288936690794
-      total_cost: 21.304800477890623
+      sorr: 5.355622315197389
+      time_cost: 12.418628182026595
+      total_cost: 21.30182397362705
   ompl_rrtstar/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.151300267879492
-      energy_kj: 3.2101402957233707
+      duration_s: 8.150454652921512
+      energy_kj: 3.2098897138248503
       frontend_cost: 6.393699110650416
       frontend_expanded_nodes: 60027
       frontend_path_length_m: 6.392561436408338
-      max_acc: 0.607731701367286
-      max_speed: 1.4063052573174648
-      min_clearance_m: 0.039289993118889914
-      pce: 1.6616024470634325
-      rce: 0.00036104032348665237
-      sorr: 0.09206147577464548
-      time_cost: 8.151300267879492
-      total_cost: 9.905325231041056
+      max_acc: 0.6078329458193319
+      max_speed: 1.406671273157635
+      min_clearance_m: 0.039329302713727365
+      pce: 1.6616871111708924
+      rce: 0.0003639524554537811
+      sorr: 0.09293694635877539
+      time_cost: 8.150454652921512
+      total_cost: 9.905442662906633
   ompl_rrtstar/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.89713142025728
-      energy_kj: 3.1836910636760027
+      duration_s: 7.899121071334131
+      energy_kj: 3.1844859800113947
       frontend_cost: 11.007963390601091
       frontend_expanded_nodes: 60006
       frontend_path_length_m: 6.2718104599016105
-      max_acc: 0.6399554991813138
-      max_speed: 1.4480345321496468
-      min_clearance_m: 0.04139974810104331
-      pce: 1.756243185229156
+      max_acc: 0.6386904945850636
+      max_speed: 1.4464568921717793
+      min_clearance_m: 0.040592058154475204
+      pce: 1.7553007004366687
       rce: 0
-      sorr: 0.8945269367793635
-      time_cost: 7.89713142025728
-      total_cost: 10.5479015422658
+      sorr: 0.894752309308846
+      time_cost: 7.899121071334131
+      total_cost: 10.549174081079645
   ompl_rrtstar/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.31607983012037
-      energy_kj: 3.266284927000521
+      duration_s: 8.31223743753316
+      energy_kj: 3.2647781232060766
       frontend_cost: 6.29893573130076
       frontend_expanded_nodes: 60090
       frontend_path_length_m: 6.29893573130076
-      max_acc: 0.5891747743254596
-      max_speed: 1.3707495693433194
-      min_clearance_m: 0.04024418787794048
-      pce: 1.6591377582075206
+      max_acc: 0.5894433245862987
+      max_speed: 1.3708184225103646
+      min_clearance_m: 0.040428674446753875
+      pce: 1.6600128701998464
       rce: 0
       sorr: 0
-      time_cost: 8.31607983012037
-      total_cost: 9.975217588327892
+      time_cost: 8.31223743753316
+      total_cost: 9.972250307733006
   ompl_rrtstar/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.36265178645904
-      energy_kj: 3.1822907109585494
+      duration_s: 7.365426490332169
+      energy_kj: 3.1834764707707683
       frontend_cost: 24.25863476441164
       frontend_expanded_nodes: 60090
       frontend_path_length_m: 6.2602157780063585
-      max_acc: 0.7211254374958075
-      max_speed: 1.5526708292242675
-      min_clearance_m: 0.044528906376770816
-      pce: 2.1078106067967934
+      max_acc: 0.7191643080008386
+      max_speed: 1.5504925737732642
+      min_clearance_m: 0.04508360901842228
+      pce: 2.103523345839861
       rce: 0
-      sorr: 3.175196296130359
-      time_cost: 7.36265178645904
-      total_cost: 12.645658689386192
+      sorr: 3.176392907040927
+      time_cost: 7.365426490332169
+      total_cost: 12.645342743212957
   ompl_sst/minco_shape_adaptive/grasp_transport/adaptive:
     expect: no_path
     reason: the cross-shaped opening leaves 2 cm per side beyond the 2 cm margin for the ring and the hanging payload, a window of about 4 x 4 cm in (y, z) that this sampling planner does not hit within its state-check limit (grid_settings.yaml); docs/FRONTENDS.md, Known limits
@@ -1406,21 +1406,21 @@ combinations:
     attempts: 0
   ompl_sst/minco_shape_adaptive/grasp_transport/fixed:
     expect: success
-    attempts: 1
+    attempts: 2
     metrics:
-      duration_s: 10.480445648246848
-      energy_kj: 5.022751699631939
+      duration_s: 22.622528073931925
+      energy_kj: 10.839947601118332
       frontend_cost: 276.88650565346876
       frontend_expanded_nodes: 100005
       frontend_path_length_m: 13.994610483353862
-      max_acc: 0.6009062269290281
-      max_speed: 1.000156116285713
-      min_clearance_m: 0.0112857259903776
-      pce: 2.0367292034206215
+      max_acc: 0.5876462734228919
+      max_speed: 0.781361900660635
+      min_clearance_m: 0.03073688266501914
+      pce: 2.6650273197408403
       rce: 0
-      sorr: 2.627820910837295
-      time_cost: 10.480445648246848
-      total_cost: 15.144995762504765
+      sorr: 5.6722733292001
+      time_cost: 22.622528073931925
+      total_cost: 30.959828722872864
   ompl_sst/minco_shape_adaptive/grasp_transport/max_size:
     expect: no_path
     reason: "infeasible: the wall at x = 4 closes the whole cross-section except a cross-shaped opening sized for the grasp radius (bar 2 x 0.15 + 0.08 = 0.38 m wide); the ring at r_max = 0.211 m is 0.422 m wide, so no front-end can find a path"
@@ -1430,19 +1430,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.561780340706912
-      energy_kj: 4.264396109076338
+      duration_s: 8.555294548801314
+      energy_kj: 4.261185599913579
       frontend_cost: 248.84472821368803
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 11.862646426703947
-      max_acc: 0.5602714923797528
-      max_speed: 1.0001763810329622
-      min_clearance_m: 0.022241077727774845
-      pce: 1.2062798270068755
+      max_acc: 0.5627914227060167
+      max_speed: 1.0001453221675052
+      min_clearance_m: 0.019950904523126107
+      pce: 1.2082682139924417
       rce: 0
-      sorr: 3.6923290703615574
-      time_cost: 8.561780340706912
-      total_cost: 13.460389238075345
+      sorr: 3.689532026166682
+      time_cost: 8.555294548801314
+      total_cost: 13.453094788960438
   ompl_sst/minco_shape_adaptive/narrow_gaps/adaptive:
     expect: no_path
     reason: SST draws radius accelerations at random (docs/FRONTENDS.md), so in adaptive mode its tree does not get through the two walls of the 16 m corridor (a 0.40 m gap at a small radius or the open end) within 100,000 state checks; in the fixed-radius modes, with the radius pinned, it does
@@ -1452,118 +1452,118 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 19.83359600385856
-      energy_kj: 7.996343324744063
+      duration_s: 20.02470440609602
+      energy_kj: 8.073014384051941
       frontend_cost: 501.9171246913752
       frontend_expanded_nodes: 100000
       frontend_path_length_m: 38.63101553887076
-      max_acc: 0.7183597309191609
-      max_speed: 1.3308469564285321
-      min_clearance_m: 0.043844469667064886
-      pce: 4.534764636696914
+      max_acc: 0.6877984274655232
+      max_speed: 1.3029447909822607
+      min_clearance_m: 0.04438281771354653
+      pce: 4.3820128205923465
       rce: 0
-      sorr: 2.2465987881552913
-      time_cost: 19.83359600385856
-      total_cost: 26.614959428710765
+      sorr: 2.2682460933027557
+      time_cost: 20.02470440609602
+      total_cost: 26.67496331999112
   ompl_sst/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 19.867489703945832
-      energy_kj: 7.806622550428437
+      duration_s: 19.900834023372102
+      energy_kj: 7.819717303236013
       frontend_cost: 446.5825753702512
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 34.05906343370158
-      max_acc: 0.8430935839422768
-      max_speed: 1.626643362500323
-      min_clearance_m: 0.03908291613269744
-      pce: 3.985164114141351
+      max_acc: 0.8393374329112187
+      max_speed: 1.6477370361813575
+      min_clearance_m: 0.038538736671768825
+      pce: 3.941574196716195
       rce: 0
       sorr: 0
-      time_cost: 19.867489703945832
-      total_cost: 23.852653818087184
+      time_cost: 19.900834023372102
+      total_cost: 23.8424082200883
   ompl_sst/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.690954066593445
-      energy_kj: 7.645548688929938
+      duration_s: 17.744052034086767
+      energy_kj: 7.668359736613111
       frontend_cost: 364.91495758330524
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 29.256125958927818
-      max_acc: 0.7794101377235179
-      max_speed: 1.3759767100200249
-      min_clearance_m: 0.042709869033234225
-      pce: 5.125270840585813
+      max_acc: 0.7703627888028319
+      max_speed: 1.3676995894935478
+      min_clearance_m: 0.0440780111249137
+      pce: 5.069545662740916
       rce: 0
-      sorr: 7.629350600358678
-      time_cost: 17.690954066593445
-      total_cost: 30.445575507537935
+      sorr: 7.6522494789973
+      time_cost: 17.744052034086767
+      total_cost: 30.465847175824983
   ompl_sst/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.517506060879182
-      energy_kj: 3.3474446517815566
+      duration_s: 8.521235233003228
+      energy_kj: 3.3488474551827507
       frontend_cost: 187.36404345410244
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 14.437252071978689
-      max_acc: 0.6296608266280986
-      max_speed: 1.399950187234619
-      min_clearance_m: 0.03992913169782396
-      pce: 1.7094589949609151
-      rce: 0.006055212397707832
-      sorr: 0.009318272158342786
-      time_cost: 8.517506060879182
-      total_cost: 10.242338540396148
+      max_acc: 0.6304370259836025
+      max_speed: 1.4014605386561603
+      min_clearance_m: 0.03998133340078157
+      pce: 1.7086799022616406
+      rce: 0.005728187828260857
+      sorr: 0.008572043336921246
+      time_cost: 8.521235233003228
+      total_cost: 10.244215366430051
   ompl_sst/minco_shape_adaptive/pillars/fixed:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 7.889964276340507
-      energy_kj: 3.180748341726988
+      duration_s: 7.886706924890561
+      energy_kj: 3.1794878219207585
       frontend_cost: 145.51474825939505
       frontend_expanded_nodes: 100002
       frontend_path_length_m: 8.865996899974053
-      max_acc: 0.6367265357183202
-      max_speed: 1.4398889597819202
-      min_clearance_m: 0.040127496074985614
-      pce: 1.7512037375633054
+      max_acc: 0.638094990285286
+      max_speed: 1.4500282230787551
+      min_clearance_m: 0.04018665809416773
+      pce: 1.7552127278543859
       rce: 0
-      sorr: 0.8937150972705288
-      time_cost: 7.889964276340507
-      total_cost: 10.534883111174342
+      sorr: 0.8933461292923147
+      time_cost: 7.886706924890561
+      total_cost: 10.53526578203726
   ompl_sst/minco_shape_adaptive/pillars/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.28307488874758
-      energy_kj: 3.2533448785678662
+      duration_s: 8.307706832037226
+      energy_kj: 3.2630026171442124
       frontend_cost: 118.06106419286337
       frontend_expanded_nodes: 100003
       frontend_path_length_m: 8.026245872800084
-      max_acc: 0.5904232162841375
-      max_speed: 1.3703244321430081
-      min_clearance_m: 0.03720259440681271
-      pce: 1.6541306872965047
+      max_acc: 0.5886349785292956
+      max_speed: 1.3670366420335551
+      min_clearance_m: 0.03601195372432886
+      pce: 1.6587210377393287
       rce: 0
       sorr: 0
-      time_cost: 8.28307488874758
-      total_cost: 9.937205576044084
+      time_cost: 8.307706832037226
+      total_cost: 9.966427869776554
   ompl_sst/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 8.038717596198225
-      energy_kj: 3.473317246042555
+      duration_s: 8.029015819747713
+      energy_kj: 3.4691334307324
       frontend_cost: 137.33479143993418
       frontend_expanded_nodes: 100005
       frontend_path_length_m: 8.331334287102942
-      max_acc: 0.6175959468342394
-      max_speed: 1.354806488726518
-      min_clearance_m: 0.040440547480091564
-      pce: 2.2793583360492944
+      max_acc: 0.6220134704978855
+      max_speed: 1.3534810638750177
+      min_clearance_m: 0.040934099333197166
+      pce: 2.290283818652626
       rce: 0
-      sorr: 3.4667545169021703
-      time_cost: 8.038717596198225
-      total_cost: 13.78483044914969
+      sorr: 3.4625705563474325
+      time_cost: 8.029015819747713
+      total_cost: 13.781870194747771
