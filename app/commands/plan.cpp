@@ -136,27 +136,25 @@ StageTimings writeOutputs(const PlanRecord& rec, const PlanArgs& a, Clock::time_
   return t;
 }
 
-static CommandRegistrar reg({"", "plan", "Plan a trajectory: front-end, optimizer, exact verification",
-                             [](CLI::App& cmd) {
-                               auto a = std::make_shared<PlanArgs>();
-                               cmd.add_option("--scene", a->scene, "Scene YAML or .bt/.ot map")->required();
-                               cmd.add_option("--pipeline", a->pipeline, "Pipeline YAML")->required();
-                               cmd.add_option("--frontend", a->frontend, "Override the front-end type");
-                               cmd.add_option("--start", a->start, "Start position x,y,z");
-                               cmd.add_option("--goal", a->goal, "Goal position x,y,z");
-                               cmd.add_option("--seed", a->seed, "Random seed");
-                               cmd.add_flag("--frontend-only", a->frontendOnly, "Stop after the front-end");
-                               cmd.add_flag(
-                                   "--timings", a->timings,
-                                   "Print the wall time per stage (timing <stage>_s) after the status");
-                               cmd.add_option("--out", a->out, "Plan JSON to write")->required();
-                               cmd.add_option("--csv", a->csv, "100 Hz samples as CSV");
-                               cmd.add_option("--robot", a->robot, "Robot URDF (with --robot-config)");
-                               cmd.add_option("--robot-config", a->robotConfig, "Robot actuator YAML");
-                               cmd.add_option("--cache", a->cache,
-                                              "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
-                               return std::function<int()>([a] { return runPlan(*a); });
-                             }});
+static CommandRegistrar reg(
+    {"", "plan", "Plan a trajectory: front-end, optimizer, exact verification", [](CLI::App& cmd) {
+       auto a = std::make_shared<PlanArgs>();
+       cmd.add_option("--scene", a->scene, "Scene YAML or .bt/.ot map")->required();
+       cmd.add_option("--pipeline", a->pipeline, "Pipeline YAML")->required();
+       cmd.add_option("--frontend", a->frontend, "Override the front-end type");
+       cmd.add_option("--start", a->start, "Start position x,y,z");
+       cmd.add_option("--goal", a->goal, "Goal position x,y,z");
+       cmd.add_option("--seed", a->seed, "Random seed");
+       cmd.add_flag("--frontend-only", a->frontendOnly, "Stop after the front-end");
+       cmd.add_flag("--timings", a->timings,
+                    "Print the wall time per stage (timing <stage>_s) after the status");
+       cmd.add_option("--out", a->out, "Plan JSON to write")->required();
+       cmd.add_option("--csv", a->csv, "100 Hz samples as CSV");
+       cmd.add_option("--robot", a->robot, "Robot URDF (with --robot-config)");
+       cmd.add_option("--robot-config", a->robotConfig, "Robot actuator YAML");
+       cmd.add_option("--cache", a->cache, "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
+       return std::function<int()>([a] { return runPlan(*a); });
+     }});
 
 }  // namespace
 }  // namespace morphplan::app
