@@ -17,7 +17,7 @@ namespace {
 
 using namespace morphplan;
 
-// Both ends >= 1 m from every primitive, 20-45 m apart (seeded script, docs/bench_notes/guide.md).
+// Both ends >= 1 m from every primitive, 20-45 m apart (seeded script, docs/BENCHMARKS.md, session 5).
 const std::array<std::array<double, 6>, 20> kPairs = {{
     {3.33, 23.42, 18.95, 31.85, 43.44, 3.59},   {16.53, 24.14, 14.54, 4.62, 46.85, 1.92},
     {36.49, 40.86, 1.83, 38.24, 18.84, 12.20},  {44.76, 45.33, 7.87, 18.32, 26.14, 15.85},

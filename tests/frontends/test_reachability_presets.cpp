@@ -96,12 +96,13 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * (v.size() - 1) + 0.5)];
 }
 
-/** Opt-in campaign for docs/bench_notes/reach.md (run with --gtest_also_run_disabled_tests):
- *  MORPHPLAN_REACH_SEEDS seeds (default 1000, from MORPHPLAN_REACH_FIRST_SEED, default 1) of
- *  MORPHPLAN_REACH_PRESET (default narrow_gaps) at its shipped (default generator) size with
- *  MORPHPLAN_REACH_PIPELINE (default shape_adaptive.yaml); MORPHPLAN_REACH_EDT=separable builds the
- *  field with the exact separable transform instead of the pipeline's. Prints the verdict counts, the false
- *  unreachable count and the check's wall-time percentiles. */
+/** Opt-in campaign for docs/BENCHMARKS.md (session 5, the `unreachable` pre-check) (run with
+ * --gtest_also_run_disabled_tests): MORPHPLAN_REACH_SEEDS seeds (default 1000, from
+ * MORPHPLAN_REACH_FIRST_SEED, default 1) of MORPHPLAN_REACH_PRESET (default narrow_gaps) at its shipped
+ * (default generator) size with MORPHPLAN_REACH_PIPELINE (default shape_adaptive.yaml);
+ * MORPHPLAN_REACH_EDT=separable builds the field with the exact separable transform instead of the
+ * pipeline's. Prints the verdict counts, the false unreachable count and the check's wall-time percentiles.
+ */
 TEST(PresetReachabilityCampaign, DISABLED_ShippedSize) {
   const std::string preset = envOr("MORPHPLAN_REACH_PRESET", "narrow_gaps");
   const std::string file = envOr("MORPHPLAN_REACH_PIPELINE", "shape_adaptive.yaml");
