@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/factory/files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,11 +37,9 @@ fs::path workDir() {
   return dir;
 }
 
+// The file's bytes (tests/factory/files.h).
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return morphplan::test::readBytes(p.string());
 }
 
 CliRun run(const std::string& args) {
