@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/dynamic_obstacle.h"
 #include "core/payload.h"
 
 namespace octomap {
@@ -87,6 +88,9 @@ struct Scene {
   std::optional<Payload> payload;
   /** Fixed ring radius while carrying the payload (grasp-transport scenes), m. */
   std::optional<double> graspRadius;
+  /** Obstacles that move (`dynamic_obstacles:`); not in the octree, which holds the static
+   *  map only. */
+  std::vector<DynamicObstacle> dynamicObstacles;
   /** How long loading took (zero for scenes built in memory). */
   SceneLoadTimes loadTimes;
   /** Number of occupied leaves. */

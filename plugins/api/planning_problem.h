@@ -69,6 +69,15 @@ struct PlanningProblem {
   Eigen::Vector3d startPosition = Eigen::Vector3d::Zero();
   Eigen::Vector3d goalPosition = Eigen::Vector3d::Zero();
   Eigen::Vector3d startVelocity = Eigen::Vector3d::Zero();
+  /** Start acceleration and jerk, m/s^2 and m/s^3: non-zero when a replan is stitched onto a
+   *  trajectory in flight (the optimizer honours them; a front-end may use the acceleration). */
+  Eigen::Vector3d startAcceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d startJerk = Eigen::Vector3d::Zero();
+  /** Start radius rate, m/s (stitched replans). */
+  double startRadiusRate = 0.0;
+  /** Time of the start on the scene's clock, s: trajectory time t is scene time startTimeS + t,
+   *  which is where the scene's moving obstacles are evaluated. */
+  double startTimeS = 0.0;
   double startRadius = 0.211;
   double goalRadius = 0.211;
   RadiusMode radiusMode = RadiusMode::Adaptive;
