@@ -24,6 +24,13 @@ class Controller {
   virtual Eigen::Vector4d computeThrusts(const ControllerInput& input) = 0;
   /** Control period, s (e.g. 0.01 for 100 Hz). */
   virtual double period() const = 0;
+  /** Replaces the reference in flight (a receding-horizon replan stitched onto the old one),
+   *  keeping the controller's internal state (filters, estimates, warm starts). Returns false
+   *  when the controller cannot; the caller then calls reset(). */
+  virtual bool replaceReference(const PiecewiseTrajectory& reference) {
+    (void)reference;
+    return false;
+  }
   /** Estimated external force, N (zero for controllers without an estimator). */
   virtual Eigen::Vector3d externalForceEstimate() const { return Eigen::Vector3d::Zero(); }
 };

@@ -46,6 +46,11 @@ void EnhancedController::reset(RobotModelPtr robot, const std::optional<Payload>
   tauIndi_.setZero();
 }
 
+bool EnhancedController::replaceReference(const PiecewiseTrajectory& reference) {
+  core_.replaceReference(reference);
+  return true;
+}
+
 Eigen::Vector4d EnhancedController::computeThrusts(const ControllerInput& input) {
   const ControllerPlant plant = core_.plantAt(input.radius);
   const double m = plant.mass.mass;

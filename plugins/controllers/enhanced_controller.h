@@ -39,6 +39,8 @@ class EnhancedController : public Controller {
   void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
              const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
+  /** Swaps the reference, keeping the filters, the force estimate and the NMPC warm start. */
+  bool replaceReference(const PiecewiseTrajectory& reference) override;
   double period() const override { return 1.0 / settings_.nmpc.rateHz; }
   Eigen::Vector3d externalForceEstimate() const override { return force_; }
   /** Last INDI torque command, N m. */

@@ -44,6 +44,11 @@ void GeometricController::reset(RobotModelPtr robot, const std::optional<Payload
   reference_ = FlatReference(reference);
 }
 
+bool GeometricController::replaceReference(const PiecewiseTrajectory& reference) {
+  reference_ = FlatReference(reference);
+  return true;
+}
+
 Eigen::Vector4d GeometricController::computeThrusts(const ControllerInput& input) {
   if (!robot_) throw InputError("geometric", "computeThrusts before reset");
   const double r = robot_->clampRadius(input.radius);

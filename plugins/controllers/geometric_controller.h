@@ -30,6 +30,8 @@ class GeometricController : public Controller {
   void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
              const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
+  /** Swaps the reference; nothing else to keep. */
+  bool replaceReference(const PiecewiseTrajectory& reference) override;
   double period() const override { return 1.0 / settings_.rateHz; }
 
  private:

@@ -135,6 +135,11 @@ void NmpcController::reset(RobotModelPtr robot, const std::optional<Payload>& pa
   core_.reset(std::move(robot), payload, reference);
 }
 
+bool NmpcController::replaceReference(const PiecewiseTrajectory& reference) {
+  core_.replaceReference(reference);
+  return true;
+}
+
 Eigen::Vector4d NmpcController::computeThrusts(const ControllerInput& input) {
   const ControllerPlant plant = core_.plantAt(input.radius);
   return plant.thrustsFor(core_.solve(input, plant));

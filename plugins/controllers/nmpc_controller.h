@@ -49,6 +49,8 @@ class NmpcCore {
   /** Stores the robot, payload and reference; drops the warm start. */
   void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
              const PiecewiseTrajectory& reference);
+  /** Replaces the reference only (keeps the warm start). */
+  void replaceReference(const PiecewiseTrajectory& reference) { reference_ = FlatReference(reference); }
   /** Model of the robot at radius r (mass properties with the known payload, H_k, input bounds). */
   ControllerPlant plantAt(double r) const;
   /** One NMPC step from the measured state; `modelForce` is a known external force (world) held
@@ -78,6 +80,8 @@ class NmpcController : public Controller {
   void reset(RobotModelPtr robot, const std::optional<Payload>& payload,
              const PiecewiseTrajectory& reference) override;
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
+  /** Swaps the reference, keeping the warm start (the new reference is stitched onto the old). */
+  bool replaceReference(const PiecewiseTrajectory& reference) override;
   double period() const override { return 1.0 / core_.settings().rateHz; }
   const NmpcCore& core() const { return core_; }
 
