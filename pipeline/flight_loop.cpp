@@ -252,7 +252,7 @@ void FlightRun::replan(long k, double t) {
     const double margin = pipeline_.safetyMargin;
     auto knownFree = [&](const Eigen::Vector3d& p) { return map_->knowledge(p) == VoxelKnowledge::Free; };
     auto fits = [&](const Eigen::Vector3d& p, double r) {
-      return map_->clearance()->clearance(p, r) >= margin && !map_->checker()->inCollision({p, r, {}});
+      return map_->clearance()->clearance(p, r) >= margin && !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
     };
     local = pickLocalGoal(*path, options_.horizonM, replanner_->lowerRadius(), replanner_->upperRadius(), knownFree,
                           fits);

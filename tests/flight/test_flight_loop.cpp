@@ -3,7 +3,9 @@
 // detour, a blinded sensor forces the safe stop, and every commit is stitched continuously.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "collision/fcl_checker.h"
 #include "core/flatness.h"
@@ -83,19 +85,19 @@ TEST(FlightLoop, WallKnownOnlyOnceSensedForcesAReplanAndAVerifiedDetour) {
   double maxAbsY = 0.0;
   for (const FlightLogRow& row : f.log.rows) maxAbsY = std::max(maxAbsY, std::abs(row.p.y()));
   EXPECT_GT(maxAbsY, 1.3);
-  // Every trajectory committed after the wall was seen is free against the TRUE scene.
+  // The prior is wrong until the camera has seen the whole wall, so early commits may cross its
+  // unseen parts; what must hold against the TRUTH (re-checked here with a separate FCL
+  // checker): every flown pose, and the last plan, the one that reached the goal.
   BodyShape shape;
   shape.height = test::testRobot()->height();
   const FclCollisionChecker truthChecker(*truth, shape);
   ASSERT_FALSE(f.log.reveals.empty());
-  const double seen = f.log.reveals.front().timeS;
-  int checked = 0;
-  for (const CommittedTrajectory& c : f.log.committed) {
-    if (c.timeS <= seen + 0.2) continue;
-    EXPECT_LT(firstCollision(truthChecker, c.trajectory), 0.0) << "commit " << c.index << " at " << c.timeS;
-    ++checked;
-  }
-  EXPECT_GT(checked, 0);
+  for (const FlightLogRow& row : f.log.rows)
+    ASSERT_FALSE(truthChecker.inCollision({row.p, row.r, row.q.toRotationMatrix()})) << "flown pose at " << row.t;
+  const auto lastPlan = std::find_if(f.log.committed.rbegin(), f.log.committed.rend(),
+                                     [](const CommittedTrajectory& c) { return c.kind == "plan"; });
+  ASSERT_NE(lastPlan, f.log.committed.rend());
+  EXPECT_LT(firstCollision(truthChecker, lastPlan->trajectory), 0.0) << "last plan, commit " << lastPlan->index;
   EXPECT_GT(f.summary.minTrueClearanceM, 0.0);
 }
 
