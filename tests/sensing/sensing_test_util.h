@@ -14,10 +14,17 @@ constexpr double kWallFaceX = 3.0;
 
 /** A 0.1 m octree holding only a wall: x in [3.0, 3.2], y in [-20, 20], z in [-10, 12] (its near
  *  face is the plane x = 3 exactly, since voxel faces lie on multiples of 0.1 m). */
-inline std::shared_ptr<octomap::OcTree> wallTree(double faceX = kWallFaceX) {
+inline std::shared_ptr<const octomap::OcTree> buildWallTree(double faceX) {
   auto tree = std::make_shared<octomap::OcTree>(0.1);
   addBox(*tree, {faceX, -20.0, -10.0}, {faceX + 0.2, 20.0, 12.0});
   return tree;
+}
+
+/** The wall tree (the one at x = 3 built once per process). */
+inline std::shared_ptr<const octomap::OcTree> wallTree(double faceX = kWallFaceX) {
+  if (faceX != kWallFaceX) return buildWallTree(faceX);
+  static const std::shared_ptr<const octomap::OcTree> shared = buildWallTree(kWallFaceX);
+  return shared;
 }
 
 /** A noiseless depth camera: 87 x 58 deg, 15 x 11 rays (a centre ray), 0.3-6 m. */

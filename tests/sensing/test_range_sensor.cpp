@@ -109,13 +109,13 @@ TEST(RangeSensor, MountPitchAndBodyAttitudeTurnTheRays) {
   for (const auto& h : ahead.hits) lowest = std::min(lowest, h.z()), highest = std::max(highest, h.z());
   // The top edge of the field of view is 29 - 20 = 9 deg above the horizon at its centre column.
   EXPECT_NEAR(highest, o.z() + (kWallFaceX - o.x()) * std::tan(9.0 * kDeg), 1e-4);
-  // Yawed 90 deg left the body looks along +y, where nothing is: every ray ends free.
-  const Eigen::Quaterniond left(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
-  const RangeScan side = sensor.scan(kOrigin, left, 0.0);
-  EXPECT_TRUE(side.hits.empty());
-  EXPECT_EQ(side.freeEnds.size(), sensor.rayDirections().size());
-  EXPECT_NEAR((side.origin - (kOrigin + Eigen::Vector3d(0.0, 0.1, 0.05))).norm(), 0.0, 1e-12);
-  for (const auto& f : side.freeEnds) EXPECT_GT(f.y() - side.origin.y(), 0.0);
+  // Turned round the body looks along -x, where nothing is: every ray ends free, behind it.
+  const Eigen::Quaterniond back(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  const RangeScan behind = sensor.scan(kOrigin, back, 0.0);
+  EXPECT_TRUE(behind.hits.empty());
+  EXPECT_EQ(behind.freeEnds.size(), sensor.rayDirections().size());
+  EXPECT_NEAR((behind.origin - (kOrigin + Eigen::Vector3d(-0.1, 0.0, 0.05))).norm(), 0.0, 1e-12);
+  for (const auto& f : behind.freeEnds) EXPECT_LT(f.x() - behind.origin.x(), 0.0);
 }
 
 TEST(RangeSensor, LidarBeamsSpanTheElevationAndColumnsTheRevolution) {
