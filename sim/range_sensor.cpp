@@ -29,7 +29,8 @@ std::vector<Eigen::Vector3d> cameraRays(const RangeSensorConfig& c) {
   rays.reserve(static_cast<std::size_t>(c.columns) * c.rows);
   for (int row = 0; row < c.rows; ++row)
     for (int col = 0; col < c.columns; ++col)  // left (+y) to right, top (+z) to bottom
-      rays.push_back(Eigen::Vector3d(1.0, -spread(col, c.columns, tx), -spread(row, c.rows, ty)).normalized());
+      rays.push_back(
+          Eigen::Vector3d(1.0, -spread(col, c.columns, tx), -spread(row, c.rows, ty)).normalized());
   return rays;
 }
 
@@ -42,8 +43,8 @@ std::vector<Eigen::Vector3d> lidarRays(const RangeSensorConfig& c) {
   for (int beam = 0; beam < c.rows; ++beam) {
     const double elevation = -spread(beam, c.rows, 0.5 * c.verticalFovDeg * kDeg);
     for (int col = 0; col < c.columns; ++col) {
-      const double azimuth = full ? 2.0 * M_PI * col / c.columns
-                                  : -spread(col, c.columns, 0.5 * c.horizontalFovDeg * kDeg);
+      const double azimuth =
+          full ? 2.0 * M_PI * col / c.columns : -spread(col, c.columns, 0.5 * c.horizontalFovDeg * kDeg);
       rays.emplace_back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                         std::sin(elevation));
     }
@@ -81,14 +82,18 @@ void RangeSensor::addIntersector(RayIntersector intersector) {
   intersectors_.push_back(std::move(intersector));
 }
 
-std::optional<double> RangeSensor::castOctree(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+std::optional<double> RangeSensor::castOctree(const Eigen::Vector3d& origin,
+                                              const Eigen::Vector3d& direction) const {
   const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
                            static_cast<float>(origin.z()));
   const octomap::point3d d(static_cast<float>(direction.x()), static_cast<float>(direction.y()),
                            static_cast<float>(direction.z()));
   octomap::point3d centre;
   if (!truth_->castRay(o, d, centre, /*ignoreUnknownCells=*/true, config_.maxRangeM)) return std::nullopt;
-  // The entry point into the hit voxel; none when the ray starts inside it (range 0).
+  // A ray that starts inside an occupied voxel returns at range 0 (then dropped by min range);
+  // getRayIntersection would give the voxel's far face instead.
+  if (truth_->coordToKey(centre) == truth_->coordToKey(o)) return 0.0;
+  // Otherwise the entry point into the hit voxel, on its face.
   octomap::point3d entry;
   if (!truth_->getRayIntersection(o, d, centre, entry)) return 0.0;
   const double range = (Eigen::Vector3d(entry.x(), entry.y(), entry.z()) - origin).norm();

@@ -48,8 +48,8 @@ struct RangeScan {
 /** Extra geometry a ray may hit besides the octree (issue 17's moving obstacles): returns the
  *  distance along the unit direction `direction` from `origin` to the first intersection within
  *  `maxRangeM` at time `timeS`, or nothing. */
-using RayIntersector = std::function<std::optional<double>(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                                                           double maxRangeM, double timeS)>;
+using RayIntersector = std::function<std::optional<double>(
+    const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxRangeM, double timeS)>;
 
 /** Ray-casting range sensor over the true scene. Thread-compatible (const octree reads only). */
 class RangeSensor {
@@ -71,7 +71,8 @@ class RangeSensor {
 
   /** Scans from the body pose at simulated time `timeS`. From faults.blind_from_s on, the scan
    *  is blind (no hits, no free ends). */
-  RangeScan scan(const Eigen::Vector3d& bodyPosition, const Eigen::Quaterniond& bodyAttitude, double timeS) const;
+  RangeScan scan(const Eigen::Vector3d& bodyPosition, const Eigen::Quaterniond& bodyAttitude,
+                 double timeS) const;
 
  private:
   /** Distance to the first occupied voxel face along `direction`, if within max range. */

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/robot_model.h"
 #include "core/scene_generator.h"
+#include "pipeline/truth_monitor.h"
 #include "sim/range_sensor.h"
 
 namespace {
@@ -29,7 +31,8 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Quaterniond>> corridorPoses() {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Quaterniond>> poses;
   for (int k = 0; k < 16; ++k) {
     const Eigen::Vector3d p(s.start->position.x() + 2.3 * k, s.start->position.y(), s.start->position.z());
-    poses.emplace_back(p, Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * ((k % 5) - 2), Eigen::Vector3d::UnitZ())));
+    poses.emplace_back(p,
+                       Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * ((k % 5) - 2), Eigen::Vector3d::UnitZ())));
   }
   return poses;
 }
@@ -47,7 +50,8 @@ RangeSensor sensorOf(const RangeSensorConfig& config) {
 octomap::Pointcloud cloudOf(const RangeScan& scan, double resolution) {
   octomap::Pointcloud cloud;
   cloud.reserve(scan.hits.size() + scan.freeEnds.size());
-  for (const auto& h : scan.hits) cloud.push_back(static_cast<float>(h.x()), static_cast<float>(h.y()), static_cast<float>(h.z()));
+  for (const auto& h : scan.hits)
+    cloud.push_back(static_cast<float>(h.x()), static_cast<float>(h.y()), static_cast<float>(h.z()));
   const double stretch = (scan.maxRangeM + resolution) / scan.maxRangeM;
   for (const auto& f : scan.freeEnds) {
     const Eigen::Vector3d e = scan.origin + stretch * (f - scan.origin);
@@ -78,7 +82,9 @@ void scanKernel(benchmark::State& state, const RangeSensorConfig& config) {
 // `warm`: into a map that already holds every scan of the corridor (most voxels seen before,
 // many at OctoMap's clamping bounds, where updates stop early: a flight's steady state).
 // Otherwise into an empty map each time (every voxel new: the cost of first sight).
-void insertKernel(benchmark::State& state, const RangeSensorConfig& config, bool warm) {
+// `lazy`: insertPointCloud's lazy_eval (inner nodes not updated; the map must call
+// updateInnerOccupancy() before it is read).
+void insertKernel(benchmark::State& state, const RangeSensorConfig& config, bool warm, bool lazy = false) {
   const RangeSensor sensor = sensorOf(config);
   const double res = world().resolution;
   std::vector<std::pair<octomap::Pointcloud, octomap::point3d>> scans;
@@ -99,11 +105,11 @@ void insertKernel(benchmark::State& state, const RangeSensorConfig& config, bool
       map = std::make_unique<octomap::OcTree>(res);
       state.ResumeTiming();
     }
-    map->insertPointCloud(cloud, origin, config.maxRangeM);
+    map->insertPointCloud(cloud, origin, config.maxRangeM, lazy);
   }
   state.counters["rays"] = static_cast<double>(sensor.rayDirections().size());
   state.counters["returns"] = static_cast<double>(points) / static_cast<double>(scans.size());
-  state.SetLabel(warm ? "warm map" : "empty map");
+  state.SetLabel(std::string(warm ? "warm map" : "empty map") + (lazy ? ", lazy" : ""));
 }
 
 void BM_DepthCameraScan(benchmark::State& state) {
@@ -127,6 +133,12 @@ void BM_Lidar16Insert(benchmark::State& state) {
 }
 BENCHMARK(BM_Lidar16Insert)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// Arg 0: shipped camera, 1: shipped lidar; into an empty map with lazy_eval (see insertKernel).
+void BM_InsertLazy(benchmark::State& state) {
+  insertKernel(state, shipped(state.range(0) == 0 ? "depth_camera" : "lidar_16"), false, true);
+}
+BENCHMARK(BM_InsertLazy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // The camera's insert cost against its ray grid (columns x rows), for choosing the grid.
 void BM_DepthCameraInsertGrid(benchmark::State& state) {
   RangeSensorConfig config = shipped("depth_camera");
@@ -135,10 +147,37 @@ void BM_DepthCameraInsertGrid(benchmark::State& state) {
   insertKernel(state, config, false);
 }
 BENCHMARK(BM_DepthCameraInsertGrid)
+    ->Args({16, 11})
+    ->Args({20, 14})
+    ->Args({24, 16})
     ->Args({32, 24})
     ->Args({48, 32})
-    ->Args({64, 43})
-    ->Args({87, 58})
     ->Unit(benchmark::kMillisecond);
+
+// The lidar's insert cost against its columns per revolution (16 beams), for choosing them.
+void BM_Lidar16InsertColumns(benchmark::State& state) {
+  RangeSensorConfig config = shipped("lidar_16");
+  config.columns = static_cast<int>(state.range(0));
+  insertKernel(state, config, false);
+}
+BENCHMARK(BM_Lidar16InsertColumns)->Arg(24)->Arg(45)->Arg(90)->Unit(benchmark::kMillisecond);
+
+// One truth check (exact FCL of the body plus the clearance on the true field) per simulation
+// step: poses every 2 cm along the corridor's centre line, through the walls' gaps and into them.
+void BM_TruthMonitorCheck(benchmark::State& state) {
+  const auto truth = std::make_shared<const Scene>(world());
+  const RobotModelPtr robot = RobotModel::loadDefault();
+  TruthMonitor monitor(truth, robot, std::nullopt);
+  const Eigen::Vector3d start = truth->start->position, goal = truth->goal->position;
+  const int n = static_cast<int>((goal - start).norm() / 0.02);
+  int i = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d p = start + (goal - start) * (static_cast<double>(i++ % n) / n);
+    benchmark::DoNotOptimize(monitor.check(0.0, p, Eigen::Quaterniond::Identity(), robot->maxRadius()));
+  }
+  state.counters["colliding"] =
+      static_cast<double>(monitor.collidingPoses()) / static_cast<double>(monitor.checkedPoses());
+}
+BENCHMARK(BM_TruthMonitorCheck)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -7,8 +7,8 @@ min_range_m: 0.3
 max_range_m: 6.0
 horizontal_fov_deg: 87
 vertical_fov_deg: 58
-columns: 48            # rays across (0.1 m apart at 2.5 m)
-rows: 32               # rays down
+columns: 20            # rays across: 4.6 deg apart, 0.2 m at 2.5 m
+rows: 14               # rays down: 4.5 deg apart
 range_noise_std_m: 0.02
 dropout_probability: 0.02
 mount:

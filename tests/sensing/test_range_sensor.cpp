@@ -24,7 +24,8 @@ constexpr double kDeg = M_PI / 180.0;
 const Eigen::Vector3d kOrigin(0.0, 0.0, 1.0);
 
 // Where a world-frame ray from `origin` meets the wall face, if within `maxRange`.
-bool wallHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double maxRange, Eigen::Vector3d& at) {
+bool wallHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double maxRange,
+             Eigen::Vector3d& at) {
   if (dir.x() <= 0.0) return false;
   const double t = (kWallFaceX - origin.x()) / dir.x();
   at = origin + t * dir;
@@ -216,7 +217,17 @@ TEST(RangeSensor, ReturnsNearerThanMinRangeAreDropped) {
   EXPECT_TRUE(scan.hits.empty());
   EXPECT_TRUE(scan.freeEnds.empty());  // a blocked ray is not free either
   const RangeSensor farther(c, wallTree(0.5), 1);
-  EXPECT_FALSE(farther.scan(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Quaterniond::Identity(), 0.0).hits.empty());
+  EXPECT_FALSE(
+      farther.scan(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Quaterniond::Identity(), 0.0).hits.empty());
+}
+
+TEST(RangeSensor, ASensorInsideAnObstacleSeesNothing) {
+  RangeSensorConfig c = cameraConfig();
+  c.minRangeM = 0.05;  // below the wall's thickness: a far-face return would be kept
+  const RangeSensor sensor(c, wallTree(), 1);
+  const RangeScan scan = sensor.scan(Eigen::Vector3d(3.13, 0.0, 1.0), Eigen::Quaterniond::Identity(), 0.0);
+  EXPECT_TRUE(scan.hits.empty());
+  EXPECT_TRUE(scan.freeEnds.empty());
 }
 
 TEST(RangeSensor, BlindFromTheFaultTimeOn) {

@@ -85,7 +85,8 @@ TEST(TruthMonitor, ThePayloadHangsIntoALowBlockTheCylinderClears) {
   Payload payload;  // 0.2 x 0.2 x 0.4 box, centre 0.1 m below the body origin: its bottom is 0.3 m down
   const ScenePtr scene = truthScene();
   TruthMonitor bare(scene, robot, std::nullopt), carrying(scene, robot, payload);
-  const Eigen::Vector3d above(1.3, 1.3, 0.7);  // cylinder bottom 0.65 m, payload bottom 0.4 m; block top 0.5 m
+  const Eigen::Vector3d above(1.3, 1.3,
+                              0.7);  // cylinder bottom 0.65 m, payload bottom 0.4 m; block top 0.5 m
   const double r = robot->minRadius();
   EXPECT_FALSE(bare.check(1.0, above, kUpright, r).has_value());
   EXPECT_GT(bare.minimumClearanceM(), 0.1);
