@@ -43,14 +43,18 @@ TEST(RangeSensor, CameraRaysLieOnThePinholeGridWithExactFovEdges) {
   const RangeSensorConfig c = cameraConfig();
   const std::vector<Eigen::Vector3d> rays = rangeSensorRays(c);
   ASSERT_EQ(rays.size(), static_cast<std::size_t>(c.columns * c.rows));
-  double maxAzimuth = 0.0, maxElevation = 0.0;
+  double azimuth[2] = {0.0, 0.0}, elevation[2] = {0.0, 0.0};  // min, max
   for (const auto& d : rays) {
     EXPECT_NEAR(d.norm(), 1.0, 1e-12);
-    maxAzimuth = std::max(maxAzimuth, std::abs(std::atan2(d.y(), d.x())));
-    maxElevation = std::max(maxElevation, std::abs(std::atan2(d.z(), d.x())));
+    const double a = std::atan2(d.y(), d.x()), e = std::atan2(d.z(), d.x());
+    azimuth[0] = std::min(azimuth[0], a), azimuth[1] = std::max(azimuth[1], a);
+    elevation[0] = std::min(elevation[0], e), elevation[1] = std::max(elevation[1], e);
   }
-  EXPECT_NEAR(maxAzimuth, 0.5 * c.horizontalFovDeg * kDeg, 1e-12);
-  EXPECT_NEAR(maxElevation, 0.5 * c.verticalFovDeg * kDeg, 1e-12);
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? -1.0 : 1.0;
+    EXPECT_NEAR(azimuth[side], sign * 0.5 * c.horizontalFovDeg * kDeg, 1e-12);
+    EXPECT_NEAR(elevation[side], sign * 0.5 * c.verticalFovDeg * kDeg, 1e-12);
+  }
 }
 
 TEST(RangeSensor, NoiselessCameraHitsTheWallWhereThePlaneSaysAndNowhereElse) {
