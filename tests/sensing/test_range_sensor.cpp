@@ -11,6 +11,8 @@
 
 #include "sensing_test_util.h"
 #include "sim/range_sensor.h"
+#include "tests/factory/files.h"
+#include "tests/factory/presets.h"
 
 namespace morphplan {
 namespace {
@@ -278,6 +280,54 @@ TEST(RangeSensor, ExtraIntersectorsJoinTheOctreeAndTheNearestWins) {
   EXPECT_GT(onSphere, 0u);
   EXPECT_LT(onSphere, scan.hits.size());
   EXPECT_EQ(scan.hits.size(), sensor.rayDirections().size());
+}
+
+// True when an occupied leaf of `tree` lies within `radius` of p (every leaf centre within the box
+// p +- (radius + leaf half size) is tested).
+bool occupiedNear(const octomap::OcTree& tree, const Eigen::Vector3d& p, double radius) {
+  const double pad = radius + tree.getResolution();
+  const octomap::point3d lo(p.x() - pad, p.y() - pad, p.z() - pad), hi(p.x() + pad, p.y() + pad, p.z() + pad);
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    const double half = 0.5 * it.getSize();
+    const Eigen::Vector3d nearestInLeaf = p.array().max(c.array() - half).min(c.array() + half).matrix();
+    if ((nearestInLeaf - p).norm() <= radius) return true;
+  }
+  return false;
+}
+
+// The shipped sensors in the small narrow_gaps preset: every return lies on an occupied voxel
+// (within the noise) and every free ray crosses no occupied voxel (sampled at a quarter voxel).
+TEST(RangeSensor, ShippedSensorsSeeOnlyWhatIsThereInNarrowGaps) {
+  const ScenePtr scene = test::presetScene("narrow_gaps");
+  const octomap::OcTree& tree = *scene->octree;
+  for (const std::string name : {"depth_camera", "lidar_16"}) {
+    const RangeSensorConfig c = loadRangeSensorConfig(test::sourcePath("configs/sensors/" + name + ".yaml"));
+    const RangeSensor sensor(c, scene->octree, 5);
+    std::size_t hits = 0, frees = 0;
+    for (double x = scene->start->position.x(); x < scene->goal->position.x(); x += 1.7) {
+      const Eigen::Vector3d p(x, scene->start->position.y(), scene->start->position.z());
+      const RangeScan scan = sensor.scan(p, Eigen::Quaterniond::Identity(), x);
+      for (const auto& h : scan.hits) {
+        const double range = (h - scan.origin).norm();
+        EXPECT_GE(range, c.minRangeM);
+        EXPECT_LE(range, c.maxRangeM);
+        EXPECT_TRUE(occupiedNear(tree, h, 6.0 * c.rangeNoiseStdM + 1e-4)) << name << " hit " << h.transpose();
+      }
+      for (const auto& f : scan.freeEnds) {
+        const Eigen::Vector3d d = f - scan.origin;
+        for (double s = 0.0; s <= 1.0; s += 0.025 / d.norm()) {
+          const Eigen::Vector3d q = scan.origin + s * d;
+          const octomap::OcTreeNode* node = tree.search(q.x(), q.y(), q.z());
+          ASSERT_FALSE(node && tree.isNodeOccupied(node)) << name << " free ray through " << q.transpose();
+        }
+      }
+      hits += scan.hits.size(), frees += scan.freeEnds.size();
+    }
+    EXPECT_GT(hits, 0u) << name;
+    EXPECT_GT(frees, 0u) << name;
+  }
 }
 
 }  // namespace
