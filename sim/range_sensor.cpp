@@ -88,8 +88,11 @@ std::optional<double> RangeSensor::castOctree(const Eigen::Vector3d& origin,
                            static_cast<float>(origin.z()));
   const octomap::point3d d(static_cast<float>(direction.x()), static_cast<float>(direction.y()),
                            static_cast<float>(direction.z()));
+  // castRay stops where a voxel *centre* passes max range; a voxel whose face is within range can
+  // have its centre up to a voxel diagonal beyond, so cast that much farther and cut below.
+  const double reach = config_.maxRangeM + std::sqrt(3.0) * truth_->getResolution();
   octomap::point3d centre;
-  if (!truth_->castRay(o, d, centre, /*ignoreUnknownCells=*/true, config_.maxRangeM)) return std::nullopt;
+  if (!truth_->castRay(o, d, centre, /*ignoreUnknownCells=*/true, reach)) return std::nullopt;
   // A ray that starts inside an occupied voxel returns at range 0 (then dropped by min range);
   // getRayIntersection would give the voxel's far face instead.
   if (truth_->coordToKey(centre) == truth_->coordToKey(o)) return 0.0;
@@ -112,6 +115,8 @@ RangeScan RangeSensor::scan(const Eigen::Vector3d& bodyPosition, const Eigen::Qu
     out.blind = true;
     return out;
   }
+  // A diverged simulation has no pose to scan from: nothing is seen (and nothing carved).
+  if (!out.origin.allFinite() || !R.allFinite()) return out;
   std::mt19937_64 rng = scanStream(seed_, timeS);
   const Eigen::Matrix3d toWorld = R * mount_;
   for (const Eigen::Vector3d& ray : directions_) {

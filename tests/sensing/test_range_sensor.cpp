@@ -236,6 +236,25 @@ TEST(RangeSensor, ASensorInsideAnObstacleSeesNothing) {
   EXPECT_TRUE(scan.freeEnds.empty());
 }
 
+TEST(RangeSensor, ANonFinitePoseSeesNothing) {
+  const RangeSensor sensor(cameraConfig(), wallTree(), 1);
+  const RangeScan scan =
+      sensor.scan(Eigen::Vector3d(std::nan(""), 0.0, 1.0), Eigen::Quaterniond::Identity(), 0.0);
+  EXPECT_TRUE(scan.hits.empty());
+  EXPECT_TRUE(scan.freeEnds.empty());
+}
+
+// The wall's face exactly 0.04 m inside max range, its first voxel centre beyond: still seen.
+TEST(RangeSensor, AFaceJustWithinMaxRangeIsSeen) {
+  RangeSensorConfig c = cameraConfig();
+  c.columns = 1, c.rows = 1;  // the boresight only
+  c.maxRangeM = 3.04;
+  const RangeSensor sensor(c, wallTree(), 1);
+  const RangeScan scan = sensor.scan(kOrigin, Eigen::Quaterniond::Identity(), 0.0);
+  ASSERT_EQ(scan.hits.size(), 1u);
+  EXPECT_NEAR(scan.hits[0].x(), kWallFaceX, 1e-5);
+}
+
 TEST(RangeSensor, BlindFromTheFaultTimeOn) {
   RangeSensorConfig c = cameraConfig();
   c.blindFromS = 2.0;
