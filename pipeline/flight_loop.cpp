@@ -135,9 +135,7 @@ void FlightRun::setUpSensor() {
     return;
   }
   RangeSensorConfig config = loadRangeSensorConfig(options_.sensorPath);
-  if (config.rateHz * options_.simDt > 1.0 + 1e-9)
-    throw InputError(options_.sensorPath + ": rate_hz",
-                     "above the simulation rate of " + std::to_string(std::lround(1.0 / options_.simDt)) + " Hz");
+  requireRateWithinSimulation(config, options_.simDt);
   sensor_ = std::make_unique<RangeSensor>(std::move(config), truth_->octree, options_.seed);
 }
 

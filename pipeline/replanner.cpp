@@ -50,12 +50,18 @@ ReplanResult Replanner::plan(const KnownMap& map, const StitchState& start, cons
                              double goalRadius, std::uint64_t seed) const {
   ReplanResult result;
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanningProblem problem = makeProblem(map, start, goal, goalRadius, seed);
+  PlanningProblem problem = makeProblem(map, start, goal, goalRadius, seed);
   PlanRunOptions options;
   // The pre-check floods the whole map at r_min: too slow for 10 Hz, and a failed plan is
   // handled by the loop (safe stop) anyway.
   options.reachabilityCheck = false;
-  const PlanRunResult run = runPlanPipeline(problem, pipeline_, registry_, options);
+  PlanRunResult run = runPlanPipeline(problem, pipeline_, registry_, options);
+  if (run.record.status == PlanStatus::StartInCollision) {
+    // A new return (or noise) inside the margin of where the robot already is: without a
+    // margin it can still back out along an exactly verified (collision-free) trajectory.
+    problem.safetyMargin = 0.0;
+    run = runPlanPipeline(problem, pipeline_, registry_, options);
+  }
   result.latencyS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.status = toString(run.record.status);
   if (!run.success()) return result;

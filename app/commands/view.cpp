@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/fly_view.h"
 #include "app/view_page.h"
 #include "core/errors.h"
 #include "core/plan_record.h"
@@ -40,6 +41,8 @@ struct ViewOptions {
   std::vector<std::string> plans;
   std::string scene, out, title;
   std::vector<std::string> logs;
+  /** `morphplan fly` output folder (needs --scene). */
+  std::string fly;
   std::size_t maxBoxes = 60000;
 };
 
@@ -52,7 +55,24 @@ std::string resolveRecordedScene(const std::string& recorded, const std::string&
   throw InputError(planPath, "its scene '" + recorded + "' does not exist; pass --scene FILE");
 }
 
+/** `view --fly DIR --scene FILE`: the flight's committed trajectories, its log and timeline. */
+int runFlyView(const ViewOptions& opt) {
+  if (opt.scene.empty()) throw InputError("--fly", "needs --scene FILE (the true scene flown)");
+  if (!fs::is_regular_file(opt.scene)) throw InputError(opt.scene, "no such file");
+  const ScenePtr scene = loadScene(opt.scene);
+  FlyView view = readFlyView(opt.fly);
+  nlohmann::json data = viewPageData(*scene, view.plans, view.labels, opt.logs, opt.title, opt.maxBoxes);
+  data["logs"].push_back(view.log);
+  data["fly"] = view.timeline;
+  const std::string html = viewPageHtml(data);
+  writeFileAtomically(opt.out, html);
+  std::cerr << "view: flight " << opt.fly << ", " << view.plans.size() << " committed trajectories, "
+            << view.timeline["events"].size() << " events -> " << opt.out << "\n";
+  return 0;
+}
+
 int runView(const ViewOptions& opt) {
+  if (!opt.fly.empty()) return runFlyView(opt);
   if (opt.plans.empty() && opt.scene.empty())
     throw InputError("view", "give plan JSON files and/or --scene FILE");
   std::vector<PlanRecord> plans;
@@ -86,6 +106,9 @@ CommandRegistrar reg({"", "view",
                             ->allow_extra_args(false);
                         cmd.add_option("--out", opt->out, "Output HTML file")->required();
                         cmd.add_option("--title", opt->title, "Page title");
+                        cmd.add_option("--fly", opt->fly,
+                                       "A `morphplan fly` output folder (with --scene): committed "
+                                       "trajectories, the flight, events and revealed voxels");
                         cmd.add_option("--max-boxes", opt->maxBoxes,
                                        "Most map boxes to draw; the map is coarsened until it fits")
                             ->check(CLI::Range(100, 2000000));

@@ -47,6 +47,25 @@ TEST(FlyCli, NotReachedIsExitOneWithEveryFileWritten) {
   EXPECT_EQ(j.at("seed"), 3);
 }
 
+TEST(FlyCli, ViewShowsAFlightFolder) {
+  const std::string dir = test::scratchDir("fly_cli_view");
+  const std::string scene = roomYaml(dir);
+  std::vector<std::string> args = flyArgs(scene, test::sourcePath("configs/sensors/depth_camera.yaml"), dir + "/out");
+  args.insert(args.end(), {"--max-time", "1.0"});
+  ASSERT_EQ(runCli(args, dir).exitCode, 1);
+  const auto r = runCli({"view", "--fly", dir + "/out", "--scene", scene, "--out", dir + "/view.html"}, dir, 60);
+  if (r.exitCode == 2 && r.stderrText.find("not built") != std::string::npos)
+    GTEST_SKIP() << "viewer bundle not built (viewer/dist)";
+  ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+  const std::string html = testing_cli::readFile(dir + "/view.html");
+  EXPECT_NE(html.find("\"fly\":{\"events\":[{\"name\":\"replan\""), std::string::npos);
+  EXPECT_NE(html.find("commit 1 @ 0.1 s (plan)"), std::string::npos);
+  // Without --scene the flight cannot be drawn: bad input naming --fly.
+  const auto bad = runCli({"view", "--fly", dir + "/out", "--out", dir + "/view2.html"}, dir, 60);
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.stderrText.find("--fly"), std::string::npos) << bad.stderrText;
+}
+
 /** Runs fly with a sensor edited by `edit`; expects exit 2 and `needle` in the error line. */
 void expectBadSensor(const std::string& name, const std::function<void(YAML::Node&)>& edit, const std::string& needle) {
   const std::string dir = test::scratchDir("fly_cli_" + name);
