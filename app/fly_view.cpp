@@ -15,7 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-double rounded(double x, double scale = 1e4) { return std::round(x * scale) / scale; }
+double rounded(double x, double scale = 1e4) {
+  return std::round(x * scale) / scale;
+}
 
 /** The CSV's rows as fields, header dropped; InputError when missing or its header differs. */
 std::vector<std::vector<std::string>> readCsv(const fs::path& path, const std::string& header) {
@@ -72,8 +74,8 @@ json flightLog(const fs::path& path, json& events) {
     rAct.push_back(rounded(number(row, 11, path), 1e5));
   }
   const double rmse = rows.empty() ? 0.0 : std::sqrt(sq / static_cast<double>(rows.size()));
-  json series = {{"name", "flight"}, {"rows", rows.size()}, {"rmse_m", rmse}, {"t", t}, {"ref", ref},
-                 {"act", act},       {"err", err},          {"r_ref", rRef}};
+  json series = {{"name", "flight"}, {"rows", rows.size()}, {"rmse_m", rmse}, {"t", t},
+                 {"ref", ref},       {"act", act},          {"err", err},     {"r_ref", rRef}};
   series["r_act"] = rAct;
   return {{"file", path.filename().string()}, {"controllers", json::array({series})}};
 }
@@ -98,7 +100,8 @@ void committedPlans(const fs::path& path, const std::string& pipeline, std::size
   }
   std::size_t planCount = 0;
   for (const auto& [i, c] : commits) planCount += c.kind == "plan";
-  const std::size_t keepEvery = std::max<std::size_t>(1, (planCount + maxPlans - 1) / std::max<std::size_t>(1, maxPlans));
+  const std::size_t keepEvery =
+      std::max<std::size_t>(1, (planCount + maxPlans - 1) / std::max<std::size_t>(1, maxPlans));
   std::size_t seen = 0;
   for (const auto& [i, c] : commits) {
     if (c.kind == "plan" && seen++ % keepEvery != 0) continue;
@@ -137,10 +140,8 @@ FlyView readFlyView(const std::string& dir, std::size_t maxPlans, std::size_t ma
     reveals.push_back({{"t", number(r, 0, root / "map_reveals.csv")},
                        {"p", {number(r, 1, root), number(r, 2, root), number(r, 3, root)}}});
   }
-  view.timeline = {{"summary", summary},
-                   {"events", events},
-                   {"reveals", reveals},
-                   {"reveals_total", revealRows.size()}};
+  view.timeline = {
+      {"summary", summary}, {"events", events}, {"reveals", reveals}, {"reveals_total", revealRows.size()}};
   return view;
 }
 

@@ -18,8 +18,8 @@ namespace {
 void progressBar(std::ostream* out, int done, int total) {
   if (!out) return;
   const int width = 30, filled = total > 0 ? width * done / total : width;
-  *out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total
-       << std::flush;
+  *out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
+       << total << std::flush;
   if (done == total) *out << "\n";
 }
 
@@ -104,33 +104,37 @@ std::vector<FlyBenchRow> flyBenchRows(const FlyBenchOptions& options, const std:
 std::vector<BenchFile> flyBenchOutputs(const FlyBenchOptions& options, const std::vector<FlyBenchRun>& runs) {
   std::ostringstream perRun;
   perRun << "run,seed,pipeline,status,time_to_goal_s,path_length_m,min_true_clearance_m,collisions,replans,"
-            "failed_replans,safe_stops,replan_p50_s,replan_p99_s,map_update_p50_s,map_update_p99_s,known_fraction\n";
+            "failed_replans,safe_stops,replan_p50_s,replan_p99_s,map_update_p50_s,map_update_p99_s,known_"
+            "fraction\n";
   for (const FlyBenchRun& r : runs) {
     const FlightSummary& s = r.summary;
-    perRun << r.run << ',' << r.seed << ',' << r.pipeline << ',' << s.status << ',' << fixed(s.timeToGoalS, 3) << ','
-           << fixed(s.pathLengthM, 3) << ',' << fixed(s.minTrueClearanceM, 4) << ',' << s.collisions << ','
-           << s.replans << ',' << s.failedReplans << ',' << s.safeStops << ',' << fixed(s.replanLatencyP50S, 4)
-           << ',' << fixed(s.replanLatencyP99S, 4) << ',' << fixed(s.mapUpdateP50S, 4) << ','
-           << fixed(s.mapUpdateP99S, 4) << ',' << fixed(s.knownFraction, 4) << '\n';
+    perRun << r.run << ',' << r.seed << ',' << r.pipeline << ',' << s.status << ',' << fixed(s.timeToGoalS, 3)
+           << ',' << fixed(s.pathLengthM, 3) << ',' << fixed(s.minTrueClearanceM, 4) << ',' << s.collisions
+           << ',' << s.replans << ',' << s.failedReplans << ',' << s.safeStops << ','
+           << fixed(s.replanLatencyP50S, 4) << ',' << fixed(s.replanLatencyP99S, 4) << ','
+           << fixed(s.mapUpdateP50S, 4) << ',' << fixed(s.mapUpdateP99S, 4) << ','
+           << fixed(s.knownFraction, 4) << '\n';
   }
   const std::vector<FlyBenchRow> rows = flyBenchRows(options, runs);
   std::ostringstream csv, md;
   csv << "pipeline,runs,reached,success_rate,collision_runs,collisions,mean_time_to_goal_s,common_runs,"
          "common_time_to_goal_s,worst_replan_p99_s,mean_safe_stops\n";
   md << "| pipeline | runs | reached | collisions (runs) | time to goal, s (all reached) | time to goal, s ("
-        "reached by all, n) | replan p99, s (worst run) | safe stops / run |\n|---|---|---|---|---|---|---|---|\n";
+        "reached by all, n) | replan p99, s (worst run) | safe stops / run "
+        "|\n|---|---|---|---|---|---|---|---|\n";
   for (const FlyBenchRow& r : rows) {
     const double rate = r.runs ? double(r.reached) / r.runs : 0.0;
-    csv << r.pipeline << ',' << r.runs << ',' << r.reached << ',' << fixed(rate, 4) << ',' << r.collisionRuns << ','
-        << r.totalCollisions << ',' << fixed(r.meanTimeToGoalS, 3) << ',' << r.commonRuns << ','
-        << fixed(r.commonTimeToGoalS, 3) << ',' << fixed(r.worstReplanP99S, 4) << ',' << fixed(r.meanSafeStops, 2)
-        << '\n';
-    md << "| " << r.pipeline << " | " << r.runs << " | " << r.reached << " (" << fixed(100.0 * rate, 1) << " %) | "
-       << r.totalCollisions << " (" << r.collisionRuns << ") | " << fixed(r.meanTimeToGoalS, 2) << " | "
-       << fixed(r.commonTimeToGoalS, 2) << " (" << r.commonRuns << ") | " << fixed(r.worstReplanP99S, 3) << " | "
-       << fixed(r.meanSafeStops, 2) << " |\n";
+    csv << r.pipeline << ',' << r.runs << ',' << r.reached << ',' << fixed(rate, 4) << ',' << r.collisionRuns
+        << ',' << r.totalCollisions << ',' << fixed(r.meanTimeToGoalS, 3) << ',' << r.commonRuns << ','
+        << fixed(r.commonTimeToGoalS, 3) << ',' << fixed(r.worstReplanP99S, 4) << ','
+        << fixed(r.meanSafeStops, 2) << '\n';
+    md << "| " << r.pipeline << " | " << r.runs << " | " << r.reached << " (" << fixed(100.0 * rate, 1)
+       << " %) | " << r.totalCollisions << " (" << r.collisionRuns << ") | " << fixed(r.meanTimeToGoalS, 2)
+       << " | " << fixed(r.commonTimeToGoalS, 2) << " (" << r.commonRuns << ") | "
+       << fixed(r.worstReplanP99S, 3) << " | " << fixed(r.meanSafeStops, 2) << " |\n";
   }
-  md << "\n" << options.preset << ", " << options.runs << " scenes from seed " << options.seed << ", sensor "
+  md << "\n"
+     << options.preset << ", " << options.runs << " scenes from seed " << options.seed << ", sensor "
      << (options.flight.sensorPath.empty() ? std::string("none")
                                            : std::filesystem::path(options.flight.sensorPath).stem().string())
      << ", controller " << options.flight.controllerType << ", prior "

@@ -22,7 +22,7 @@ namespace {
 struct Active {
   PiecewiseTrajectory trajectory;
   double t0 = 0.0;
-  std::string kind;  // "hold", "plan", "safe_stop"
+  std::string kind;     // "hold", "plan", "safe_stop"
   SafeStopResult stop;  // plans only: the stop branching off one period after t0
 };
 
@@ -55,8 +55,8 @@ std::vector<Eigen::Vector3d> sphereDirections(int n) {
 
 class FlightRun {
  public:
-  FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& pipeline, const PluginRegistry& registry,
-            const FlightOptions& options, FlightLog* log);
+  FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& pipeline,
+            const PluginRegistry& registry, const FlightOptions& options, FlightLog* log);
   FlightSummary run();
 
  private:
@@ -105,9 +105,14 @@ class FlightRun {
 
 FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& pipeline,
                      const PluginRegistry& registry, const FlightOptions& options, FlightLog* log)
-    : truth_(std::move(truth)), robot_(std::move(robot)), pipeline_(pipeline), registry_(registry),
-      options_(options), log_(log) {
-  if (!truth_->start || !truth_->goal) throw InputError(truth_->sourcePath, "the scene defines no start or goal");
+    : truth_(std::move(truth)),
+      robot_(std::move(robot)),
+      pipeline_(pipeline),
+      registry_(registry),
+      options_(options),
+      log_(log) {
+  if (!truth_->start || !truth_->goal)
+    throw InputError(truth_->sourcePath, "the scene defines no start or goal");
   if (!(options_.simDt > 0.0)) throw InputError("sim_dt", "must be > 0");
   if (!(options_.replanRateHz > 0.0) || options_.replanRateHz * options_.simDt > 1.0)
     throw InputError("replan_rate_hz", "must be > 0 and not above the simulation rate");
@@ -118,8 +123,8 @@ FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& 
   periodSteps_ = std::max(1L, std::lround(periodS / options_.simDt));
   replanner_ = std::make_unique<Replanner>(robot_, pipeline_, registry_, periodSteps_ * options_.simDt,
                                            options_.replanDeadlineS);
-  startRadius_ = std::clamp(truth_->start->radius.value_or(replanner_->upperRadius()), replanner_->lowerRadius(),
-                            replanner_->upperRadius());
+  startRadius_ = std::clamp(truth_->start->radius.value_or(replanner_->upperRadius()),
+                            replanner_->lowerRadius(), replanner_->upperRadius());
   setUpSensor();
   setUpMap();
   setUpSimulator();
@@ -146,7 +151,8 @@ void FlightRun::setUpMap() {
   std::shared_ptr<const octomap::OcTree> prior;
   if (options_.prior == FlightOptions::Prior::Full)
     prior = options_.priorScene ? options_.priorScene->octree : truth_->octree;
-  map_ = std::make_unique<KnownMap>(truth_->bounds, truth_->resolution, pipeline_.fieldMaxDistance, shape, prior);
+  map_ = std::make_unique<KnownMap>(truth_->bounds, truth_->resolution, pipeline_.fieldMaxDistance, shape,
+                                    prior);
   guide_ = std::make_unique<GlobalGuide>(truth_->bounds, truth_->resolution, replanner_->lowerRadius());
   if (prior) {
     for (auto it = prior->begin_leafs(), end = prior->end_leafs(); it != end; ++it) {
@@ -156,7 +162,8 @@ void FlightRun::setUpMap() {
       const Eigen::Vector3d lo(it.getX() - 0.5 * size, it.getY() - 0.5 * size, it.getZ() - 0.5 * size);
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-          for (int l = 0; l < n; ++l) guide_->markOccupied(lo + res * Eigen::Vector3d(i + 0.5, j + 0.5, l + 0.5));
+          for (int l = 0; l < n; ++l)
+            guide_->markOccupied(lo + res * Eigen::Vector3d(i + 0.5, j + 0.5, l + 0.5));
     }
   }
   // The robot stands where it starts: that much space is known free before the first scan.
@@ -250,12 +257,15 @@ void FlightRun::replan(long k, double t) {
     const double margin = pipeline_.safetyMargin;
     auto knownFree = [&](const Eigen::Vector3d& p) { return map_->knowledge(p) == VoxelKnowledge::Free; };
     auto fits = [&](const Eigen::Vector3d& p, double r) {
-      return map_->clearance()->clearance(p, r) >= margin && !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
+      return map_->clearance()->clearance(p, r) >= margin &&
+             !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
     };
-    local = pickLocalGoal(*path, options_.horizonM, replanner_->lowerRadius(), replanner_->upperRadius(), knownFree,
-                          fits);
-    if (!local) why = "no_local_goal";
-    else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05) why = "no_progress";
+    local = pickLocalGoal(*path, options_.horizonM, replanner_->lowerRadius(), replanner_->upperRadius(),
+                          knownFree, fits);
+    if (!local)
+      why = "no_local_goal";
+    else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05)
+      why = "no_progress";
   }
   if (why.empty()) {
     ReplanResult result = replanner_->plan(*map_, start, local->position, local->radius,
@@ -332,7 +342,7 @@ void FlightRun::logRow(double t, const ControllerInput& in) {
   const Eigen::Vector4d ref = active_.trajectory.evaluate(u, 0);
   row.pRef = ref.head<3>();
   row.vRef = u <= active_.trajectory.duration() ? Eigen::Vector3d(active_.trajectory.evaluate(u, 1).head<3>())
-                                                 : Eigen::Vector3d::Zero();
+                                                : Eigen::Vector3d::Zero();
   row.rRef = ref(3);
   row.events = std::move(events_);
   events_.clear();

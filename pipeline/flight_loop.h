@@ -83,6 +83,7 @@ struct FlightSummary {
  *  unknown controller, a sensor file fault, a sensor rate above the simulation rate, no start
  *  or goal). `log`, when given, receives every row, commit and reveal. */
 FlightSummary runFlight(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& pipeline,
-                        const PluginRegistry& registry, const FlightOptions& options, FlightLog* log = nullptr);
+                        const PluginRegistry& registry, const FlightOptions& options,
+                        FlightLog* log = nullptr);
 
 }  // namespace morphplan

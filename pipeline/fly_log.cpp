@@ -16,7 +16,9 @@ std::string num(double x, int digits = 6) {
   return buf;
 }
 
-void vec(std::ostringstream& os, const Eigen::Vector3d& v) { os << ',' << num(v.x()) << ',' << num(v.y()) << ',' << num(v.z()); }
+void vec(std::ostringstream& os, const Eigen::Vector3d& v) {
+  os << ',' << num(v.x()) << ',' << num(v.y()) << ',' << num(v.z());
+}
 
 }  // namespace
 
@@ -46,8 +48,8 @@ std::string committedCsv(const FlightLog& log, double sampleDtS) {
       const double u = std::min(T, i * sampleDtS);
       const Eigen::Vector4d s = c.trajectory.evaluate(u, 0);
       os << c.index << ',' << num(c.timeS, 3) << ',' << c.kind << ',' << num(c.discontinuity, 9) << ','
-         << num(u, 3) << ',' << num(c.timeS + u, 3) << ',' << num(s(0)) << ',' << num(s(1)) << ',' << num(s(2))
-         << ',' << num(s(3)) << '\n';
+         << num(u, 3) << ',' << num(c.timeS + u, 3) << ',' << num(s(0)) << ',' << num(s(1)) << ','
+         << num(s(2)) << ',' << num(s(3)) << '\n';
     }
   }
   return os.str();
@@ -57,7 +59,8 @@ std::string mapRevealsCsv(const FlightLog& log) {
   std::ostringstream os;
   os << "t,x,y,z\n";
   for (const MapReveal& r : log.reveals)
-    for (const Eigen::Vector3d& v : r.voxels) os << num(r.timeS, 3) << ',' << num(v.x(), 4) << ',' << num(v.y(), 4) << ',' << num(v.z(), 4) << '\n';
+    for (const Eigen::Vector3d& v : r.voxels)
+      os << num(r.timeS, 3) << ',' << num(v.x(), 4) << ',' << num(v.y(), 4) << ',' << num(v.z(), 4) << '\n';
   return os.str();
 }
 
@@ -74,7 +77,8 @@ nlohmann::json flightSummaryJson(const FlightSummary& s, const nlohmann::json& m
   j["unsafe_replans"] = s.unsafeReplans;
   j["safe_stops"] = s.safeStops;
   j["scans"] = s.scans;
-  j["replan_latency_s"] = {{"p50", s.replanLatencyP50S}, {"p95", s.replanLatencyP95S}, {"p99", s.replanLatencyP99S}};
+  j["replan_latency_s"] = {
+      {"p50", s.replanLatencyP50S}, {"p95", s.replanLatencyP95S}, {"p99", s.replanLatencyP99S}};
   j["map_update_s"] = {{"p50", s.mapUpdateP50S}, {"p99", s.mapUpdateP99S}};
   j["max_stitch_discontinuity"] = s.maxStitchDiscontinuity;
   j["known_fraction"] = s.knownFraction;

@@ -24,7 +24,8 @@ GlobalGuide::GlobalGuide(const Bounds& bounds, double resolution, double inflati
   for (int dx = -k; dx <= k; ++dx)
     for (int dy = -k; dy <= k; ++dy)
       for (int dz = -k; dz <= k; ++dz)
-        if (resolution * std::sqrt(double(dx * dx + dy * dy + dz * dz)) <= reach) kernel_.emplace_back(dx, dy, dz);
+        if (resolution * std::sqrt(double(dx * dx + dy * dy + dz * dz)) <= reach)
+          kernel_.emplace_back(dx, dy, dz);
 }
 
 std::int64_t GlobalGuide::index(const Eigen::Vector3i& c) const {
@@ -45,7 +46,9 @@ Eigen::Vector3d GlobalGuide::centre(const Eigen::Vector3i& c) const {
   return bounds_.min + (c.cast<double>().array() + 0.5).matrix() * resolution_;
 }
 
-Eigen::Vector3d GlobalGuide::voxelCentre(const Eigen::Vector3d& p) const { return centre(cellOf(p)); }
+Eigen::Vector3d GlobalGuide::voxelCentre(const Eigen::Vector3d& p) const {
+  return centre(cellOf(p));
+}
 
 bool GlobalGuide::markOccupied(const Eigen::Vector3d& p) {
   const Eigen::Vector3i c = cellOf(p);
@@ -140,8 +143,10 @@ std::optional<std::vector<Eigen::Vector3d>> GlobalGuide::path(const Eigen::Vecto
   for (std::int64_t i = gi; i != -1; i = nodes[i].parent) cells.push_back(centre(cellFromIndex(i)));
   std::reverse(cells.begin(), cells.end());
   cells.front() = start;
-  if (cells.size() == 1) cells.push_back(goal);
-  else cells.back() = goal;
+  if (cells.size() == 1)
+    cells.push_back(goal);
+  else
+    cells.back() = goal;
   return cells;
 }
 
@@ -172,7 +177,8 @@ std::optional<LocalGoal> pickLocalGoal(const std::vector<Eigen::Vector3d>& guide
   for (std::size_t j = walkedPoints.size(); j-- > 0;) {
     for (int k = 0; k <= radiusSteps; ++k) {
       const double r = radiusSteps > 0 ? rHigh - (rHigh - rLow) * k / radiusSteps : rHigh;
-      if (fits(walkedPoints[j], r)) return LocalGoal{walkedPoints[j], r, reachedEnd && j + 1 == walkedPoints.size()};
+      if (fits(walkedPoints[j], r))
+        return LocalGoal{walkedPoints[j], r, reachedEnd && j + 1 == walkedPoints.size()};
     }
   }
   return std::nullopt;

@@ -7,8 +7,8 @@
 
 namespace morphplan {
 
-Replanner::Replanner(RobotModelPtr robot, PipelineConfig pipeline, const PluginRegistry& registry, double periodS,
-                     double deadlineS)
+Replanner::Replanner(RobotModelPtr robot, PipelineConfig pipeline, const PluginRegistry& registry,
+                     double periodS, double deadlineS)
     : robot_(std::move(robot)),
       pipeline_(std::move(pipeline)),
       registry_(registry),
@@ -22,8 +22,9 @@ Replanner::Replanner(RobotModelPtr robot, PipelineConfig pipeline, const PluginR
   upperRadius_ = probe.upperRadius();
 }
 
-PlanningProblem Replanner::makeProblem(const KnownMap& map, const StitchState& start, const Eigen::Vector3d& goal,
-                                       double goalRadius, std::uint64_t seed) const {
+PlanningProblem Replanner::makeProblem(const KnownMap& map, const StitchState& start,
+                                       const Eigen::Vector3d& goal, double goalRadius,
+                                       std::uint64_t seed) const {
   PlanningProblem problem;
   problem.scene = map.planningScene();
   problem.robot = robot_;

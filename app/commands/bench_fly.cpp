@@ -44,11 +44,14 @@ int runBenchFly(const BenchFlyArgs& a) {
   if (a.lengthM < 0.0) throw InputError("--length", "must be >= 0");
   o.lengthM = a.lengthM;
   o.pipelines = pipelinePaths(a.pipelines);
-  if (a.prior == "full") o.flight.prior = FlightOptions::Prior::Full;
-  else if (a.prior != "none") throw InputError("--prior", "expected none or full, got '" + a.prior + "'");
+  if (a.prior == "full")
+    o.flight.prior = FlightOptions::Prior::Full;
+  else if (a.prior != "none")
+    throw InputError("--prior", "expected none or full, got '" + a.prior + "'");
   o.flight.sensorPath = a.sensor;
   if (a.sensor.empty() && o.flight.prior == FlightOptions::Prior::None)
-    o.flight.sensorPath = (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml").string();
+    o.flight.sensorPath =
+        (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml").string();
   o.flight.controllerType = a.controller;
   if (!(a.maxTimeS > 0.0)) throw InputError("--max-time", "must be > 0");
   o.flight.maxFlightTimeS = a.maxTimeS;
@@ -63,14 +66,16 @@ int runBenchFly(const BenchFlyArgs& a) {
 }
 
 static CommandRegistrar reg(
-    {"bench", "fly", "Flights with sensing and replanning: adaptive vs max-size vs min-size", [](CLI::App& cmd) {
+    {"bench", "fly", "Flights with sensing and replanning: adaptive vs max-size vs min-size",
+     [](CLI::App& cmd) {
        auto a = std::make_shared<BenchFlyArgs>();
        cmd.add_option("--runs", a->runs, "Number of seeded scenes (default 10)");
        cmd.add_option("--seed", a->seed, "First scene seed (default 1)");
        cmd.add_option("--preset", a->preset, "narrow_gaps (default) or pillars");
        cmd.add_option("--length", a->lengthM, "Scene length along x, m (default: the preset's)");
-       cmd.add_option("--pipelines", a->pipelines,
-                      "Comma-separated pipeline names or YAML paths (default shape_adaptive,max_size,min_size)");
+       cmd.add_option(
+           "--pipelines", a->pipelines,
+           "Comma-separated pipeline names or YAML paths (default shape_adaptive,max_size,min_size)");
        cmd.add_option("--sensor", a->sensor, "Range sensor YAML (default configs/sensors/depth_camera.yaml)");
        cmd.add_option("--controller", a->controller, "Controller name (default geometric)");
        cmd.add_option("--disturbances", a->disturbances, "Disturbance YAML");

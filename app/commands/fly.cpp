@@ -17,14 +17,16 @@ namespace morphplan::app {
 namespace {
 
 struct FlyArgs {
-  std::string scene, pipeline, controller, params, disturbances, sensor, prior = "none", priorScene, seed = "1", out;
+  std::string scene, pipeline, controller, params, disturbances, sensor, prior = "none", priorScene,
+                                                                         seed = "1", out;
   double maxTimeS = 120.0, replanRateHz = 10.0, horizonM = 12.0, deadlineS = 0.0;
 };
 
 /** The shipped depth camera, when the sensor is not given. */
 std::string defaultSensor() {
 #ifdef MORPHPLAN_SOURCE_DIR
-  const std::filesystem::path p = std::filesystem::path(MORPHPLAN_SOURCE_DIR) / "configs/sensors/depth_camera.yaml";
+  const std::filesystem::path p =
+      std::filesystem::path(MORPHPLAN_SOURCE_DIR) / "configs/sensors/depth_camera.yaml";
   if (std::filesystem::exists(p)) return p.string();
 #endif
   throw InputError("--sensor", "no default sensor found: give --sensor FILE");
@@ -33,8 +35,10 @@ std::string defaultSensor() {
 FlightOptions flightOptions(const FlyArgs& a) {
   FlightOptions o;
   o.seed = parseSeed(a.seed, "--seed");
-  if (a.prior == "full") o.prior = FlightOptions::Prior::Full;
-  else if (a.prior != "none") throw InputError("--prior", "expected none or full, got '" + a.prior + "'");
+  if (a.prior == "full")
+    o.prior = FlightOptions::Prior::Full;
+  else if (a.prior != "none")
+    throw InputError("--prior", "expected none or full, got '" + a.prior + "'");
   if (!a.priorScene.empty()) {
     if (o.prior != FlightOptions::Prior::Full) throw InputError("--prior-scene", "needs --prior full");
     o.priorScene = loadScene(a.priorScene);
@@ -56,7 +60,8 @@ FlightOptions flightOptions(const FlyArgs& a) {
 
 int runFly(const FlyArgs& a) {
   namespace fs = std::filesystem;
-  if (fs::exists(a.out) && !fs::is_directory(a.out)) throw InputError("--out", "exists and is not a directory");
+  if (fs::exists(a.out) && !fs::is_directory(a.out))
+    throw InputError("--out", "exists and is not a directory");
   const FlightOptions options = flightOptions(a);
   const ScenePtr truth = loadScene(a.scene);
   const PipelineConfig pipeline = loadPipeline(a.pipeline);
@@ -67,14 +72,16 @@ int runFly(const FlyArgs& a) {
   if (ec || !fs::is_directory(a.out)) throw InputError("--out", "cannot create directory " + a.out);
 
   FlightLog log;
-  const FlightSummary summary = runFlight(truth, RobotModel::loadDefault(), pipeline, registry, options, &log);
-  nlohmann::json meta = {{"pipeline", pipeline.name},
-                         {"controller", a.controller},
-                         {"sensor", options.sensorPath.empty() ? "none" : fs::path(options.sensorPath).stem().string()},
-                         {"seed", options.seed},
-                         {"prior", a.prior},
-                         {"scene", truth->name},
-                         {"disturbances", a.disturbances.empty() ? "none" : fs::path(a.disturbances).stem().string()}};
+  const FlightSummary summary =
+      runFlight(truth, RobotModel::loadDefault(), pipeline, registry, options, &log);
+  nlohmann::json meta = {
+      {"pipeline", pipeline.name},
+      {"controller", a.controller},
+      {"sensor", options.sensorPath.empty() ? "none" : fs::path(options.sensorPath).stem().string()},
+      {"seed", options.seed},
+      {"prior", a.prior},
+      {"scene", truth->name},
+      {"disturbances", a.disturbances.empty() ? "none" : fs::path(a.disturbances).stem().string()}};
   const fs::path dir(a.out);
   writeFileAtomically((dir / "log.csv").string(), flightLogCsv(log));
   writeFileAtomically((dir / "committed.csv").string(), committedCsv(log));
@@ -82,9 +89,9 @@ int runFly(const FlyArgs& a) {
   writeFileAtomically((dir / "fly.json").string(), flightSummaryJson(summary, meta).dump(2) + "\n");
   std::cout << "status " << summary.status << "\n";
   std::cout << "time_to_goal_s " << summary.timeToGoalS << "\n";
-  std::cerr << "fly: " << summary.status << (summary.message.empty() ? "" : " (" + summary.message + ")") << ", "
-            << summary.replans << " replans, " << summary.safeStops << " safe stops, " << summary.scans
-            << " scans\n";
+  std::cerr << "fly: " << summary.status << (summary.message.empty() ? "" : " (" + summary.message + ")")
+            << ", " << summary.replans << " replans, " << summary.safeStops << " safe stops, "
+            << summary.scans << " scans\n";
   return summary.status == "goal_reached" ? 0 : 1;
 }
 

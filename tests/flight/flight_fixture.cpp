@@ -15,13 +15,16 @@ ScenePtr flightRoom(bool wall) {
   // A post in a corner: an empty map is not a scene.
   std::vector<Primitive> primitives{box({6.8, 1.8, 0.2}, {0.2, 0.2, 0.4})};
   if (wall) primitives.push_back(box({3.5, 0.0, 1.0}, {0.2, 2.4, 2.0}));
-  auto scene = std::const_pointer_cast<Scene>(sceneFromPrimitives(wall ? "room_wall" : "room", primitives, bounds, 0.1));
+  auto scene = std::const_pointer_cast<Scene>(
+      sceneFromPrimitives(wall ? "room_wall" : "room", primitives, bounds, 0.1));
   scene->start = EndpointState{Eigen::Vector3d(0.7, 0.0, 1.0), std::nullopt};
   scene->goal = EndpointState{Eigen::Vector3d(6.0, 0.0, 1.0), std::nullopt};
   return scene;
 }
 
-PipelineConfig flightPipeline() { return shippedPipeline("shape_adaptive.yaml"); }
+PipelineConfig flightPipeline() {
+  return shippedPipeline("shape_adaptive.yaml");
+}
 
 FlightOptions flightOptions(const std::string& sensorPath) {
   FlightOptions o;

@@ -19,10 +19,12 @@ namespace morphplan {
 namespace {
 
 /** First colliding time of `trajectory` (from its time `from`) against `checker`, or -1. */
-double firstCollision(const FclCollisionChecker& checker, const PiecewiseTrajectory& trajectory, double from = 0.0) {
+double firstCollision(const FclCollisionChecker& checker, const PiecewiseTrajectory& trajectory,
+                      double from = 0.0) {
   for (double t = from; t <= trajectory.duration(); t += 0.005) {
     const Eigen::Vector4d s = trajectory.evaluate(t, 0);
-    const BodyPose pose{s.head<3>(), s(3), attitudeFromAcceleration(trajectory.evaluate(t, 2).head<3>(), 0.0)};
+    const BodyPose pose{s.head<3>(), s(3),
+                        attitudeFromAcceleration(trajectory.evaluate(t, 2).head<3>(), 0.0)};
     if (checker.inCollision(pose)) return t;
   }
   return -1.0;
@@ -93,16 +95,19 @@ TEST(FlightLoop, WallKnownOnlyOnceSensedForcesAReplanAndAVerifiedDetour) {
   const FclCollisionChecker truthChecker(*truth, shape);
   ASSERT_FALSE(f.log.reveals.empty());
   for (const FlightLogRow& row : f.log.rows)
-    ASSERT_FALSE(truthChecker.inCollision({row.p, row.r, row.q.toRotationMatrix()})) << "flown pose at " << row.t;
+    ASSERT_FALSE(truthChecker.inCollision({row.p, row.r, row.q.toRotationMatrix()}))
+        << "flown pose at " << row.t;
   const auto lastPlan = std::find_if(f.log.committed.rbegin(), f.log.committed.rend(),
                                      [](const CommittedTrajectory& c) { return c.kind == "plan"; });
   ASSERT_NE(lastPlan, f.log.committed.rend());
-  EXPECT_LT(firstCollision(truthChecker, lastPlan->trajectory), 0.0) << "last plan, commit " << lastPlan->index;
+  EXPECT_LT(firstCollision(truthChecker, lastPlan->trajectory), 0.0)
+      << "last plan, commit " << lastPlan->index;
   EXPECT_GT(f.summary.minTrueClearanceM, 0.0);
 }
 
 TEST(FlightLoop, BlindedSensorForcesTheSafeStopWhichEndsAtRest) {
-  const std::string sensor = test::sensorFile("blind", [](YAML::Node& n) { n["faults"]["blind_from_s"] = 1.5; });
+  const std::string sensor =
+      test::sensorFile("blind", [](YAML::Node& n) { n["faults"]["blind_from_s"] = 1.5; });
   FlightOptions options = test::flightOptions(sensor);
   options.stuckAfterS = 3.0;
   options.maxFlightTimeS = 10.0;

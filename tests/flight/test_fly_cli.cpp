@@ -2,9 +2,8 @@
 // when the goal is not reached, and exit 2 naming the key or option on bad input.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "flight_fixture.h"
 #include "tests/determinism/cli_runner.h"
@@ -23,9 +22,21 @@ std::string roomYaml(const std::string& dir) {
   return path;
 }
 
-std::vector<std::string> flyArgs(const std::string& scene, const std::string& sensor, const std::string& out) {
-  return {"fly",      "--scene", scene,        "--pipeline", test::sourcePath("configs/pipelines/shape_adaptive.yaml"),
-          "--controller", "geometric", "--sensor", sensor, "--horizon", "6", "--out", out};
+std::vector<std::string> flyArgs(const std::string& scene, const std::string& sensor,
+                                 const std::string& out) {
+  return {"fly",
+          "--scene",
+          scene,
+          "--pipeline",
+          test::sourcePath("configs/pipelines/shape_adaptive.yaml"),
+          "--controller",
+          "geometric",
+          "--sensor",
+          sensor,
+          "--horizon",
+          "6",
+          "--out",
+          out};
 }
 
 TEST(FlyCli, NotReachedIsExitOneWithEveryFileWritten) {
@@ -50,10 +61,12 @@ TEST(FlyCli, NotReachedIsExitOneWithEveryFileWritten) {
 TEST(FlyCli, ViewShowsAFlightFolder) {
   const std::string dir = test::scratchDir("fly_cli_view");
   const std::string scene = roomYaml(dir);
-  std::vector<std::string> args = flyArgs(scene, test::sourcePath("configs/sensors/depth_camera.yaml"), dir + "/out");
+  std::vector<std::string> args =
+      flyArgs(scene, test::sourcePath("configs/sensors/depth_camera.yaml"), dir + "/out");
   args.insert(args.end(), {"--max-time", "1.0"});
   ASSERT_EQ(runCli(args, dir).exitCode, 1);
-  const auto r = runCli({"view", "--fly", dir + "/out", "--scene", scene, "--out", dir + "/view.html"}, dir, 60);
+  const auto r =
+      runCli({"view", "--fly", dir + "/out", "--scene", scene, "--out", dir + "/view.html"}, dir, 60);
   if (r.exitCode == 2 && r.stderrText.find("not built") != std::string::npos)
     GTEST_SKIP() << "viewer bundle not built (viewer/dist)";
   ASSERT_EQ(r.exitCode, 0) << r.stderrText;
@@ -67,7 +80,8 @@ TEST(FlyCli, ViewShowsAFlightFolder) {
 }
 
 /** Runs fly with a sensor edited by `edit`; expects exit 2 and `needle` in the error line. */
-void expectBadSensor(const std::string& name, const std::function<void(YAML::Node&)>& edit, const std::string& needle) {
+void expectBadSensor(const std::string& name, const std::function<void(YAML::Node&)>& edit,
+                     const std::string& needle) {
   const std::string dir = test::scratchDir("fly_cli_" + name);
   const std::string sensor = test::sensorFile(name, edit);
   const auto r = runCli(flyArgs(roomYaml(dir), sensor, dir + "/out"), dir, 60);
@@ -78,15 +92,18 @@ void expectBadSensor(const std::string& name, const std::function<void(YAML::Nod
 }
 
 TEST(FlyCli, UnknownSensorKeyIsExitTwoNamingIt) {
-  expectBadSensor("unknown_key", [](YAML::Node& n) { n["range_noise_typo"] = 0.1; }, "range_noise_typo");
+  expectBadSensor(
+      "unknown_key", [](YAML::Node& n) { n["range_noise_typo"] = 0.1; }, "range_noise_typo");
 }
 
 TEST(FlyCli, NonPositiveRangeIsExitTwoNamingIt) {
-  expectBadSensor("zero_range", [](YAML::Node& n) { n["max_range_m"] = 0.0; }, "max_range_m");
+  expectBadSensor(
+      "zero_range", [](YAML::Node& n) { n["max_range_m"] = 0.0; }, "max_range_m");
 }
 
 TEST(FlyCli, SensorRateAboveTheSimulationRateIsExitTwo) {
-  expectBadSensor("fast", [](YAML::Node& n) { n["rate_hz"] = 2000.0; }, "rate_hz");
+  expectBadSensor(
+      "fast", [](YAML::Node& n) { n["rate_hz"] = 2000.0; }, "rate_hz");
 }
 
 TEST(FlyCli, BadOptionsAreExitTwoNamingThem) {
@@ -97,12 +114,15 @@ TEST(FlyCli, BadOptionsAreExitTwoNamingThem) {
     std::vector<std::string> extra;
     std::string needle;
   };
-  for (const Case& c : {Case{{"--prior", "some"}, "--prior"}, Case{{"--seed", "-1"}, "--seed"},
-                        Case{{"--controller", "no_such"}, "no_such"}, Case{{"--max-time", "0"}, "--max-time"}}) {
+  for (const Case& c :
+       {Case{{"--prior", "some"}, "--prior"}, Case{{"--seed", "-1"}, "--seed"},
+        Case{{"--controller", "no_such"}, "no_such"}, Case{{"--max-time", "0"}, "--max-time"}}) {
     std::vector<std::string> args = flyArgs(scene, sensor, dir + "/out");
     const auto given = std::find(args.begin(), args.end(), c.extra[0]);
-    if (given != args.end()) *(given + 1) = c.extra[1];  // replace, do not repeat, the option
-    else args.insert(args.end(), c.extra.begin(), c.extra.end());
+    if (given != args.end())
+      *(given + 1) = c.extra[1];  // replace, do not repeat, the option
+    else
+      args.insert(args.end(), c.extra.begin(), c.extra.end());
     const auto r = runCli(args, dir, 60);
     EXPECT_EQ(r.exitCode, 2) << c.needle << ": " << r.stderrText;
     EXPECT_NE(r.stderrText.find(c.needle), std::string::npos) << r.stderrText;
