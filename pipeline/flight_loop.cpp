@@ -72,6 +72,7 @@ class FlightRun {
   void logRow(double t, const ControllerInput& in);
   void event(const std::string& name) { events_ += (events_.empty() ? "" : ";") + name; }
   StitchState stateOf(const Active& a, double t) const;
+  std::optional<std::vector<Eigen::Vector3d>> guidePath(const Eigen::Vector3d& from);
   void finish(FlightSummary& s, double t);
 
   ScenePtr truth_;
@@ -99,6 +100,9 @@ class FlightRun {
   bool unsafe_ = false;
   double lastGoodScanT_ = 0.0, lastSuccessT_ = 0.0;
   std::string events_;
+  /** The last guide path and the guide's obstacle count it was searched with. */
+  std::vector<Eigen::Vector3d> guidePath_;
+  std::size_t guideOccupied_ = 0;
   std::vector<double> latencies_, mapUpdates_;
   FlightSummary summary_;
 };
@@ -201,6 +205,27 @@ StitchState FlightRun::stateOf(const Active& a, double t) const {
   return s;
 }
 
+std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Vector3d& from) {
+  // No new obstacle since the last search: the old path from its point nearest `from` (the
+  // search is the costly part of a replan on a large map), unless the robot is far off it.
+  if (!guidePath_.empty() && guide_->occupiedCount() == guideOccupied_) {
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < guidePath_.size(); ++i)
+      if ((guidePath_[i] - from).norm() < (guidePath_[nearest] - from).norm()) nearest = i;
+    if ((guidePath_[nearest] - from).norm() < 0.5) {
+      std::vector<Eigen::Vector3d> path{from};
+      path.insert(path.end(), guidePath_.begin() + static_cast<std::ptrdiff_t>(nearest) + 1,
+                  guidePath_.end());
+      if (path.size() < 2) path.push_back(goal_);
+      return path;
+    }
+  }
+  auto path = guide_->path(from, goal_);
+  guideOccupied_ = guide_->occupiedCount();
+  guidePath_ = path ? *path : std::vector<Eigen::Vector3d>{};
+  return path;
+}
+
 bool FlightRun::scanDue(long k) const {
   return sensor_ && k * options_.simDt >= nextScan_ / sensor_->config().rateHz - 1e-9;
 }
@@ -225,7 +250,8 @@ void FlightRun::scan(double t) {
 }
 
 bool FlightRun::remainingUnsafe(const Active& a, double t) const {
-  const double from = std::max(0.0, t - a.t0), T = a.trajectory.duration();
+  // Past its end a trajectory holds its last pose: that pose is checked too.
+  const double T = a.trajectory.duration(), from = std::min(T, std::max(0.0, t - a.t0));
   std::vector<BodyPose> poses;
   for (double u = from; u <= T + 1e-9; u += 0.01) {
     BodyPose pose;
@@ -251,7 +277,7 @@ void FlightRun::replan(long k, double t) {
   std::optional<LocalGoal> local;
   if (sensor_ && t - lastGoodScanT_ > options_.maxScanAgeS) {
     why = "stale_map";
-  } else if (const auto path = guide_->path(start.p, goal_); !path) {
+  } else if (const auto path = guidePath(start.p); !path) {
     why = "no_guide_path";
   } else {
     const double margin = pipeline_.safetyMargin;

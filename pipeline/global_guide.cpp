@@ -108,7 +108,10 @@ std::optional<std::vector<Eigen::Vector3d>> GlobalGuide::path(const Eigen::Vecto
   };
   const std::int64_t si = index(*s), gi = index(*g);
   nodes[si] = {0.0, -1, false};
-  open.emplace(h(*s), si);
+  // Weighted A* (the heuristic counts twice): a guide needs a good path, not the shortest, and
+  // in a 3-D corridor of walls plain A* floods every cell before each wall.
+  constexpr double kWeight = 2.0;
+  open.emplace(kWeight * h(*s), si);
   std::size_t expansions = 0;
   bool found = false;
   while (!open.empty() && expansions < maxExpansions) {
@@ -135,7 +138,7 @@ std::optional<std::vector<Eigen::Vector3d>> GlobalGuide::path(const Eigen::Vecto
           auto it = nodes.find(qi);
           if (it != nodes.end() && (it->second.closed || it->second.g <= cost)) continue;
           nodes[qi] = {cost, i, false};
-          open.emplace(cost + h(q), qi);
+          open.emplace(cost + kWeight * h(q), qi);
         }
   }
   if (!found) return std::nullopt;

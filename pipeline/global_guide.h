@@ -31,12 +31,12 @@ class GlobalGuide {
   /** Centre of the voxel containing `p`. */
   Eigen::Vector3d voxelCentre(const Eigen::Vector3d& p) const;
 
-  /** A* (26-neighbourhood, Euclidean costs and heuristic) from `start` to `goal` through free
+  /** Weighted A* (26-neighbourhood, Euclidean costs, heuristic weight 2) from `start` to `goal` through free
    *  cells, at most `maxExpansions` expansions; a blocked start is first moved to the nearest
    *  free cell within 0.5 m. Returns the cell centres from start to goal with `start` and
    *  `goal` themselves at the ends, or nothing when no path was found. */
   std::optional<std::vector<Eigen::Vector3d>> path(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                                   std::size_t maxExpansions = 400000) const;
+                                                   std::size_t maxExpansions = 2000000) const;
 
  private:
   std::int64_t index(const Eigen::Vector3i& c) const;
