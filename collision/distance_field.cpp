@@ -18,29 +18,12 @@
 #include <string>
 
 #include "collision/bounded_edt.h"
+#include "collision/distance_field_lazy.h"
 #include "collision/field_cache.h"
 #include "collision/tiled_occupancy.h"
 #include "core/errors.h"
 
 namespace morphplan {
-
-struct DistanceField::Lazy {
-  std::mutex mutex;
-  std::unique_ptr<TiledOccupancy> occupancy;    // kept while tiles remain to be computed
-  std::vector<std::unique_ptr<float[]>> owned;  // per tile: values computed here
-  std::unique_ptr<float[]> far;                 // the shared tile at maxDistance everywhere
-  std::optional<CachedTiles> cached;            // tiles read from the cache file
-  BoundedEdt edt;
-  std::vector<std::uint8_t> window;
-  EdtMethod method = EdtMethod::Separable;
-  int capCells = 0;            // distances beyond this many cells saturate: the tile halo
-  std::size_t tileFloats = 0;  // (edge + 1)^3
-  std::size_t ready = 0;       // tiles with values
-  double seconds = 0.0;        // producing values
-  bool dirty = false;          // tiles computed that the cache file lacks
-  FieldCacheShape cacheShape;
-  std::string cachePath;  // empty: no cache
-};
 
 namespace {
 
@@ -139,8 +122,11 @@ DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds
   for (int a = 0; a < 3; ++a) tiles_[a] = (dims_[a] + edge - 1) >> shift_;
   tileTotal_ = static_cast<std::size_t>(tiles_.x()) * tiles_.y() * tiles_.z();
 
+  if (options.updatable && (options.method != EdtMethod::Separable || !options.cacheDir.empty()))
+    throw InputError("distance field", "an updatable field needs the separable transform and no cache");
   Lazy& z = *lazy_;
   z.method = options.method;
+  z.updatable = options.updatable;
   z.capCells = static_cast<int>(std::ceil(maxDistance_ * invResolution_ + 0.5)) + 1;
   z.tileFloats = static_cast<std::size_t>(strideX_) * (edge + 1);
   const double voxels = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
@@ -170,7 +156,7 @@ DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds
 
   if (!options.cacheDir.empty()) openCache(options.cacheDir);
   if (whole && z.ready < tileTotal_) computeWhole();
-  if (z.ready == tileTotal_) z.occupancy.reset();  // nothing left to compute
+  if (z.ready == tileTotal_ && !z.updatable) z.occupancy.reset();  // nothing left to compute
   z.seconds += secondsSince(t0);
 }
 
@@ -208,15 +194,6 @@ void DistanceField::openCache(const std::string& dir) {
     ++z.ready;
   }
 }
-
-// Converts squared cell distances to stored values: free voxels get +(d - 1/2) res, occupied
-// ones -(d - 1/2) res, both saturated at maxDistance.
-namespace {
-inline float storedValue(double squaredCells, double res, double maxD, bool inside) {
-  const double v = std::min(maxD, (std::sqrt(squaredCells) - 0.5) * res);
-  return static_cast<float>(inside ? -v : v);
-}
-}  // namespace
 
 void DistanceField::computeWhole() {
   Lazy& z = *lazy_;
@@ -343,7 +320,7 @@ const float* DistanceField::computeTile(std::size_t t) const {
     }
   }
   publish(t);
-  if (z.ready == tileTotal_) z.occupancy.reset();
+  if (z.ready == tileTotal_ && !z.updatable) z.occupancy.reset();
   z.seconds += secondsSince(t0);
   return table_[t].load(std::memory_order_relaxed);
 }

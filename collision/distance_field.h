@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/bounded_edt.h"
 #include "core/scene.h"
 
 namespace morphplan {
@@ -70,6 +71,8 @@ struct DistanceFieldOptions {
   std::size_t memoryLimitBytes = 0;
   /** Cache folder (collision/field_cache.h); empty: no cache. */
   std::string cacheDir;
+  /** Allow DistanceField::update (keeps the occupancy for good; separable only, no cache). */
+  bool updatable = false;
 };
 
 /** Signed Euclidean distance to the nearest occupied voxel (negative inside obstacles).
@@ -95,6 +98,24 @@ class DistanceField {
   /** Same with default options but the saturation distance and the method. */
   static std::shared_ptr<const DistanceField> fromScene(const Scene& scene, double maxDistance = 2.0,
                                                         EdtMethod method = EdtMethod::Separable);
+
+  /** Incremental update after the map changed: `octree` must differ from the tree the field
+   *  was built from (or last updated from) only in the voxels of `changed` (grid voxel
+   *  indices; clipped to the grid). Re-rasterises those voxels and recomputes the values of
+   *  every voxel within the saturation distance of them (the only ones a change there can
+   *  reach), in every computed tile and apron; lazy tiles not yet computed stay lazy. The
+   *  result equals a field built from `octree` bit for bit. Needs options.updatable
+   *  (std::logic_error otherwise). Not thread-safe: no query may run during the update, and
+   *  no reader may keep pointers into the field's values across it. Returns the number of
+   *  voxels whose values were recomputed. */
+  std::size_t update(const octomap::OcTree& octree, const VoxelBox& changed);
+  /** Grid voxel holding p (may lie outside the grid). */
+  Eigen::Vector3i voxelIndex(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d f = (p - origin_) * invResolution_;
+    return Eigen::Vector3i(static_cast<int>(std::floor(f.x() + 0.5)),
+                           static_cast<int>(std::floor(f.y() + 0.5)),
+                           static_cast<int>(std::floor(f.z() + 0.5)));
+  }
 
   /** Interpolated signed distance at p, m. */
   double distance(const Eigen::Vector3d& p) const;
@@ -158,6 +179,7 @@ class DistanceField {
   void openCache(const std::string& dir);
   void computeWhole();
   void publish(std::size_t t) const;
+  void storeUpdated(int x, int y, int z, float value);
 
   double resolution_ = 0.1, invResolution_ = 10.0, maxDistance_ = 2.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();

@@ -28,12 +28,39 @@ std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h) {
 
 TiledOccupancy::TiledOccupancy(const octomap::OcTree& octree, const Eigen::Vector3d& origin,
                                const Eigen::Vector3i& dims, double resolution, int shift)
-    : dims_(dims), shift_(shift), edge_(1 << shift) {
+    : dims_(dims), origin_(origin), resolution_(resolution), shift_(shift), edge_(1 << shift) {
   for (int a = 0; a < 3; ++a) tiles_[a] = (dims_[a] + edge_ - 1) >> shift_;
   data_.resize(static_cast<std::size_t>(tiles_.x()) * tiles_.y() * tiles_.z());
-  const double inv = 1.0 / resolution;
-  const Eigen::Vector3d lo = origin - Eigen::Vector3d::Constant(0.5 * resolution);
-  const Eigen::Vector3d hi = lo + dims_.cast<double>() * resolution;
+  VoxelBox all;
+  all.dims = dims_;
+  rasteriseLeaves(octree, all);
+}
+
+void TiledOccupancy::rasterise(const octomap::OcTree& octree, const VoxelBox& box) {
+  const int m = edge_ - 1;
+  const Eigen::Vector3i a = box.lo, b = box.lo + box.dims;  // b exclusive
+  for (int x = a.x(); x < b.x(); ++x)
+    for (int y = a.y(); y < b.y(); ++y)
+      for (int z = a.z(); z < b.z(); ++z) {
+        const std::unique_ptr<std::uint8_t[]>& t = data_[tileIndex(x >> shift_, y >> shift_, z >> shift_)];
+        if (!t) {
+          z |= m;  // an unallocated tile holds no occupied voxel: skip its run of z
+          continue;
+        }
+        std::uint8_t& v = t[((x & m) * edge_ + (y & m)) * edge_ + (z & m)];
+        occupied_ -= v;
+        v = 0;
+      }
+  rasteriseLeaves(octree, box);
+}
+
+// Voxels of `box` covered by an occupied leaf (centre inside the leaf, or the leaf inside the
+// voxel) become occupied; the rest are left as they are.
+void TiledOccupancy::rasteriseLeaves(const octomap::OcTree& octree, const VoxelBox& box) {
+  const double inv = 1.0 / resolution_;
+  const Eigen::Vector3d lo = origin_ + (box.lo.cast<double>().array() - 0.5).matrix() * resolution_;
+  const Eigen::Vector3d hi = lo + box.dims.cast<double>() * resolution_;
+  const Eigen::Vector3i last = box.lo + box.dims - Eigen::Vector3i::Ones();
   const octomap::point3d bbxMin(lo.x(), lo.y(), lo.z()), bbxMax(hi.x(), hi.y(), hi.z());
   for (auto it = octree.begin_leafs_bbx(bbxMin, bbxMax), end = octree.end_leafs_bbx(); it != end; ++it) {
     if (!octree.isNodeOccupied(*it)) continue;
@@ -42,11 +69,11 @@ TiledOccupancy::TiledOccupancy(const octomap::OcTree& octree, const Eigen::Vecto
     Eigen::Vector3i a, b;
     for (int k = 0; k < 3; ++k) {
       // Voxel centres inside [c - half, c + half) in grid units.
-      a[k] = static_cast<int>(std::ceil((c[k] - half - origin[k]) * inv - 1e-6));
-      b[k] = static_cast<int>(std::ceil((c[k] + half - origin[k]) * inv - 1e-6)) - 1;
-      if (a[k] > b[k]) a[k] = b[k] = static_cast<int>(std::floor((c[k] - origin[k]) * inv + 0.5));
-      a[k] = std::max(a[k], 0);
-      b[k] = std::min(b[k], dims_[k] - 1);
+      a[k] = static_cast<int>(std::ceil((c[k] - half - origin_[k]) * inv - 1e-6));
+      b[k] = static_cast<int>(std::ceil((c[k] + half - origin_[k]) * inv - 1e-6)) - 1;
+      if (a[k] > b[k]) a[k] = b[k] = static_cast<int>(std::floor((c[k] - origin_[k]) * inv + 0.5));
+      a[k] = std::max(a[k], box.lo[k]);
+      b[k] = std::min(b[k], last[k]);
     }
     for (int x = a.x(); x <= b.x(); ++x)
       for (int y = a.y(); y <= b.y(); ++y)

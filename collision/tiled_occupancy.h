@@ -22,6 +22,10 @@ class TiledOccupancy {
   TiledOccupancy(const octomap::OcTree& octree, const Eigen::Vector3d& origin, const Eigen::Vector3i& dims,
                  double resolution, int shift);
 
+  /** Re-rasterises the voxels of `box` (inside the grid) from `octree`, exactly as the
+   *  constructor does, leaving every other voxel as it is: after it the grid equals one
+   *  rasterised from `octree` wherever `octree` differs from the old tree only inside `box`. */
+  void rasterise(const octomap::OcTree& octree, const VoxelBox& box);
   /** Occupied voxels in the grid. */
   std::size_t occupiedCount() const { return occupied_; }
   /** Whether some voxel of `box` (inside the grid) may be occupied: false means none is. */
@@ -38,7 +42,10 @@ class TiledOccupancy {
     return (static_cast<std::size_t>(tx) * tiles_.y() + ty) * tiles_.z() + tz;
   }
   std::uint8_t* tileFor(int x, int y, int z);
+  void rasteriseLeaves(const octomap::OcTree& octree, const VoxelBox& box);
   Eigen::Vector3i dims_, tiles_;
+  Eigen::Vector3d origin_;
+  double resolution_ = 0.1;
   int shift_ = 5, edge_ = 32;
   std::size_t occupied_ = 0;
   std::vector<std::unique_ptr<std::uint8_t[]>> data_;  // per tile, edge^3 bytes or null
