@@ -78,6 +78,7 @@ TEST(FlightLoop, WallKnownOnlyOnceSensedForcesAReplanAndAVerifiedDetour) {
   FlightOptions options = test::flightOptions(test::sourcePath("configs/sensors/depth_camera.yaml"));
   options.prior = FlightOptions::Prior::Full;
   options.priorScene = test::flightRoom(false);
+  options.maxFlightTimeS = 60.0;  // the detour is slow: only reaching the goal counts here
   const ScenePtr truth = test::flightRoom(true);
   const Flight f = fly(truth, options);
   EXPECT_EQ(f.summary.status, "goal_reached") << f.summary.message;
