@@ -64,6 +64,8 @@ CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape,
   const auto t2 = Clock::now();
   models.checker = std::make_shared<FclCollisionChecker>(scene, shape);
   const auto t3 = Clock::now();
+  if (!scene.dynamicObstacles.empty())
+    models.moving = std::make_shared<MovingObstacleSet>(scene.dynamicObstacles, shape);
   models.buildTimes.fieldS = seconds(t0, t1);
   models.buildTimes.fclTreeS = seconds(t2, t3);
   return models;

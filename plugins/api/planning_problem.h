@@ -8,6 +8,7 @@
 #include <string>
 
 #include "collision/fcl_checker.h"
+#include "collision/moving_obstacles.h"
 #include "collision/shape_clearance.h"
 #include "core/robot_model.h"
 #include "core/scene.h"
@@ -58,6 +59,9 @@ struct CollisionModels {
   ShapeClearancePtr clearance;
   /** Exact checker (not thread-safe: one per thread if planning in parallel). */
   std::shared_ptr<FclCollisionChecker> checker;
+  /** The scene's moving obstacles against the same body (time-indexed clearance); null when
+   *  the scene has none. */
+  MovingObstacleSetPtr moving;
   /** How long building each model took. */
   CollisionBuildTimes buildTimes;
 };
