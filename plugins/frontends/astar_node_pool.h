@@ -19,6 +19,8 @@ struct AStarNode {
   /** Control and duration of the primitive from the parent. */
   Eigen::Vector4d input = Eigen::Vector4d::Zero();
   double duration = 0.0;
+  /** Scene time at the node: the problem's start time plus the durations flown to it, s. */
+  double time = 0.0;
   /** Cost from the start and estimated total. */
   double g = 0.0, f = 0.0;
   /** Parent index, -1 for the start. */

@@ -11,6 +11,11 @@ namespace morphplan {
 using Vec4 = Eigen::Vector4d;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+/** Scene-time bin of the closed set when there are moving obstacles, s. */
+constexpr double kTimeBinS = 0.25;
+}  // namespace
+
 AStarSearch::AStarSearch(const KinodynamicAStarConfig& cfg, const PlanningProblem& pb, bool useGuide,
                          std::size_t maxExpansions, double budget)
     : buildGuide_(useGuide && cfg.guideHeuristic),
@@ -20,6 +25,7 @@ AStarSearch::AStarSearch(const KinodynamicAStarConfig& cfg, const PlanningProble
       pb_(pb),
       checker_(pb, cfg.checkNum),
       shots_(cfg, pb, checker_),
+      timed_(pb),
       pool_(static_cast<std::size_t>(cfg.maxNodes)) {
   rLo_ = pb.lowerRadius();
   rHi_ = pb.upperRadius();
@@ -34,7 +40,7 @@ FrontEndResult AStarSearch::run() {
   const Vec4 start(pb_.startPosition.x(), pb_.startPosition.y(), pb_.startPosition.z(),
                    std::clamp(pb_.startRadius, rLo_, rHi_));
   const double startClr = checker_.stateClearance(start);
-  if (!(startClr >= pb_.safetyMargin))
+  if (!(startClr >= pb_.safetyMargin) || !(timed_.stateClearance(start, pb_.startTimeS) >= pb_.safetyMargin))
     return finish(PlanStatus::StartInCollision, "the start state violates the safety margin or the bounds");
   if (!resolveGoal())
     return finish(PlanStatus::GoalInCollision, "the goal violates the safety margin or the bounds");
@@ -43,7 +49,8 @@ FrontEndResult AStarSearch::run() {
   AStarNode sn;
   sn.p = start;
   sn.v << pb_.startVelocity, 0.0;
-  sn.key = keyOf(sn.p);
+  sn.time = pb_.startTimeS;
+  sn.key = keyOf(sn.p, sn.time);
   sn.g = 0.0;
   sn.f = cfg_.lambdaHeu * heuristic(sn.p, sn.v);
   clearance_.push_back(startClr);
@@ -60,7 +67,8 @@ FrontEndResult AStarSearch::run() {
     const double toGoal = (pool_[cur].p.head<3>() - goal_.head<3>()).norm();
     if (toGoal <= cfg_.shotDistance) {
       CubicShot shot;
-      if (shots_.toGoal(pool_[cur], clearanceOf(cur), goal_, shot)) {
+      if (shots_.toGoal(pool_[cur], clearanceOf(cur), goal_, shot) &&
+          timed_.cubicFree(pool_[cur].p, pool_[cur].v, shot.c2, shot.c3, shot.T, pool_[cur].time)) {
         buildAStarPath(pool_, passageEdges_, cur, shot, goal_, cfg_.outputDt, result_);
         return finish(PlanStatus::Success, "");
       }
@@ -168,12 +176,22 @@ double AStarSearch::heuristic(const Vec4& p, const Vec4& v) const {
   return solveObvp(p, v, goal_, cfg_.wTime, minT).cost;
 }
 
-std::uint64_t AStarSearch::keyOf(const Vec4& p) const {
-  auto cell = [](double x, double lo, double res) {
-    return static_cast<std::uint64_t>(std::clamp(std::floor((x - lo) / res), 0.0, 65535.0));
+std::uint64_t AStarSearch::keyOf(const Vec4& p, double time) const {
+  auto cell = [](double x, double lo, double res, double top) {
+    return static_cast<std::uint64_t>(std::clamp(std::floor((x - lo) / res), 0.0, top));
   };
-  return cell(p.x(), bounds_.min.x(), cfg_.resolution) | cell(p.y(), bounds_.min.y(), cfg_.resolution) << 16 |
-         cell(p.z(), bounds_.min.z(), cfg_.resolution) << 32 | cell(p[3], rLo_, cfg_.radiusResolution) << 48;
+  if (timed_.active()) {
+    const double res = cfg_.resolution;
+    return cell(p.x(), bounds_.min.x(), res, 8191.0) | cell(p.y(), bounds_.min.y(), res, 8191.0) << 13 |
+           cell(p.z(), bounds_.min.z(), res, 8191.0) << 26 |
+           cell(p[3], rLo_, cfg_.radiusResolution, 255.0) << 39 |
+           cell(time, pb_.startTimeS, kTimeBinS, 131071.0) << 47;
+  }
+  const double top = 65535.0;
+  return cell(p.x(), bounds_.min.x(), cfg_.resolution, top) |
+         cell(p.y(), bounds_.min.y(), cfg_.resolution, top) << 16 |
+         cell(p.z(), bounds_.min.z(), cfg_.resolution, top) << 32 |
+         cell(p[3], rLo_, cfg_.radiusResolution, top) << 48;
 }
 
 void AStarSearch::radiusControls(const AStarNode& n, double tau, std::vector<double>& out) const {
@@ -233,6 +251,12 @@ bool AStarSearch::expand(int cur) {
     for (const double ur : radiusCtl_)
       for (const Eigen::Vector3d& a : controls_)
         if (!tryPrimitive(cur, node, Vec4(a.x(), a.y(), a.z(), ur), tau)) return false;
+    // With moving obstacles, the control that stops: from rest, the lattice's zero
+    // acceleration then waits in place (a later time bin of the same cell).
+    const Eigen::Vector3d stop = -node.v.head<3>() / tau;
+    if (timed_.active() && stop.norm() > 1e-9 && stop.norm() <= pb_.limits.maxAcc)
+      for (const double ur : radiusCtl_)
+        if (!tryPrimitive(cur, node, Vec4(stop.x(), stop.y(), stop.z(), ur), tau)) return false;
   }
   return true;
 }
@@ -242,7 +266,7 @@ bool AStarSearch::tryPrimitive(int cur, const AStarNode& node, const Vec4& u, do
   const Vec4 v1 = node.v + u * tau;
   if (v1.head<3>().norm() > pb_.limits.maxVel || std::abs(v1[3]) > pb_.limits.maxRadiusRate) return true;
   if (!radiusInRange(node.p[3], node.v[3], u[3], tau)) return true;
-  const std::uint64_t key = keyOf(p1);
+  const std::uint64_t key = keyOf(p1, node.time + tau);
   if (key == node.key) return true;
   const int existing = pool_.find(key);
   if (existing >= 0 && pool_[existing].closed) return true;
@@ -255,11 +279,13 @@ bool AStarSearch::tryPrimitive(int cur, const AStarNode& node, const Vec4& u, do
   } else if (!checker_.primitiveFree(node.p, node.v, u, tau, v1, clearanceOf(cur), endClr)) {
     return true;
   }
+  if (!timed_.primitiveFree(node.p, node.v, u, tau, node.time)) return true;
   AStarNode child;
   child.p = p1;
   child.v = v1;
   child.input = u;
   child.duration = tau;
+  child.time = node.time + tau;
   child.g = g;
   child.f = g + cfg_.lambdaHeu * heuristic(p1, v1);
   child.parent = cur;
@@ -296,8 +322,9 @@ bool AStarSearch::tryPassages(int cur) {
     if (toEntry.norm() > cfg_.passageShotDistance || P.axis.dot(toEntry) <= 0.05) continue;
     Vec4 exitState;
     exitState << P.exit, P.radius;
-    const std::uint64_t key = keyOf(exitState);
-    const int existing = pool_.find(key);
+    // With moving obstacles the exit's time bin is known only after the shot (recomputed below).
+    std::uint64_t key = keyOf(exitState, node.time);
+    int existing = pool_.find(key);
     if (existing >= 0 && pool_[existing].closed) continue;
     ++attempts_[i];
     PassageEdge edge;
@@ -305,6 +332,14 @@ bool AStarSearch::tryPassages(int cur) {
     edge.entryVel << speed * P.axis, 0.0;
     if (!shots_.toPassageEntry(node, clearanceOf(cur), edge)) continue;
     edge.segmentT = (P.exit - P.entry).norm() / speed;
+    if (!timed_.cubicFree(node.p, node.v, edge.shot.c2, edge.shot.c3, edge.shot.T, node.time) ||
+        !timed_.segmentFree(edge.entry, edge.entryVel, edge.segmentT, node.time + edge.shot.T))
+      continue;
+    if (timed_.active()) {
+      key = keyOf(exitState, node.time + edge.shot.T + edge.segmentT);
+      existing = pool_.find(key);
+      if (existing >= 0 && pool_[existing].closed) continue;
+    }
     const double e = (P.radius - rMax_) / rMax_;
     const double g = node.g + edge.shot.cost + (cfg_.radiusWeight * e * e + cfg_.wTime) * edge.segmentT;
     if (existing >= 0 && g >= pool_[existing].g) continue;
@@ -314,6 +349,7 @@ bool AStarSearch::tryPassages(int cur) {
     n.v = edge.entryVel;
     n.input.setZero();
     n.duration = edge.shot.T + edge.segmentT;
+    n.time = node.time + n.duration;
     n.g = g;
     n.f = g + cfg_.lambdaHeu * heuristic(exitState, edge.entryVel);
     n.parent = cur;

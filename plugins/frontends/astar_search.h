@@ -16,6 +16,7 @@
 #include "plugins/frontends/astar_motion_checker.h"
 #include "plugins/frontends/astar_node_pool.h"
 #include "plugins/frontends/astar_shots.h"
+#include "plugins/frontends/astar_time_checker.h"
 #include "plugins/frontends/guide_distance_field.h"
 #include "plugins/frontends/kinodynamic_astar_config.h"
 #include "plugins/frontends/narrow_passage.h"
@@ -66,8 +67,10 @@ class AStarSearch {
   // obstacle-aware distance to go d (no motion covers d faster than d / v_max).
   double heuristic(const Eigen::Vector4d& p, const Eigen::Vector4d& v) const;
 
-  // Closed-set cell of a state: 16 bits per position axis and for the radius bin.
-  std::uint64_t keyOf(const Eigen::Vector4d& p) const;
+  // Closed-set cell of a state: 16 bits per position axis and for the radius bin; with moving
+  // obstacles 13 bits per position axis, 8 for the radius bin and 17 for the scene-time bin
+  // (kTimeBinS), so a later visit of a cell (a wait) is a new state.
+  std::uint64_t keyOf(const Eigen::Vector4d& p, double time) const;
 
   // Radius accelerations to try from node n over tau: the fixed levels, the ones landing on
   // each target radius, and the one stopping the radius rate (deduplicated, within alpha_max).
@@ -105,6 +108,7 @@ class AStarSearch {
   const PlanningProblem& pb_;
   AStarMotionChecker checker_;
   AStarShots shots_;
+  AStarTimeChecker timed_;
   AStarNodePool pool_;
   std::vector<double> clearance_;  // clearance of each node's state, parallel to the pool
   double rLo_ = 0.0, rHi_ = 0.0, rMax_ = 0.0;
