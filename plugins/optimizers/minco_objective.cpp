@@ -1,5 +1,6 @@
 #include "plugins/optimizers/minco_objective.h"
 
+#include "plugins/optimizers/moving_safety.h"
 #include "plugins/optimizers/polynomial_extrema.h"
 #include "plugins/optimizers/time_map.h"
 
@@ -202,6 +203,9 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
     partialCoeffs_.middleRows<6>(6 * i) += gc;
     partialTimes_(i) += gT;
   }
+  if (settings_.moving)
+    cost += addMovingSafety(settings_.penalty, *settings_.moving, settings_.startTimeS, coeffs, durations_, K,
+                            partialCoeffs_, partialTimes_, samples);
   if (breakdown) {
     breakdown->positionEnergy = settings_.positionEnergyWeight * energyColumns.head<3>().sum();
     breakdown->radiusEnergy = settings_.radiusEnergyWeight * energyColumns(3);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "collision/moving_obstacles.h"
 #include "core/trajectory.h"
 #include "plugins/optimizers/minco.h"
 #include "plugins/optimizers/penalty_terms.h"
@@ -26,6 +27,11 @@ struct ObjectiveSettings {
    *  is zero, so L-BFGS never moves them (its directions are built from gradient differences
    *  and steps, both zero in those coordinates). */
   std::vector<int> pinnedWaypoints;
+  /** The scene's moving obstacles (null: none), sampled at each sample's scene time
+   *  startTimeS + (time along the trajectory) by the same safety penalty (moving_safety.h). */
+  const MovingObstacleSet* moving = nullptr;
+  /** Scene time of the trajectory's start, s. */
+  double startTimeS = 0.0;
 };
 
 /** Cost split for reporting. */

@@ -135,6 +135,8 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   pen.margin = problem.safetyMargin;
   pen.yaw = options.yaw;
   pen.clearance = problem.collision.clearance.get();
+  settings.moving = problem.collision.moving.get();
+  settings.startTimeS = problem.startTimeS;
   if (problem.scene) {
     pen.bounds = problem.scene->bounds;
     // Leaving the bounds counts as a collision for the exact checker: keep the body inside.
