@@ -185,7 +185,7 @@ std::uint64_t AStarSearch::keyOf(const Vec4& p, double time) const {
     return cell(p.x(), bounds_.min.x(), res, 8191.0) | cell(p.y(), bounds_.min.y(), res, 8191.0) << 13 |
            cell(p.z(), bounds_.min.z(), res, 8191.0) << 26 |
            cell(p[3], rLo_, cfg_.radiusResolution, 255.0) << 39 |
-           cell(time, pb_.startTimeS, kTimeBinS, 131071.0) << 47;
+           (timed_.threatened(p, time) ? cell(time, pb_.startTimeS, kTimeBinS, 131070.0) : 131071u) << 47;
   }
   const double top = 65535.0;
   return cell(p.x(), bounds_.min.x(), cfg_.resolution, top) |

@@ -69,7 +69,8 @@ class AStarSearch {
 
   // Closed-set cell of a state: 16 bits per position axis and for the radius bin; with moving
   // obstacles 13 bits per position axis, 8 for the radius bin and 17 for the scene-time bin
-  // (kTimeBinS), so a later visit of a cell (a wait) is a new state.
+  // (kTimeBinS) where a moving obstacle is near (AStarTimeChecker::threatened; elsewhere the
+  // top bin), so a later visit of a threatened cell (a wait) is a new state.
   std::uint64_t keyOf(const Eigen::Vector4d& p, double time) const;
 
   // Radius accelerations to try from node n over tau: the fixed levels, the ones landing on

@@ -20,6 +20,11 @@ double AStarTimeChecker::stateClearance(const Vec4& s, double t) const {
   return moving_->clearance(s.head<3>(), s[3], t);
 }
 
+bool AStarTimeChecker::threatened(const Vec4& s, double t) const {
+  if (!moving_) return false;
+  return moving_->clearanceLowerBound(s.head<3>(), s[3], t, t + kThreatHorizonS) < margin_ + kThreatDistanceM;
+}
+
 bool AStarTimeChecker::motionFree(const StateAt& state, double T, double speed, double t0) const {
   if (!moving_) return true;
   // Depth first, earliest sub-interval first: the same motion always takes the same steps.

@@ -41,6 +41,13 @@ class AStarTimeChecker {
   /** The same for the straight segment x(t) = a + v t over [0, T] at constant radius. */
   bool segmentFree(const Eigen::Vector4d& a, const Eigen::Vector4d& v, double T, double t0) const;
 
+  /** True when a moving obstacle may come within kThreatDistanceM of the margin of state s
+   *  over [t, t + kThreatHorizonS]: only there does the search tell apart visits of a cell at
+   *  different times (elsewhere the static closed set prunes as before). */
+  bool threatened(const Eigen::Vector4d& s, double t) const;
+  /** Look-ahead and distance of threatened(), s and m. */
+  static constexpr double kThreatHorizonS = 2.0, kThreatDistanceM = 0.5;
+
   /** Shortest sub-interval before a failing bound counts as a collision, s. */
   static constexpr double kMinStepS = 0.005;
 
