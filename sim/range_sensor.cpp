@@ -82,6 +82,10 @@ void RangeSensor::addIntersector(RayIntersector intersector) {
   intersectors_.push_back(std::move(intersector));
 }
 
+void RangeSensor::addLabelledIntersector(LabelledRayIntersector intersector) {
+  labelled_.push_back(std::move(intersector));
+}
+
 std::optional<double> RangeSensor::castOctree(const Eigen::Vector3d& origin,
                                               const Eigen::Vector3d& direction) const {
   const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
@@ -130,13 +134,26 @@ RangeScan RangeSensor::scan(const Eigen::Vector3d& bodyPosition, const Eigen::Qu
       const std::optional<double> d = hit(out.origin, dir, config_.maxRangeM, timeS);
       if (d && *d <= config_.maxRangeM && (!range || *d < *range)) range = d;
     }
+    int label = -1;
+    bool labelled = false;  // the nearest hit is labelled geometry
+    for (const LabelledRayIntersector& hit : labelled_) {
+      const std::optional<LabelledRayHit> h = hit(out.origin, dir, config_.maxRangeM, timeS);
+      if (h && h->rangeM <= config_.maxRangeM && (!range || h->rangeM < *range)) {
+        range = h->rangeM;
+        label = h->obstacle;
+        labelled = true;
+      }
+    }
     if (!range) {
       out.freeEnds.push_back(out.origin + config_.maxRangeM * dir);
       continue;
     }
     const double measured = *range + noise;
     if (measured < config_.minRangeM || measured > config_.maxRangeM) continue;
-    out.hits.push_back(out.origin + measured * dir);
+    if (labelled)
+      out.movingHits.push_back({out.origin + measured * dir, label});
+    else
+      out.hits.push_back(out.origin + measured * dir);
   }
   return out;
 }

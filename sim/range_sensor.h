@@ -43,12 +43,36 @@ struct RangeScan {
   double maxRangeM = 0.0;
   /** The blind fault is active: no data at all. */
   bool blind = false;
+
+  /** A return on a moving obstacle (issue 17), kept out of `hits` so the map is not fed moving
+   *  shapes as static walls. It stands for a perception front-end that segments moving returns
+   *  and labels them by object (docs/FLIGHT.md, "Moving obstacles"). */
+  struct MovingReturn {
+    /** The return, world frame. */
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    /** The object's label (the index of the obstacle in the labelled intersector); -1 unlabelled. */
+    int obstacle = -1;
+  };
+  /** Returns that hit labelled geometry (moving obstacles), in scan order. */
+  std::vector<MovingReturn> movingHits;
 };
 
 /** Extra geometry a ray may hit besides the octree (issue 17's moving obstacles): returns the
  *  distance along the unit direction `direction` from `origin` to the first intersection within
  *  `maxRangeM` at time `timeS`, or nothing. */
 using RayIntersector = std::function<std::optional<double>(
+    const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxRangeM, double timeS)>;
+
+/** A hit of labelled geometry: the distance along the ray and the object's label. */
+struct LabelledRayHit {
+  /** Distance from the ray origin, m. */
+  double rangeM = 0.0;
+  /** The object's label, reported as RangeScan::MovingReturn::obstacle. */
+  int obstacle = -1;
+};
+
+/** Like RayIntersector, but its hits are labelled and land in RangeScan::movingHits. */
+using LabelledRayIntersector = std::function<std::optional<LabelledRayHit>(
     const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxRangeM, double timeS)>;
 
 /** Ray-casting range sensor over the true scene. Thread-compatible (const octree reads only). */
@@ -68,6 +92,9 @@ class RangeSensor {
 
   /** Adds geometry rays can hit besides the octree; the nearest hit of all wins. */
   void addIntersector(RayIntersector intersector);
+  /** Adds labelled geometry (moving obstacles): where it is the nearest hit of all, the return
+   *  goes to RangeScan::movingHits with its label instead of to `hits`. */
+  void addLabelledIntersector(LabelledRayIntersector intersector);
 
   /** Scans from the body pose at simulated time `timeS`. From faults.blind_from_s on, the scan
    *  is blind (no hits, no free ends). */
@@ -84,6 +111,7 @@ class RangeSensor {
   Eigen::Matrix3d mount_;
   std::vector<Eigen::Vector3d> directions_;
   std::vector<RayIntersector> intersectors_;
+  std::vector<LabelledRayIntersector> labelled_;
 };
 
 /** The sensor-frame unit ray directions of a configuration (what RangeSensor casts). */
