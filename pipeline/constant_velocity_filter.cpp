@@ -33,7 +33,8 @@ ConstantVelocityFilter::ConstantVelocityFilter(const Eigen::Vector3d& z, double 
   x_ << z, Eigen::Vector3d::Zero();
   P_.setZero();
   P_.topLeftCorner<3, 3>().diagonal().setConstant(noise.measurementStdM * noise.measurementStdM);
-  P_.bottomRightCorner<3, 3>().diagonal().setConstant(noise.initialVelocityStdMps * noise.initialVelocityStdMps);
+  P_.bottomRightCorner<3, 3>().diagonal().setConstant(noise.initialVelocityStdMps *
+                                                      noise.initialVelocityStdMps);
 }
 
 Matrix6 ConstantVelocityFilter::propagated(double dtS) const {
@@ -52,8 +53,8 @@ void ConstantVelocityFilter::predictTo(double timeS) {
 void ConstantVelocityFilter::update(const Eigen::Vector3d& z, double timeS) {
   predictTo(timeS);
   // H = [I 0]: the innovation covariance is the position block plus R.
-  const Eigen::Matrix3d S =
-      P_.topLeftCorner<3, 3>() + noise_.measurementStdM * noise_.measurementStdM * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() +
+                            noise_.measurementStdM * noise_.measurementStdM * Eigen::Matrix3d::Identity();
   const Eigen::Matrix<double, 6, 3> PHt = P_.leftCols<3>();
   const Eigen::Matrix<double, 6, 3> K = S.ldlt().solve(PHt.transpose()).transpose();
   x_ += K * (z - x_.head<3>());
@@ -69,7 +70,8 @@ Eigen::Matrix3d ConstantVelocityFilter::positionCovarianceAfter(double dtS) cons
 }
 
 double ConstantVelocityFilter::positionStdAfter(double dtS) const {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(positionCovarianceAfter(dtS), Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(positionCovarianceAfter(dtS),
+                                                           Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(eig.eigenvalues().maxCoeff(), 0.0));
 }
 

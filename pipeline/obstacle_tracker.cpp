@@ -25,7 +25,8 @@ std::vector<Points> clusters(const Points& points, double distance) {
   const double d2 = distance * distance;
   for (std::size_t i = 0; i < points.size(); ++i)
     for (std::size_t j = i + 1; j < points.size(); ++j)
-      if ((points[i] - points[j]).squaredNorm() <= d2) parent[root(static_cast<int>(j))] = root(static_cast<int>(i));
+      if ((points[i] - points[j]).squaredNorm() <= d2)
+        parent[root(static_cast<int>(j))] = root(static_cast<int>(i));
   std::map<int, std::size_t> slot;
   std::vector<Points> out;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -94,7 +95,8 @@ Eigen::Vector3d ObstacleTracker::centreEstimate(const Points& returns, const Eig
     case DynamicObstacle::Shape::Sphere: return centroid + (2.0 / 3.0) * shape.radius * u;
     case DynamicObstacle::Shape::Cylinder: {
       const Eigen::Vector2d h = ray.head<2>();
-      if (!(h.norm() > 0.0)) return centroid - std::copysign(0.5 * shape.height, ray.z()) * Eigen::Vector3d::UnitZ();
+      if (!(h.norm() > 0.0))
+        return centroid - std::copysign(0.5 * shape.height, ray.z()) * Eigen::Vector3d::UnitZ();
       Eigen::Vector3d c = centroid;
       c.head<2>() += (M_PI / 4.0) * shape.radius * h.normalized();
       return c;
@@ -118,7 +120,8 @@ const DynamicObstacle& ObstacleTracker::shapeFor(int label) const {
 std::vector<ObstacleTracker::Detection> ObstacleTracker::detect(const RangeScan& scan) const {
   std::map<int, Points> byLabel;
   Points unlabelled;
-  for (const auto& r : scan.movingHits) (r.obstacle >= 0 ? byLabel[r.obstacle] : unlabelled).push_back(r.point);
+  for (const auto& r : scan.movingHits)
+    (r.obstacle >= 0 ? byLabel[r.obstacle] : unlabelled).push_back(r.point);
   std::vector<Detection> out;
   for (const auto& [label, points] : byLabel)
     out.push_back({label, centreEstimate(points, scan.origin, shapeFor(label))});
@@ -131,7 +134,8 @@ double ObstacleTracker::inflationAfter(const ObstacleTrack& track, double dtS) c
   return config_.marginM + config_.inflationSigmas * track.filter.positionStdAfter(dtS);
 }
 
-int ObstacleTracker::nearestTrack(const Eigen::Vector3d& centre, double timeS, const std::vector<bool>& taken) const {
+int ObstacleTracker::nearestTrack(const Eigen::Vector3d& centre, double timeS,
+                                  const std::vector<bool>& taken) const {
   int best = -1;
   double bestDistance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -161,7 +165,8 @@ void ObstacleTracker::associate(const std::vector<Detection>& detections, double
     if (index < 0) {
       // An unlabelled fragment of an obstacle already matched this scan (dropout split its
       // returns) is not a new obstacle.
-      const bool fragment = d.label < 0 && nearestTrack(d.centre, timeS, std::vector<bool>(tracks_.size(), false)) >= 0;
+      const bool fragment =
+          d.label < 0 && nearestTrack(d.centre, timeS, std::vector<bool>(tracks_.size(), false)) >= 0;
       if (!fragment) fresh.push_back(d);
       continue;
     }
@@ -175,13 +180,13 @@ void ObstacleTracker::associate(const std::vector<Detection>& detections, double
     }
   }
   for (const Detection& d : fresh)
-    tracks_.push_back({nextId_++, d.label, shapeFor(d.label), ConstantVelocityFilter(d.centre, timeS, config_.noise), 1});
+    tracks_.push_back(
+        {nextId_++, d.label, shapeFor(d.label), ConstantVelocityFilter(d.centre, timeS, config_.noise), 1});
 }
 
 void ObstacleTracker::score(double timeS) {
-  if (truth_.empty()) return;
   for (const Prediction& p : predictions_) {
-    if (!(p.fromS < timeS) || timeS > p.untilS) continue;
+    if (truth_.empty() || !(p.fromS < timeS) || timeS > p.untilS) continue;
     const Eigen::Vector3d predicted = p.obstacle.centreAt(timeS);
     const DynamicObstacle* truth = nullptr;
     if (p.label >= 0 && static_cast<std::size_t>(p.label) < truth_.size()) {
@@ -205,9 +210,10 @@ void ObstacleTracker::score(double timeS) {
 void ObstacleTracker::update(const RangeScan& scan, double timeS) {
   score(timeS);
   if (!scan.blind) associate(detect(scan), timeS);
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const ObstacleTrack& t) { return timeS - t.filter.timeS() > config_.dropAfterS; }),
-                tracks_.end());
+  tracks_.erase(
+      std::remove_if(tracks_.begin(), tracks_.end(),
+                     [&](const ObstacleTrack& t) { return timeS - t.filter.timeS() > config_.dropAfterS; }),
+      tracks_.end());
 }
 
 std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horizonS) {

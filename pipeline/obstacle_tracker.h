@@ -93,8 +93,8 @@ class ObstacleTracker {
 
   /** The centre estimate of one detection: the returns' centroid pushed back along the ray from
    *  `origin` by the shape's mean visible depth (see the file comment). */
-  static Eigen::Vector3d centreEstimate(const std::vector<Eigen::Vector3d>& returns, const Eigen::Vector3d& origin,
-                                        const DynamicObstacle& shape);
+  static Eigen::Vector3d centreEstimate(const std::vector<Eigen::Vector3d>& returns,
+                                        const Eigen::Vector3d& origin, const DynamicObstacle& shape);
   /** The inflation of a track's prediction `dtS` after its last observation, m. */
   double inflationAfter(const ObstacleTrack& track, double dtS) const;
 

@@ -54,9 +54,12 @@ std::optional<RayInterval> lineInterval(const DynamicObstacle& obstacle, const E
       break;
     case DynamicObstacle::Shape::Cylinder: {
       ok = clipSlab(o.z(), d.z(), -0.5 * obstacle.height, 0.5 * obstacle.height, lo, hi);
-      const double a = d.head<2>().squaredNorm(), c = o.head<2>().squaredNorm() - obstacle.radius * obstacle.radius;
-      if (ok && a == 0.0) ok = c <= 0.0;  // vertical line: inside the disc or not at all
-      else if (ok) ok = quadraticInterval(a, o.head<2>().dot(d.head<2>()), c, lo, hi);
+      const double a = d.head<2>().squaredNorm(),
+                   c = o.head<2>().squaredNorm() - obstacle.radius * obstacle.radius;
+      if (ok && a == 0.0)
+        ok = c <= 0.0;  // vertical line: inside the disc or not at all
+      else if (ok)
+        ok = quadraticInterval(a, o.head<2>().dot(d.head<2>()), c, lo, hi);
       break;
     }
   }
@@ -77,7 +80,8 @@ std::optional<double> rayHitDistance(const DynamicObstacle& obstacle, const Eige
   return s;
 }
 
-MovingObstacleRays::MovingObstacleRays(std::vector<DynamicObstacle> obstacles) : obstacles_(std::move(obstacles)) {}
+MovingObstacleRays::MovingObstacleRays(std::vector<DynamicObstacle> obstacles)
+    : obstacles_(std::move(obstacles)) {}
 
 std::optional<LabelledRayHit> MovingObstacleRays::nearest(const Eigen::Vector3d& origin,
                                                           const Eigen::Vector3d& direction, double maxRangeM,
@@ -92,8 +96,10 @@ std::optional<LabelledRayHit> MovingObstacleRays::nearest(const Eigen::Vector3d&
 }
 
 LabelledRayIntersector MovingObstacleRays::intersector(std::shared_ptr<const MovingObstacleRays> rays) {
-  return [rays = std::move(rays)](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxRangeM,
-                                  double timeS) { return rays->nearest(origin, direction, maxRangeM, timeS); };
+  return [rays = std::move(rays)](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                  double maxRangeM, double timeS) {
+    return rays->nearest(origin, direction, maxRangeM, timeS);
+  };
 }
 
 }  // namespace morphplan

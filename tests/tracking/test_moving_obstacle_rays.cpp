@@ -22,7 +22,8 @@
 namespace morphplan {
 namespace {
 
-DynamicObstacle makeShape(DynamicObstacle::Shape shape, const Eigen::Vector3d& start, const Eigen::Vector3d& v) {
+DynamicObstacle makeShape(DynamicObstacle::Shape shape, const Eigen::Vector3d& start,
+                          const Eigen::Vector3d& v) {
   DynamicObstacle o;
   o.shape = shape;
   o.radius = 0.4;
@@ -38,7 +39,8 @@ bool insideShape(const DynamicObstacle& o, const Eigen::Vector3d& c, const Eigen
   const Eigen::Vector3d e = p - c;
   switch (o.shape) {
     case DynamicObstacle::Shape::Sphere: return e.norm() <= o.radius;
-    case DynamicObstacle::Shape::Cylinder: return std::hypot(e.x(), e.y()) <= o.radius && std::abs(e.z()) <= 0.5 * o.height;
+    case DynamicObstacle::Shape::Cylinder:
+      return std::hypot(e.x(), e.y()) <= o.radius && std::abs(e.z()) <= 0.5 * o.height;
     case DynamicObstacle::Shape::Box:
       return std::abs(e.x()) <= 0.5 * o.size.x() && std::abs(e.y()) <= 0.5 * o.size.y() &&
              std::abs(e.z()) <= 0.5 * o.size.z();
@@ -59,7 +61,8 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const DynamicObstacle& o) {
 fcl::CollisionObjectd segmentObject(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double length = (b - a).norm();
   fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a).normalized()).toRotationMatrix();
+  tf.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a).normalized()).toRotationMatrix();
   tf.translation() = 0.5 * (a + b);
   return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(1e-6, length), tf);
 }
@@ -96,7 +99,8 @@ TEST(MovingObstacleRays, AnalyticDistanceMatchesBruteForceMarching) {
   std::mt19937_64 rng(17);
   const double ds = 1e-3, maxRange = 8.0, t = 1.7;
   for (const auto shape : kShapes) {
-    const DynamicObstacle o = makeShape(shape, Eigen::Vector3d(1.0, -2.0, 1.5), Eigen::Vector3d(0.8, 0.5, -0.2));
+    const DynamicObstacle o =
+        makeShape(shape, Eigen::Vector3d(1.0, -2.0, 1.5), Eigen::Vector3d(0.8, 0.5, -0.2));
     const Eigen::Vector3d c = o.centreAt(t);
     int hits = 0;
     for (int k = 0; k < 300; ++k) {
@@ -126,7 +130,8 @@ TEST(MovingObstacleRays, AnalyticDistanceAgreesWithFcl) {
   std::mt19937_64 rng(29);
   const double maxRange = 8.0, t = 0.6, eps = 1e-3;
   for (const auto shape : kShapes) {
-    const DynamicObstacle o = makeShape(shape, Eigen::Vector3d(-1.0, 0.5, 2.0), Eigen::Vector3d(-0.3, 1.2, 0.1));
+    const DynamicObstacle o =
+        makeShape(shape, Eigen::Vector3d(-1.0, 0.5, 2.0), Eigen::Vector3d(-0.3, 1.2, 0.1));
     const Eigen::Vector3d c = o.centreAt(t);
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     tf.translation() = c;
@@ -156,22 +161,23 @@ TEST(MovingObstacleRays, AnalyticDistanceAgreesWithFcl) {
 }
 
 TEST(MovingObstacleRays, TheObstacleIsWhereItsMotionPutsItAtTheScanTime) {
-  const DynamicObstacle o =
-      makeShape(DynamicObstacle::Shape::Sphere, Eigen::Vector3d(4.0, -3.0, 1.0), Eigen::Vector3d(0.0, 1.0, 0.0));
+  const DynamicObstacle o = makeShape(DynamicObstacle::Shape::Sphere, Eigen::Vector3d(4.0, -3.0, 1.0),
+                                      Eigen::Vector3d(0.0, 1.0, 0.0));
   const Eigen::Vector3d origin(0.0, 0.0, 1.0), ahead = Eigen::Vector3d::UnitX();
-  EXPECT_FALSE(rayHitDistance(o, origin, ahead, 10.0, 0.0));  // 3 m to the side at t = 0
+  EXPECT_FALSE(rayHitDistance(o, origin, ahead, 10.0, 0.0));   // 3 m to the side at t = 0
   const auto d = rayHitDistance(o, origin, ahead, 10.0, 3.0);  // centred on the ray at t = 3
   ASSERT_TRUE(d);
   EXPECT_NEAR(*d, 4.0 - o.radius, 1e-12);
-  EXPECT_FALSE(rayHitDistance(o, origin, ahead, 3.5, 3.0));   // beyond max range
-  EXPECT_FALSE(rayHitDistance(o, origin, -ahead, 10.0, 3.0));  // behind the origin
+  EXPECT_FALSE(rayHitDistance(o, origin, ahead, 3.5, 3.0));               // beyond max range
+  EXPECT_FALSE(rayHitDistance(o, origin, -ahead, 10.0, 3.0));             // behind the origin
   EXPECT_EQ(*rayHitDistance(o, o.centreAt(3.0), ahead, 10.0, 3.0), 0.0);  // from inside
 }
 
 TEST(MovingObstacleRays, SensorLabelsMovingReturnsAndTheNearestSurfaceWins) {
   // A sphere moving along y in front of the wall at x = 3, then one behind it.
   std::vector<DynamicObstacle> obstacles{
-      makeShape(DynamicObstacle::Shape::Sphere, Eigen::Vector3d(2.0, -1.0, 1.0), Eigen::Vector3d(0.0, 1.0, 0.0)),
+      makeShape(DynamicObstacle::Shape::Sphere, Eigen::Vector3d(2.0, -1.0, 1.0),
+                Eigen::Vector3d(0.0, 1.0, 0.0)),
       makeShape(DynamicObstacle::Shape::Box, Eigen::Vector3d(4.5, 0.0, 1.0), Eigen::Vector3d::Zero())};
   const auto rays = std::make_shared<const MovingObstacleRays>(obstacles);
   RangeSensor sensor(test::cameraConfig(), test::wallTree(), 1);
@@ -188,7 +194,8 @@ TEST(MovingObstacleRays, SensorLabelsMovingReturnsAndTheNearestSurfaceWins) {
   // Without the sphere the same rays hit the wall: every ray still returns exactly once.
   RangeSensor plain(test::cameraConfig(), test::wallTree(), 1);
   const RangeScan bare = plain.scan(origin, Eigen::Quaterniond::Identity(), 1.0);
-  EXPECT_EQ(scan.hits.size() + scan.movingHits.size() + scan.freeEnds.size(), bare.hits.size() + bare.freeEnds.size());
+  EXPECT_EQ(scan.hits.size() + scan.movingHits.size() + scan.freeEnds.size(),
+            bare.hits.size() + bare.freeEnds.size());
 }
 
 }  // namespace

@@ -27,15 +27,17 @@ TEST(ObstacleTracker, CentreEstimateBiasIsSmallForASphere) {
   // A static sphere at several places in view: the estimate from one scan against the truth.
   double worst = 0.0, sum = 0.0;
   int n = 0;
+  std::size_t returns = 0;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 3; ++j) {
-      const DynamicObstacle o =
-          movingSphere(Eigen::Vector3d(2.5 + 0.5 * i, -0.8 + 0.8 * j, 1.0 + 0.1 * j), Eigen::Vector3d::Zero());
+      const DynamicObstacle o = movingSphere(Eigen::Vector3d(2.5 + 0.5 * i, -0.8 + 0.8 * j, 1.0 + 0.1 * j),
+                                             Eigen::Vector3d::Zero());
       const Watcher w({o}, 3);
       const RangeScan s = w.scan(0.0);
       std::vector<Eigen::Vector3d> points;
       for (const auto& r : s.movingHits) points.push_back(r.point);
       ASSERT_FALSE(points.empty());
+      returns += points.size();
       const double e = (ObstacleTracker::centreEstimate(points, s.origin, o) - o.motion.start).norm();
       worst = std::max(worst, e);
       sum += e;
@@ -43,6 +45,7 @@ TEST(ObstacleTracker, CentreEstimateBiasIsSmallForASphere) {
     }
   RecordProperty("mean_bias_m", std::to_string(sum / n));
   RecordProperty("max_bias_m", std::to_string(worst));
+  RecordProperty("mean_returns", std::to_string(static_cast<double>(returns) / n));
   EXPECT_LT(sum / n, 0.12);
   EXPECT_LT(worst, 0.2);
 }

@@ -34,10 +34,13 @@ struct Watcher {
   Watcher(const std::vector<DynamicObstacle>& obstacles, std::uint64_t seed,
           const RangeSensorConfig& config = shippedCamera())
       : sensor(config, std::make_shared<const octomap::OcTree>(0.1), seed) {
-    sensor.addLabelledIntersector(MovingObstacleRays::intersector(std::make_shared<const MovingObstacleRays>(obstacles)));
+    sensor.addLabelledIntersector(
+        MovingObstacleRays::intersector(std::make_shared<const MovingObstacleRays>(obstacles)));
   }
   /** The scan at time t from the body at the origin, level. */
-  RangeScan scan(double t) const { return sensor.scan(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Quaterniond::Identity(), t); }
+  RangeScan scan(double t) const {
+    return sensor.scan(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Quaterniond::Identity(), t);
+  }
   RangeSensor sensor;
 };
 
