@@ -9,7 +9,7 @@ namespace morphplan {
 /** Noise settings of ConstantVelocityFilter. */
 struct ConstantVelocityNoise {
   /** Spectral density of the white-noise acceleration, m^2/s^3 (per axis). */
-  double accelerationPsd = 0.5;
+  double accelerationPsd = 0.05;
   /** Standard deviation of one position measurement, m (per axis). */
   double measurementStdM = 0.1;
   /** Standard deviation of the velocity before any is observed, m/s (per axis). */

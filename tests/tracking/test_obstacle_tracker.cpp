@@ -67,7 +67,7 @@ TEST(ObstacleTracker, ConvergesOnAConstantVelocitySphere) {
 // One seeded trial: a sphere crossing the view at a random constant velocity, tracked for 1.5 s,
 // then predicted 1 s ahead. Returns whether the true sphere is inside the inflated prediction at
 // the horizon.
-bool containedAtHorizon(std::uint64_t seed, double& errorM) {
+bool containedAtHorizon(std::uint64_t seed, double& errorM, double& inflationM) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double speed = 0.75 + 0.75 * u(rng);  // 0 .. 1.5 m/s
@@ -83,17 +83,20 @@ bool containedAtHorizon(std::uint64_t seed, double& errorM) {
   const std::vector<DynamicObstacle> p = tracker.predict(from, horizon);
   const Eigen::Vector3d e = o.centreAt(from + horizon) - p.front().centreAt(from + horizon);
   errorM = e.norm();
-  return errorM <= p.front().radius - o.radius;
+  inflationM = p.front().radius - o.radius;
+  return errorM <= inflationM;
 }
 
 TEST(ObstacleTracker, InflatedPredictionContainsTheTruthAtTheHorizon) {
   int contained = 0, trials = 60;
-  double worst = 0.0;
+  double worst = 0.0, inflation = 0.0;
   for (int s = 0; s < trials; ++s) {
-    double e = 0.0;
-    contained += containedAtHorizon(1000 + s, e) ? 1 : 0;
+    double e = 0.0, grown = 0.0;
+    contained += containedAtHorizon(1000 + s, e, grown) ? 1 : 0;
     worst = std::max(worst, e);
+    inflation += grown / trials;
   }
+  RecordProperty("mean_inflation_m", std::to_string(inflation));
   RecordProperty("contained", contained);
   RecordProperty("worst_error_m", std::to_string(worst));
   EXPECT_GE(contained, static_cast<int>(std::ceil(0.95 * trials)));
