@@ -45,6 +45,10 @@ double PlanningProblem::upperRadius() const {
   return robot->maxRadius();
 }
 
+bool PlanningProblem::holdsStartState() const {
+  return stitchedStart || !startAcceleration.isZero(0.0) || !startJerk.isZero(0.0) || startRadiusRate != 0.0;
+}
+
 CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape, const BodySampling& sampling,
                                      double maxDistance, EdtMethod method,
                                      const std::optional<std::string>& cacheDir) {

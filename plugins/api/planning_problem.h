@@ -78,6 +78,10 @@ struct PlanningProblem {
   /** Time of the start on the scene's clock, s: trajectory time t is scene time startTimeS + t,
    *  which is where the scene's moving obstacles are evaluated. */
   double startTimeS = 0.0;
+  /** The start is a state in flight (set by pipeline/stitching.h applyStartState): the optimizer
+   *  then holds the start jerk as well as p, v, a, and its limit gate leaves the start state
+   *  untouched. Implied by a non-zero startAcceleration, startJerk or startRadiusRate. */
+  bool stitchedStart = false;
   double startRadius = 0.211;
   double goalRadius = 0.211;
   RadiusMode radiusMode = RadiusMode::Adaptive;
@@ -96,6 +100,10 @@ struct PlanningProblem {
   /** Radius bounds in force for the mode: [r_min, r_max] or a single value. */
   double lowerRadius() const;
   double upperRadius() const;
+  /** Whether the start state (up to jerk, and the radius rate) is held exactly: stitchedStart,
+   *  or a non-zero start acceleration, jerk or radius rate. A start with at most a velocity
+   *  keeps the classic free-jerk head. */
+  bool holdsStartState() const;
 };
 
 /** Builds the collision models for a scene and body (distance field saturating at

@@ -42,7 +42,11 @@ FrontEndResult AStarSearch::run() {
   bestDistance_ = (start - goal_).head<3>().norm();
   AStarNode sn;
   sn.p = start;
-  sn.v << pb_.startVelocity, 0.0;
+  // A stitched start moves: v_r is the start radius rate (held radii have none). Primitives are
+  // constant-acceleration, so |v| and |v_r| along one are largest at an end: the end checks of
+  // tryPrimitive keep every primitive from a start within the limits inside them. The start
+  // acceleration cannot be matched by the primitives; the optimizer holds it.
+  sn.v << pb_.startVelocity, fixedRadius_ ? 0.0 : pb_.startRadiusRate;
   sn.key = keyOf(sn.p);
   sn.g = 0.0;
   sn.f = cfg_.lambdaHeu * heuristic(sn.p, sn.v);

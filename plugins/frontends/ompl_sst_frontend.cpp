@@ -384,6 +384,23 @@ OmplSstConfig OmplSstConfig::fromParams(const Params& params) {
 OmplSstFrontEnd::OmplSstFrontEnd(OmplSstConfig config, std::string name)
     : config_(std::move(config)), name_(std::move(name)) {}
 
+namespace {
+
+// The start's [v, v_r] inside the state space's limits: a stitched start may sit at (or, within
+// the verifier's tolerance, a hair above) v_max, which the validity checker would refuse; the
+// optimizer holds the true start state, the search only needs a valid one near it.
+Vec4 startVelocity(const PlanningProblem& problem, bool fixedRadius) {
+  const DynamicLimits& L = problem.limits;
+  Eigen::Vector3d v = problem.startVelocity;
+  const double cap = L.maxVel * (1.0 - 1e-9);
+  if (v.norm() > cap) v *= cap / v.norm();
+  const double rate =
+      fixedRadius ? 0.0 : std::clamp(problem.startRadiusRate, -L.maxRadiusRate, L.maxRadiusRate);
+  return Vec4(v.x(), v.y(), v.z(), rate);
+}
+
+}  // namespace
+
 FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   FrontEndRun run(problem, name_);
   FrontEndResult& res = run.result();
@@ -413,8 +430,7 @@ FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   auto checks = std::make_shared<std::atomic<std::size_t>>(0);
   const oc::SpaceInformationPtr si = makeSpaceInformation(ctx, config_, checks);
   ob::ScopedState<> start(si->getStateSpace());
-  write(start.get(), startP,
-        Vec4(problem.startVelocity.x(), problem.startVelocity.y(), problem.startVelocity.z(), 0.0));
+  write(start.get(), startP, startVelocity(problem, ctx.fixedRadius));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<NearGoal>(si, goalP, config_.velocityGoalWeight, config_.goalTolerance));

@@ -37,6 +37,14 @@ bool moving(const PiecewiseTrajectory& trajectory, double t) {
   return trajectory.evaluate(t, 1).norm() > 1e-9 || trajectory.evaluate(t, 2).norm() > 1e-9;
 }
 
+// A held start (LimitGuardSettings::holdStart) that a dilation would change: any of v, a, j, r'
+// non-zero (dilation scales them; exact zeros stay zero).
+bool heldStartMoving(const PiecewiseTrajectory& trajectory) {
+  for (int order = 1; order <= 3; ++order)
+    if (!trajectory.evaluate(0.0, order).isZero(0.0)) return true;
+  return false;
+}
+
 }  // namespace
 
 TrajectoryExtrema trajectoryExtrema(const PiecewiseTrajectory& trajectory) {
@@ -154,13 +162,17 @@ LimitGuardReport enforceLimits(PiecewiseTrajectory& trajectory, const LimitGuard
   if (trajectory.empty()) return report;
   report.before = trajectoryExtrema(trajectory);
   TrajectoryExtrema e = report.before;
-  if (settings.radiusFree) {
+  if (settings.radiusFree && settings.holdStart &&
+      (e.minRadius < settings.rMin || e.maxRadius > settings.rMax)) {
+    report.note = "radius range not mapped: the start state is held";
+  } else if (settings.radiusFree) {
     report.radiusScale = mapRadius(trajectory, e, settings, report.note);
     if (report.radiusScale != 1.0) e = trajectoryExtrema(trajectory);
   }
   const double need = dilationNeeded(e, settings);
   if (need > 1.0) {
-    if (moving(trajectory, 0.0) || moving(trajectory, trajectory.duration())) {
+    if (moving(trajectory, 0.0) || moving(trajectory, trajectory.duration()) ||
+        (settings.holdStart && heldStartMoving(trajectory))) {
       report.note += std::string(report.note.empty() ? "" : "; ") +
                      "time not dilated: the trajectory starts or ends moving";
     } else {

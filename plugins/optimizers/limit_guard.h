@@ -39,6 +39,10 @@ struct LimitGuardSettings {
    *  radius by at most the overshoot it removes; beyond this the trajectory is left as is and
    *  verification reports it). */
   double maxBoundaryRadiusShift = 1e-3;
+  /** The start state is held (a stitched replan): the radius map, which moves r(0) and scales
+   *  r'(0), is not applied, and the time dilation only when the start is at rest (v, a, j and
+   *  r' zero, which the dilation keeps). */
+  bool holdStart = false;
 };
 
 /** What the gate did. */

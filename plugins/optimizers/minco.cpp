@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <stdexcept>
 
 namespace morphplan {
 
@@ -77,6 +78,16 @@ void Minco4::setConditions(const BoundaryState& head, const BoundaryState& tail,
   coeffs_.setZero(6 * pieces, 4);
   adjoint_.setZero(6 * pieces, 4);
   durations_.setOnes(pieces);
+  headJerkFixed_ = false;
+  headJerk_.setZero();
+}
+
+void Minco4::setConditions(const BoundaryState& head, const Eigen::RowVector4d& headJerk,
+                           const BoundaryState& tail, int pieces) {
+  if (pieces < 2) throw std::invalid_argument("Minco4: a fixed head jerk needs at least two pieces");
+  setConditions(head, tail, pieces);
+  headJerkFixed_ = true;
+  headJerk_ = headJerk;
 }
 
 void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::VectorXd& durations) {
@@ -92,14 +103,25 @@ void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::Vecto
   for (int i = 0; i < pieces_ - 1; ++i) {
     const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
     const int b = 6 * i;
-    // Jerk and snap continuity first, so the pivots (6, 24) never vanish.
-    A(b + 3, b + 3) = 6.0;
-    A(b + 3, b + 4) = 24.0 * t1;
-    A(b + 3, b + 5) = 60.0 * t2;
-    A(b + 3, b + 9) = -6.0;
-    A(b + 4, b + 4) = 24.0;
-    A(b + 4, b + 5) = 120.0 * t1;
-    A(b + 4, b + 10) = -24.0;
+    if (i == 0 && headJerkFixed_) {
+      // Head jerk (pivot 6), then the first joint's jerk continuity (pivot 24 T_0); no snap
+      // continuity at this joint. The later pivots are the same powers of T_0 as below.
+      A(3, 3) = 6.0;
+      rhs_.row(3) = headJerk_;
+      A(4, 3) = 6.0;
+      A(4, 4) = 24.0 * t1;
+      A(4, 5) = 60.0 * t2;
+      A(4, 9) = -6.0;
+    } else {
+      // Jerk and snap continuity first, so the pivots (6, 24) never vanish.
+      A(b + 3, b + 3) = 6.0;
+      A(b + 3, b + 4) = 24.0 * t1;
+      A(b + 3, b + 5) = 60.0 * t2;
+      A(b + 3, b + 9) = -6.0;
+      A(b + 4, b + 4) = 24.0;
+      A(b + 4, b + 5) = 120.0 * t1;
+      A(b + 4, b + 10) = -24.0;
+    }
     // Waypoint: the end of piece i passes through q_i.
     A(b + 5, b + 0) = 1.0;
     A(b + 5, b + 1) = t1;
@@ -212,8 +234,12 @@ void Minco4::propagateGradient(const Eigen::MatrixX4d& partialByCoeffs, const Ei
       const Eigen::RowVector4d d4 = 24.0 * c.row(4) + 120.0 * t1 * c.row(5);
       const Eigen::RowVector4d d5 = 120.0 * c.row(5);
       gradByWaypoints.col(i) = adjoint_.row(b + 5).transpose();
-      gradByTimes(i) -= adjoint_.row(b + 3).dot(d4) + adjoint_.row(b + 4).dot(d5) +
-                        adjoint_.row(b + 5).dot(d1) + adjoint_.row(b + 6).dot(d1) +
+      // Rows b+3, b+4 are jerk and snap continuity, or (fixed head jerk, first block) the head
+      // jerk, which does not depend on T, and the jerk continuity.
+      const double continuity = i == 0 && headJerkFixed_
+                                    ? adjoint_.row(b + 4).dot(d4)
+                                    : adjoint_.row(b + 3).dot(d4) + adjoint_.row(b + 4).dot(d5);
+      gradByTimes(i) -= continuity + adjoint_.row(b + 5).dot(d1) + adjoint_.row(b + 6).dot(d1) +
                         adjoint_.row(b + 7).dot(d2) + adjoint_.row(b + 8).dot(d3);
     } else {
       gradByTimes(i) -=

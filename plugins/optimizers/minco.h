@@ -33,7 +33,14 @@ class BandedSystem {
   std::vector<double> data_;
 };
 
-/** Minimum-jerk piecewise quintic in 4-D with fixed boundary states. */
+/** Minimum-jerk piecewise quintic in 4-D with fixed boundary states. Optionally the head jerk
+ *  is fixed too (a replan stitched onto a trajectory in flight): the head then fixes p, v, a
+ *  and j, and the first interior joint keeps C^3 continuity (p, v, a, j) but drops the snap
+ *  continuity, which frees the one condition the extra head row needs. The system stays 6 M
+ *  square and banded; every other joint keeps the minimum-jerk optimality (C^4). A jerk cannot
+ *  be fixed exactly by a free minimiser of the jerk energy (it is not an essential boundary
+ *  condition of the s = 3 problem), so this is a construction, not the constrained optimum;
+ *  the optimizer still minimises its cost over the waypoints and durations. */
 class Minco4 {
  public:
   /** Boundary states: rows position, velocity, acceleration; columns x, y, z, r. */
@@ -41,6 +48,11 @@ class Minco4 {
 
   /** Sets the boundary states and the number of pieces (>= 1). */
   void setConditions(const BoundaryState& head, const BoundaryState& tail, int pieces);
+  /** As above, and fixes the head jerk (columns x, y, z, r); needs pieces >= 2. */
+  void setConditions(const BoundaryState& head, const Eigen::RowVector4d& headJerk, const BoundaryState& tail,
+                     int pieces);
+  /** Whether the head jerk is fixed (the C^3 first joint, see the class comment). */
+  bool headJerkFixed() const { return headJerkFixed_; }
   /** Sets the M - 1 interior waypoints (4 x (M-1)) and the M durations; solves for the
    *  coefficients. */
   void setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::VectorXd& durations);
@@ -67,7 +79,11 @@ class Minco4 {
                          Eigen::Matrix4Xd& gradByWaypoints, Eigen::VectorXd& gradByTimes);
 
  private:
+  /** The rows of the first block (head and first joint) for the fixed-jerk head. */
+  void fillJerkHeadBlock();
   int pieces_ = 0;
+  bool headJerkFixed_ = false;
+  Eigen::RowVector4d headJerk_ = Eigen::RowVector4d::Zero();
   BoundaryState head_ = BoundaryState::Zero(), tail_ = BoundaryState::Zero();
   Eigen::VectorXd durations_;
   BandedSystem system_;

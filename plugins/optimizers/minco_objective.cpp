@@ -6,7 +6,8 @@
 namespace morphplan {
 
 MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head,
-                               const Minco4::BoundaryState& tail, int pieces)
+                               const Minco4::BoundaryState& tail, int pieces,
+                               const std::optional<Eigen::RowVector4d>& headJerk)
     : settings_(std::move(settings)),
       pieces_(pieces),
       radiusFree_(settings_.penalty.radiusFree),
@@ -17,7 +18,13 @@ MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::Boundar
     h.col(3) << heldRadius_, 0.0, 0.0;
     t.col(3) << heldRadius_, 0.0, 0.0;
   }
-  minco_.setConditions(h, t, pieces_);
+  if (headJerk) {
+    Eigen::RowVector4d j = *headJerk;
+    if (!radiusFree_) j(3) = 0.0;
+    minco_.setConditions(h, j, t, pieces_);
+  } else {
+    minco_.setConditions(h, t, pieces_);
+  }
   waypoints_.setZero(4, pieces_ - 1);
   durations_.setOnes(pieces_);
 }

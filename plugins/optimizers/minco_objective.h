@@ -4,6 +4,7 @@
 // SORR integrated with trapezoid weights; variables are the unconstrained time variables tau
 // (one per piece), the interior positions and, when the radius is free, the interior radii.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "core/trajectory.h"
@@ -38,9 +39,11 @@ struct ObjectiveBreakdown {
 /** J(x) with its analytic gradient. */
 class MincoObjective {
  public:
-  /** @param head, tail boundary states (rows p, v, a; columns x, y, z, r); @param pieces M. */
+  /** @param head, tail boundary states (rows p, v, a; columns x, y, z, r); @param pieces M;
+   *  @param headJerk when set, the head jerk is fixed too (Minco4's C^3 first joint; M >= 2). */
   MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head,
-                 const Minco4::BoundaryState& tail, int pieces);
+                 const Minco4::BoundaryState& tail, int pieces,
+                 const std::optional<Eigen::RowVector4d>& headJerk = std::nullopt);
 
   /** Number of variables: M + 3 (M - 1), plus M - 1 when the radius is free. */
   int dimension() const;

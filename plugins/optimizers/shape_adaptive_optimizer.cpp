@@ -88,6 +88,12 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
                              const FrontEndResult& frontEnd, Eigen::VectorXd& x0) {
   WarmStartOptions wso = options.warmStart;
   wso.fallbackSpeed = 0.5 * problem.limits.maxVel;
+  const bool holdStart = problem.holdsStartState();
+  // A held start jerk needs an interior joint (Minco4's C^3 first joint).
+  if (holdStart) {
+    wso.minPieces = std::max(wso.minPieces, 2);
+    wso.maxPieces = std::max(wso.maxPieces, 2);
+  }
   std::vector<int> pinned;
   WarmStart ws = makePinnedWarmStart(frontEnd, wso, options.pins, pinned);
   const int pieces = static_cast<int>(ws.durations.size());
@@ -101,7 +107,12 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   Minco4::BoundaryState head = Minco4::BoundaryState::Zero(), tail = Minco4::BoundaryState::Zero();
   head.row(0) << problem.startPosition.transpose(), rStart;
   head.row(1).head<3>() = problem.startVelocity.transpose();
+  head.row(2).head<3>() = problem.startAcceleration.transpose();
+  // The radius acceleration of a stitched start is not part of the problem: held at 0.
+  if (radiusFree) head(1, 3) = problem.startRadiusRate;
   tail.row(0) << problem.goalPosition.transpose(), rGoal;
+  std::optional<Eigen::RowVector4d> headJerk;
+  if (holdStart) headJerk = Eigen::RowVector4d(problem.startJerk.x(), problem.startJerk.y(), problem.startJerk.z(), 0.0);
 
   ObjectiveSettings settings;
   settings.samplesPerPiece = options.samplesPerPiece;
@@ -140,7 +151,7 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
     // Leaving the bounds counts as a collision for the exact checker: keep the body inside.
     pen.boundsMargin = pen.clearance ? pen.clearance->boundingRadius(hi) : hi;
   }
-  MincoObjective objective(settings, head, tail, pieces);
+  MincoObjective objective(settings, head, tail, pieces, headJerk);
   x0 = objective.pack(ws.waypoints, ws.durations);
   return objective;
 }
@@ -233,6 +244,7 @@ PiecewiseTrajectory guardLimits(const PlanningProblem& problem, const ShapeAdapt
   settings.radiusFree = problem.radiusMode == RadiusMode::Adaptive;
   settings.limits = problem.limits;
   settings.dynamicTolerance = options.limitGuardTolerance;
+  settings.holdStart = problem.holdsStartState();
   const LimitGuardReport report = enforceLimits(trajectory, settings);
   if (report.radiusScale != 1.0)
     msg << "; limit guard: radius range [" << report.before.minRadius << ", " << report.before.maxRadius

@@ -136,6 +136,34 @@ TEST(LimitGuard, RandomTrajectoriesEndInsideEveryLimitAt1msAlongTheSamePath) {
   EXPECT_GT(dilated, 5);
 }
 
+TEST(LimitGuard, HeldStartStateIsNeverMoved) {
+  // The random trajectories overshoot the radius range and the dynamic limits; with a held
+  // start (a stitched replan) neither map may change r(0), r'(0) or the start's v, a, j.
+  std::mt19937_64 rng(9);
+  LimitGuardSettings s;
+  s.holdStart = true;
+  s.maxBoundaryRadiusShift = 1.0;
+  int refusedMap = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    PiecewiseTrajectory t = randomTrajectory(rng, 0.2105, 0.1312);
+    // Make the start move in r (and so be a held start in flight): a radius rate at t = 0.
+    std::vector<TrajectoryPiece> pieces = t.pieces();
+    pieces[0].coefficients(1, 3) += 0.05;
+    t = PiecewiseTrajectory(pieces);
+    const PiecewiseTrajectory before = t;
+    const LimitGuardReport report = enforceLimits(t, s);
+    if (report.before.minRadius < s.rMin || report.before.maxRadius > s.rMax) {
+      ++refusedMap;
+      EXPECT_EQ(report.radiusScale, 1.0);
+      EXPECT_NE(report.note.find("start state is held"), std::string::npos) << report.note;
+    }
+    EXPECT_EQ(report.timeDilation, 1.0);
+    for (int order = 0; order <= 3; ++order)
+      EXPECT_EQ(t.evaluate(0.0, order), before.evaluate(0.0, order)) << "trial " << trial << " order " << order;
+  }
+  EXPECT_GT(refusedMap, 5) << "the test should cover trajectories the map would have moved";
+}
+
 TEST(LimitGuard, LeavesATrajectoryInsideItsLimitsUntouched) {
   std::mt19937_64 rng(9);
   LimitGuardSettings s;

@@ -150,11 +150,13 @@ TEST(Minco4, MatchesDenseKktOfTheJerkEnergyProblem) {
   EXPECT_NEAR(m.energy(Eigen::Vector4d::Ones()), e, 1e-8 * (1.0 + e));
 }
 
-TEST(Minco4, EnergyGradientMatchesFiniteDifferences) {
-  std::mt19937 rng(21);
+// The energy gradient through the solve against central differences, for M pieces; with
+// `fixJerk` the head jerk is fixed too (the stitched head: C^3 first joint).
+void checkEnergyGradient(std::mt19937& rng, int M, bool fixJerk) {
   std::uniform_real_distribution<double> u(-2.0, 2.0), ut(0.5, 1.5);
-  for (int M : {1, 2, 4, 9}) {
+  {
     const auto head = randomState(rng), tail = randomState(rng);
+    const Eigen::RowVector4d jerk = 2.0 * Eigen::RowVector4d::Random();
     Eigen::Matrix4Xd q(4, M - 1);
     for (int i = 0; i < M - 1; ++i)
       for (int j = 0; j < 4; ++j) q(j, i) = u(rng);
@@ -162,7 +164,10 @@ TEST(Minco4, EnergyGradientMatchesFiniteDifferences) {
     for (int i = 0; i < M; ++i) T(i) = ut(rng);
     const Eigen::Vector4d w(1.0, 1.0, 1.0, 2.5);
     Minco4 m;
-    m.setConditions(head, tail, M);
+    if (fixJerk)
+      m.setConditions(head, jerk, tail, M);
+    else
+      m.setConditions(head, tail, M);
     auto energyAt = [&](const Eigen::Matrix4Xd& qq, const Eigen::VectorXd& tt) {
       m.setParameters(qq, tt);
       return m.energy(w);
@@ -182,15 +187,73 @@ TEST(Minco4, EnergyGradientMatchesFiniteDifferences) {
         qp(j, i) += h;
         qm(j, i) -= h;
         const double fd = (energyAt(qp, T) - energyAt(qm, T)) / (2 * h);
-        EXPECT_NEAR(gq(j, i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " waypoint " << i << "," << j;
+        EXPECT_NEAR(gq(j, i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " jerk " << fixJerk << " waypoint " << i << "," << j;
       }
     for (int i = 0; i < M; ++i) {
       Eigen::VectorXd tp = T, tm = T;
       tp(i) += h;
       tm(i) -= h;
       const double fd = (energyAt(q, tp) - energyAt(q, tm)) / (2 * h);
-      EXPECT_NEAR(gT(i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " time " << i;
+      EXPECT_NEAR(gT(i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " jerk " << fixJerk << " time " << i;
     }
+  }
+}
+
+TEST(Minco4, EnergyGradientMatchesFiniteDifferences) {
+  std::mt19937 rng(21);
+  for (int M : {1, 2, 4, 9}) checkEnergyGradient(rng, M, false);
+}
+
+TEST(Minco4, FixedHeadJerkEnergyGradientMatchesFiniteDifferences) {
+  std::mt19937 rng(23);
+  for (int M : {2, 3, 4, 9}) checkEnergyGradient(rng, M, true);
+}
+
+// The fixed-jerk head against a dense solve of its defining conditions written independently:
+// head p, v, a, j; at the first joint the waypoint and C^3 continuity; at the others the
+// waypoint and C^4; tail p, v, a. Then the conditions themselves on the result.
+TEST(Minco4, FixedHeadJerkMatchesDenseConditions) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), ut(0.2, 2.5);
+  for (int M : {2, 3, 6}) {
+    const auto head = randomState(rng), tail = randomState(rng);
+    const Eigen::RowVector4d jerk = 3.0 * Eigen::RowVector4d::Random();
+    Eigen::Matrix4Xd q(4, M - 1);
+    for (int i = 0; i < M - 1; ++i)
+      for (int j = 0; j < 4; ++j) q(j, i) = u(rng);
+    Eigen::VectorXd T(M);
+    for (int i = 0; i < M; ++i) T(i) = ut(rng);
+    Minco4 m;
+    m.setConditions(head, jerk, tail, M);
+    m.setParameters(q, T);
+    ASSERT_TRUE(m.headJerkFixed());
+
+    const int nv = 6 * M;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nv, nv), d = Eigen::MatrixXd::Zero(nv, 4);
+    int row = 0;
+    for (int k = 0; k < 4; ++k, ++row) {
+      C.block<1, 6>(row, 0) = basis(0.0, k).transpose();
+      d.row(row) = k < 3 ? Eigen::RowVector4d(head.row(k)) : jerk;
+    }
+    for (int i = 0; i < M - 1; ++i) {
+      C.block<1, 6>(row, 6 * i) = basis(T(i), 0).transpose();
+      d.row(row++) = q.col(i).transpose();
+      for (int k = 0; k < (i == 0 ? 4 : 5); ++k, ++row) {
+        C.block<1, 6>(row, 6 * i) = basis(T(i), k).transpose();
+        C.block<1, 6>(row, 6 * i + 6) = -basis(0.0, k).transpose();
+      }
+    }
+    for (int k = 0; k < 3; ++k, ++row) {
+      C.block<1, 6>(row, 6 * (M - 1)) = basis(T(M - 1), k).transpose();
+      d.row(row) = tail.row(k);
+    }
+    ASSERT_EQ(row, nv);
+    const Eigen::MatrixXd ref = C.fullPivLu().solve(d);
+    ASSERT_LT((C * ref - d).norm(), 1e-8 * (1.0 + d.norm()));
+    EXPECT_LT((m.coefficients() - ref).norm(), 1e-7 * (1.0 + ref.norm())) << "M " << M;
+    // The head really carries the jerk, and the first joint's snap is free (it jumps).
+    const Eigen::RowVector4d j0 = 6.0 * m.coefficients().row(3);
+    EXPECT_LT((j0 - jerk).norm(), 1e-9 * (1.0 + jerk.norm()));
   }
 }
 

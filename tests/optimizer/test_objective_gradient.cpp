@@ -57,7 +57,17 @@ FrontEndResult straightLine(const PlanningProblem& p, int n) {
   return fe;
 }
 
-void checkGradient(RadiusMode mode, bool payload, PenaltyKind kind, ShapeAdaptiveOptions options = {}) {
+// A start in flight (a stitched replan): every start derivative non-zero.
+void setMovingStart(PlanningProblem& p) {
+  p.startVelocity = Eigen::Vector3d(0.8, 0.3, -0.1);
+  p.startAcceleration = Eigen::Vector3d(0.5, -0.4, 0.2);
+  p.startJerk = Eigen::Vector3d(1.2, 0.7, -0.9);
+  p.startRadiusRate = -0.05;
+  p.stitchedStart = true;
+}
+
+void checkGradient(RadiusMode mode, bool payload, PenaltyKind kind, ShapeAdaptiveOptions options = {},
+                   bool movingStart = false) {
   const PlanningProblem problem = makeProblem(mode, payload);
   options.penalty = kind;
   options.warmStart.pieceLength = 1.5;
@@ -68,9 +78,19 @@ void checkGradient(RadiusMode mode, bool payload, PenaltyKind kind, ShapeAdaptiv
   tight.limits.maxAcc = 0.5;
   tight.limits.maxRadiusRate = 0.01;
   tight.limits.maxRadiusAcc = 0.01;
+  if (movingStart) setMovingStart(tight);
   Eigen::VectorXd x0;
   MincoObjective objective = makeObjective(tight, options, straightLine(tight, 6), x0);
   const int n = objective.dimension();
+  if (movingStart) {
+    // The head really is the moving start (else the test would check the classic head).
+    const PiecewiseTrajectory traj = objective.trajectory(x0.data());
+    ASSERT_TRUE(objective.minco().headJerkFixed());
+    EXPECT_LT((traj.evaluate(0.0, 2).head<3>() - tight.startAcceleration).norm(), 1e-9);
+    EXPECT_LT((traj.evaluate(0.0, 3).head<3>() - tight.startJerk).norm(), 1e-9);
+    const double rate = mode == RadiusMode::Adaptive ? tight.startRadiusRate : 0.0;
+    EXPECT_NEAR(traj.evaluate(0.0, 1)(3), rate, 1e-12);
+  }
   std::mt19937 rng(42);
   std::normal_distribution<double> noise(0.0, 1.0);
   int safetyActive = 0;
@@ -111,6 +131,12 @@ TEST(ObjectiveGradient, AdaptiveWithPayloadMatchesFiniteDifferences) {
 TEST(ObjectiveGradient, FixedRadiusWithPayloadMatchesFiniteDifferences) {
   checkGradient(RadiusMode::Fixed, true, PenaltyKind::SmoothedL1);
 }
+TEST(ObjectiveGradient, MovingStartAdaptiveMatchesFiniteDifferences) {
+  checkGradient(RadiusMode::Adaptive, false, PenaltyKind::SmoothedL1, {}, true);
+}
+TEST(ObjectiveGradient, MovingStartFixedRadiusWithPayloadMatchesFiniteDifferences) {
+  checkGradient(RadiusMode::Fixed, true, PenaltyKind::SmoothedL1, {}, true);
+}
 TEST(ObjectiveGradient, MaxSizeMatchesFiniteDifferences) {
   checkGradient(RadiusMode::MaxSize, false, PenaltyKind::SmoothedL1);
 }
@@ -129,6 +155,9 @@ TEST(ObjectiveGradient, ShippedSettingsMatchFiniteDifferences) {
 }
 TEST(ObjectiveGradient, ShippedSettingsWithPayloadMatchFiniteDifferences) {
   checkGradient(RadiusMode::Adaptive, true, PenaltyKind::SmoothedL1, shippedOptions());
+}
+TEST(ObjectiveGradient, ShippedSettingsMovingStartMatchFiniteDifferences) {
+  checkGradient(RadiusMode::Adaptive, false, PenaltyKind::SmoothedL1, shippedOptions(), true);
 }
 
 }  // namespace
