@@ -42,9 +42,10 @@ struct SafeStopOptions {
 
 /** A braking trajectory from `start` to rest (v = a = j = 0, rDot = 0) within the limits,
  *  shrinking towards r_min when that gains clearance, FCL-verified against `problem`'s
- *  collision models (pass the known map's pessimistic models). Two quintic pieces with snap
- *  continuity between them; the shortest braking time on the grid whose exact extrema are
- *  within the limits. */
+ *  collision models (pass the known map's pessimistic models). Positions: two quintic pieces
+ *  with snap continuity between them, the shortest braking time on the grid whose exact extrema
+ *  are within the limits. Radius: its rate braked to rest on its own (shorter) time scale, then
+ *  (adaptive mode) a rest-to-rest shrink to r_min, kept when its sampled clearance is no worse. */
 SafeStopResult planSafeStop(const PlanningProblem& problem, const StitchState& start);
 /** As above with explicit settings. */
 SafeStopResult planSafeStop(const PlanningProblem& problem, const StitchState& start,

@@ -32,7 +32,7 @@ PlanningProblem movingStart(const Eigen::Vector3d& velocity, double radiusRate) 
 
 TEST(MovingStartFrontEnds, KinodynamicAStarStartsFromTheStateAndKeepsTheLimits) {
   // At v_max, across the direction to the goal (the first primitives must turn it).
-  for (const Eigen::Vector3d dir : {Eigen::Vector3d(0.0, -1.0, 0.0), Eigen::Vector3d(-1.0, 0.0, 0.0)}) {
+  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0.0, -1.0, 0.0), Eigen::Vector3d(-1.0, 0.0, 0.0)}) {
     const PlanningProblem pb = movingStart(2.0 * dir, -0.2);
     ASSERT_NEAR(pb.startVelocity.norm(), pb.limits.maxVel, 1e-12);
     const FrontEndResult r = runFrontEnd("kinodynamic_astar", pb);

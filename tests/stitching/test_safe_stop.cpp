@@ -15,7 +15,8 @@ namespace morphplan::test {
 namespace {
 
 // A random state in flight at `p`: speed up to v_max in a mostly horizontal direction, |a| up
-// to aFraction a_max, a jerk of a few m/s^3, a radius in range with a rate within the limit.
+// to aFraction a_max, a jerk of a few m/s^3, a radius rate within the limit and a radius far
+// enough from the bound it moves towards to brake before it.
 StitchState randomState(std::mt19937& rng, const PlanningProblem& pb, const Eigen::Vector3d& p,
                         double aFraction) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
@@ -29,8 +30,12 @@ StitchState randomState(std::mt19937& rng, const PlanningProblem& pb, const Eige
   s.v = (unit(rng) < 0.3 ? 1.0 : unit(rng)) * pb.limits.maxVel * direction(0.2);
   s.a = aFraction * unit(rng) * pb.limits.maxAcc * direction(0.3);
   s.j = 3.0 * unit(rng) * direction(0.3);
-  s.r = pb.lowerRadius() + (0.2 + 0.8 * unit(rng)) * (pb.upperRadius() - pb.lowerRadius());
+  // A rate the radius can brake before its bound: twice the constant-deceleration distance.
   s.rDot = 0.8 * u(rng) * pb.limits.maxRadiusRate;
+  const double room = s.rDot * s.rDot / pb.limits.maxRadiusAcc + 0.005;
+  const double lo = pb.lowerRadius() + (s.rDot < 0.0 ? room : 0.0);
+  const double hi = pb.upperRadius() - (s.rDot > 0.0 ? room : 0.0);
+  s.r = lo + unit(rng) * (hi - lo);
   return s;
 }
 
@@ -69,19 +74,31 @@ TEST(SafeStop, BrakesToRestWithinTheLimitsAndVerifiesInFreeSpace) {
   std::mt19937 rng(12);
   int shrunk = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    // Half the trials with a moderate acceleration (limits exact), half up to a_max (a start
-    // at a limit with an outward jerk may leave it by the verifier's tolerance).
-    const bool moderate = trial % 2 == 0;
-    const StitchState s = randomState(rng, pb, Eigen::Vector3d(3.0, 0.0, 1.0), moderate ? 0.5 : 1.0);
+    const StitchState s = randomState(rng, pb, Eigen::Vector3d(3.0, 0.0, 1.0), trial % 2 == 0 ? 0.5 : 1.0);
     const SafeStopResult stop = planSafeStop(pb, s);
     EXPECT_TRUE(stop.verified) << "trial " << trial << ": " << stop.reason;
     EXPECT_TRUE(stop.reason.empty());
-    expectAtRestWithinLimits(pb, s, stop, moderate ? 0.0 : 0.05);
+    // A start at v_max accelerating outwards leaves v_max whatever follows: the verifier's 5 %.
+    expectAtRestWithinLimits(pb, s, stop, 0.05);
     const RecheckResult re = recheckTrajectory(stopProblem(pb, s, stop), stop.trajectory);
     EXPECT_TRUE(re.passed) << "trial " << trial << ": " << re.failure;
-    if (stop.restRadius < s.r - 0.01) ++shrunk;
+    if (std::abs(stop.restRadius - pb.lowerRadius()) < 1e-9) ++shrunk;
   }
-  EXPECT_GE(shrunk, 6) << "the stop should shrink towards r_min while braking";
+  EXPECT_GE(shrunk, 7) << "the stop should shrink to r_min while braking in free space";
+}
+
+TEST(SafeStop, KeepsTheLimitsExactlyFromAStartInsideThem) {
+  const PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
+  StitchState s;
+  s.p = Eigen::Vector3d(3.0, 0.0, 1.0);
+  s.v = Eigen::Vector3d(0.8 * pb.limits.maxVel, 0.0, 0.0);
+  s.a = Eigen::Vector3d(-0.3 * pb.limits.maxAcc, 0.5, 0.0);
+  s.j = Eigen::Vector3d(0.0, -1.0, 0.0);
+  s.r = pb.upperRadius();
+  s.rDot = -0.1;
+  const SafeStopResult stop = planSafeStop(pb, s);
+  EXPECT_TRUE(stop.verified) << stop.reason;
+  expectAtRestWithinLimits(pb, s, stop, 0.0);
 }
 
 TEST(SafeStop, HeldRadiusStaysHeld) {
