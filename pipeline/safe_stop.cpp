@@ -201,9 +201,9 @@ double sampledClearance(const PlanningProblem& problem, const PiecewiseTrajector
 // The brake with the radius braked to rest wherever its rate takes it, or (adaptive mode) then
 // shrunk to r_min, whichever keeps the larger sampled clearance (the shrink on a tie). Empty when
 // the radius rate cannot be braked within the limits.
-PiecewiseTrajectory chooseRadius(const PlanningProblem& problem, const StitchState& s, double r0, double rDot0,
-                                 double T1, double T2, const LimitCheck& c, const SafeStopOptions& o,
-                                 double tolerance) {
+PiecewiseTrajectory chooseRadius(const PlanningProblem& problem, const StitchState& s, double r0,
+                                 double rDot0, double T1, double T2, const LimitCheck& c,
+                                 const SafeStopOptions& o, double tolerance) {
   RadiusPlan rp;
   rp.r0 = r0;
   rp.rDot0 = rDot0;

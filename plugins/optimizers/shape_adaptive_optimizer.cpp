@@ -112,7 +112,8 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   if (radiusFree) head(1, 3) = problem.startRadiusRate;
   tail.row(0) << problem.goalPosition.transpose(), rGoal;
   std::optional<Eigen::RowVector4d> headJerk;
-  if (holdStart) headJerk = Eigen::RowVector4d(problem.startJerk.x(), problem.startJerk.y(), problem.startJerk.z(), 0.0);
+  if (holdStart)
+    headJerk = Eigen::RowVector4d(problem.startJerk.x(), problem.startJerk.y(), problem.startJerk.z(), 0.0);
 
   ObjectiveSettings settings;
   settings.samplesPerPiece = options.samplesPerPiece;

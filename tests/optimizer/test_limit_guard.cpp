@@ -159,7 +159,8 @@ TEST(LimitGuard, HeldStartStateIsNeverMoved) {
     }
     EXPECT_EQ(report.timeDilation, 1.0);
     for (int order = 0; order <= 3; ++order)
-      EXPECT_EQ(t.evaluate(0.0, order), before.evaluate(0.0, order)) << "trial " << trial << " order " << order;
+      EXPECT_EQ(t.evaluate(0.0, order), before.evaluate(0.0, order))
+          << "trial " << trial << " order " << order;
   }
   EXPECT_GT(refusedMap, 5) << "the test should cover trajectories the map would have moved";
 }

@@ -187,14 +187,16 @@ void checkEnergyGradient(std::mt19937& rng, int M, bool fixJerk) {
         qp(j, i) += h;
         qm(j, i) -= h;
         const double fd = (energyAt(qp, T) - energyAt(qm, T)) / (2 * h);
-        EXPECT_NEAR(gq(j, i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " jerk " << fixJerk << " waypoint " << i << "," << j;
+        EXPECT_NEAR(gq(j, i), fd, 1e-5 * (1.0 + std::abs(fd)))
+            << "M " << M << " jerk " << fixJerk << " waypoint " << i << "," << j;
       }
     for (int i = 0; i < M; ++i) {
       Eigen::VectorXd tp = T, tm = T;
       tp(i) += h;
       tm(i) -= h;
       const double fd = (energyAt(q, tp) - energyAt(q, tm)) / (2 * h);
-      EXPECT_NEAR(gT(i), fd, 1e-5 * (1.0 + std::abs(fd))) << "M " << M << " jerk " << fixJerk << " time " << i;
+      EXPECT_NEAR(gT(i), fd, 1e-5 * (1.0 + std::abs(fd)))
+          << "M " << M << " jerk " << fixJerk << " time " << i;
     }
   }
 }

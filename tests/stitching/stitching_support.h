@@ -6,9 +6,9 @@
 
 #include "pipeline/builtin_plugins.h"
 #include "pipeline/plan_pipeline.h"
+#include "pipeline/planning_query.h"
 #include "pipeline/stitching.h"
 #include "tests/factory/built_scenes.h"
-#include "pipeline/planning_query.h"
 #include "tests/factory/presets.h"
 #include "tests/factory/problems.h"
 
@@ -20,7 +20,8 @@ inline double relativeJump(const StitchState& a, const StitchState& b) {
   auto rel = [](double d, double m) { return d / std::max(1.0, m); };
   return std::max({rel((a.p - b.p).norm(), a.p.norm()), rel((a.v - b.v).norm(), a.v.norm()),
                    rel((a.a - b.a).norm(), a.a.norm()), rel((a.j - b.j).norm(), a.j.norm()),
-                   rel(std::abs(a.r - b.r), std::abs(a.r)), rel(std::abs(a.rDot - b.rDot), std::abs(a.rDot))});
+                   rel(std::abs(a.r - b.r), std::abs(a.r)),
+                   rel(std::abs(a.rDot - b.rDot), std::abs(a.rDot))});
 }
 
 /** The shipped shape-adaptive pipeline. */
@@ -30,8 +31,8 @@ inline const PipelineConfig& shapeAdaptive() {
 }
 
 /** The pipeline's query on `scene` from start to goal with the test robot (models built). */
-inline PlanningProblem problemOn(const ScenePtr& scene, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                 std::uint64_t seed = 1) {
+inline PlanningProblem problemOn(const ScenePtr& scene, const Eigen::Vector3d& start,
+                                 const Eigen::Vector3d& goal, std::uint64_t seed = 1) {
   QueryOverrides o;
   o.start = start;
   o.goal = goal;

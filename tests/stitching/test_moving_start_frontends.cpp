@@ -2,7 +2,6 @@
 // [v, v_r] and never leaves the limits, even from v_max; the OMPL front-ends accept the start
 // (the geometric ones ignore its velocity, SST keeps it inside its state bounds).
 #include <gtest/gtest.h>
-
 #include <yaml-cpp/yaml.h>
 
 #include "core/params.h"
@@ -17,7 +16,8 @@ FrontEndResult runFrontEnd(const std::string& type, const PlanningProblem& probl
 }
 
 PlanningProblem movingStart(const Eigen::Vector3d& velocity, double radiusRate) {
-  PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(1.5, -1.0, 1.0), Eigen::Vector3d(5.0, 1.5, 1.0));
+  PlanningProblem pb =
+      problemOn(openScene(), Eigen::Vector3d(1.5, -1.0, 1.0), Eigen::Vector3d(5.0, 1.5, 1.0));
   StitchState s;
   s.p = pb.startPosition;
   s.v = velocity;

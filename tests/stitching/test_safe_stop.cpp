@@ -70,7 +70,8 @@ void expectAtRestWithinLimits(const PlanningProblem& pb, const StitchState& s, c
 
 TEST(SafeStop, BrakesToRestWithinTheLimitsAndVerifiesInFreeSpace) {
   // The middle of the open scene: 3 m to the walls of the bounds sideways, 1 m up and down.
-  const PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
+  const PlanningProblem pb =
+      problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
   std::mt19937 rng(12);
   int shrunk = 0;
   for (int trial = 0; trial < 8; ++trial) {
@@ -88,7 +89,8 @@ TEST(SafeStop, BrakesToRestWithinTheLimitsAndVerifiesInFreeSpace) {
 }
 
 TEST(SafeStop, KeepsTheLimitsExactlyFromAStartInsideThem) {
-  const PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
+  const PlanningProblem pb =
+      problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
   StitchState s;
   s.p = Eigen::Vector3d(3.0, 0.0, 1.0);
   s.v = Eigen::Vector3d(0.8 * pb.limits.maxVel, 0.0, 0.0);
@@ -116,7 +118,8 @@ TEST(SafeStop, HeldRadiusStaysHeld) {
 }
 
 TEST(SafeStop, StitchesOntoAPlannedTrajectory) {
-  const PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(0.7, -2.0, 1.0), Eigen::Vector3d(5.3, 2.0, 1.0));
+  const PlanningProblem pb =
+      problemOn(openScene(), Eigen::Vector3d(0.7, -2.0, 1.0), Eigen::Vector3d(5.3, 2.0, 1.0));
   const PlanRunResult first = plan(pb);
   ASSERT_TRUE(first.success()) << first.record.message;
   const PiecewiseTrajectory& committed = first.optimizer.trajectory;
@@ -132,7 +135,8 @@ TEST(SafeStop, StitchesOntoAPlannedTrajectory) {
 }
 
 TEST(SafeStop, FromRestStaysPut) {
-  const PlanningProblem pb = problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
+  const PlanningProblem pb =
+      problemOn(openScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
   StitchState s;
   s.p = Eigen::Vector3d(3.0, 1.0, 1.0);
   s.r = pb.upperRadius();
@@ -143,7 +147,8 @@ TEST(SafeStop, FromRestStaysPut) {
 
 TEST(SafeStop, RefusedWhenAWallIsInsideTheBrakingDistance) {
   // wallScene(): a wall at x = 3 (gap only at y = 0); flying at v_max towards it at y = 1.
-  const PlanningProblem pb = problemOn(wallScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
+  const PlanningProblem pb =
+      problemOn(wallScene(), Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(5.0, 0.0, 1.0));
   StitchState s;
   s.v = Eigen::Vector3d(pb.limits.maxVel, 0.0, 0.0);
   s.r = pb.upperRadius();
