@@ -90,6 +90,30 @@ void Minco4::setConditions(const BoundaryState& head, const Eigen::RowVector4d& 
   headJerk_ = headJerk;
 }
 
+void Minco4::fillJerkSnapRows(int i, double t1, double t2) {
+  BandedSystem& A = system_;
+  const int b = 6 * i;
+  if (i == 0 && headJerkFixed_) {
+    // Head jerk (pivot 6), then the first joint's jerk continuity (pivot 24 T_0); no snap
+    // continuity at this joint. The later pivots are the same powers of T_0 as below.
+    A(3, 3) = 6.0;
+    rhs_.row(3) = headJerk_;
+    A(4, 3) = 6.0;
+    A(4, 4) = 24.0 * t1;
+    A(4, 5) = 60.0 * t2;
+    A(4, 9) = -6.0;
+    return;
+  }
+  // Jerk and snap continuity first, so the pivots (6, 24) never vanish.
+  A(b + 3, b + 3) = 6.0;
+  A(b + 3, b + 4) = 24.0 * t1;
+  A(b + 3, b + 5) = 60.0 * t2;
+  A(b + 3, b + 9) = -6.0;
+  A(b + 4, b + 4) = 24.0;
+  A(b + 4, b + 5) = 120.0 * t1;
+  A(b + 4, b + 10) = -24.0;
+}
+
 void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::VectorXd& durations) {
   assert(waypoints.cols() == pieces_ - 1 && durations.size() == pieces_);
   durations_ = durations;
@@ -103,25 +127,7 @@ void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::Vecto
   for (int i = 0; i < pieces_ - 1; ++i) {
     const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
     const int b = 6 * i;
-    if (i == 0 && headJerkFixed_) {
-      // Head jerk (pivot 6), then the first joint's jerk continuity (pivot 24 T_0); no snap
-      // continuity at this joint. The later pivots are the same powers of T_0 as below.
-      A(3, 3) = 6.0;
-      rhs_.row(3) = headJerk_;
-      A(4, 3) = 6.0;
-      A(4, 4) = 24.0 * t1;
-      A(4, 5) = 60.0 * t2;
-      A(4, 9) = -6.0;
-    } else {
-      // Jerk and snap continuity first, so the pivots (6, 24) never vanish.
-      A(b + 3, b + 3) = 6.0;
-      A(b + 3, b + 4) = 24.0 * t1;
-      A(b + 3, b + 5) = 60.0 * t2;
-      A(b + 3, b + 9) = -6.0;
-      A(b + 4, b + 4) = 24.0;
-      A(b + 4, b + 5) = 120.0 * t1;
-      A(b + 4, b + 10) = -24.0;
-    }
+    fillJerkSnapRows(i, t1, t2);
     // Waypoint: the end of piece i passes through q_i.
     A(b + 5, b + 0) = 1.0;
     A(b + 5, b + 1) = t1;

@@ -79,8 +79,9 @@ class Minco4 {
                          Eigen::Matrix4Xd& gradByWaypoints, Eigen::VectorXd& gradByTimes);
 
  private:
-  /** The rows of the first block (head and first joint) for the fixed-jerk head. */
-  void fillJerkHeadBlock();
+  /** Rows 6 i + 3, 6 i + 4: jerk and snap continuity at joint i, or for i = 0 with a fixed
+   *  head jerk the head jerk and the jerk continuity. */
+  void fillJerkSnapRows(int i, double t1, double t2);
   int pieces_ = 0;
   bool headJerkFixed_ = false;
   Eigen::RowVector4d headJerk_ = Eigen::RowVector4d::Zero();
