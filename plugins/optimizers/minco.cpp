@@ -95,7 +95,8 @@ void Minco4::fillJerkSnapRows(int i, double t1, double t2) {
   const int b = 6 * i;
   if (i == 0 && headJerkFixed_) {
     // Head jerk (pivot 6), then the first joint's jerk continuity (pivot 24 T_0); no snap
-    // continuity at this joint. The later pivots are the same powers of T_0 as below.
+    // continuity at this joint. The first block's pivots are then 6, 24 T_0, -1.5 T_0^5, -1, -1,
+    // -2 (by hand; test_minco.cpp checks the solve against a dense one).
     A(3, 3) = 6.0;
     rhs_.row(3) = headJerk_;
     A(4, 3) = 6.0;
