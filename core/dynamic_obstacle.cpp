@@ -11,15 +11,17 @@ namespace {
 
 // Folds one coordinate of an unbounded straight motion back into [lo, hi] (mirror images of
 // the box tile the line, so the folded point is where the specular bounces put the centre).
-double foldIntoInterval(double x, double lo, double hi, double& directionSign) {
+// `directionSign` is +1 while the folded motion runs the way `velocity` points, -1 when
+// reflected; at a face it is the sign just after the instant (the right-hand derivative).
+double foldIntoInterval(double x, double velocity, double lo, double hi, double& directionSign) {
   const double span = hi - lo;
   directionSign = 1.0;
   if (!(span > 0.0)) return lo;
   double u = std::fmod(x - lo, 2.0 * span);
   if (u < 0.0) u += 2.0 * span;
-  if (u <= span) return lo + u;
-  directionSign = -1.0;
-  return lo + 2.0 * span - u;
+  const bool forward = velocity >= 0.0 ? u < span : (u > 0.0 && u <= span);
+  directionSign = forward ? 1.0 : -1.0;
+  return u <= span ? lo + u : lo + 2.0 * span - u;
 }
 
 std::size_t waypointSegment(const ObstacleMotion& m, double t) {
@@ -45,7 +47,8 @@ Eigen::Vector3d DynamicObstacle::centreAt(double t) const {
       Eigen::Vector3d c;
       for (int k = 0; k < 3; ++k) {
         double sign = 1.0;
-        c[k] = foldIntoInterval(m.start[k] + m.velocity[k] * t, m.boxMin[k], m.boxMax[k], sign);
+        c[k] =
+            foldIntoInterval(m.start[k] + m.velocity[k] * t, m.velocity[k], m.boxMin[k], m.boxMax[k], sign);
       }
       return c;
     }
@@ -66,7 +69,7 @@ Eigen::Vector3d DynamicObstacle::velocityAt(double t) const {
       Eigen::Vector3d v;
       for (int k = 0; k < 3; ++k) {
         double sign = 1.0;
-        foldIntoInterval(m.start[k] + m.velocity[k] * t, m.boxMin[k], m.boxMax[k], sign);
+        foldIntoInterval(m.start[k] + m.velocity[k] * t, m.velocity[k], m.boxMin[k], m.boxMax[k], sign);
         v[k] = m.boxMax[k] > m.boxMin[k] ? sign * m.velocity[k] : 0.0;
       }
       return v;
@@ -93,39 +96,46 @@ double DynamicObstacle::boundingRadius() const {
   return radius;
 }
 
+// The names are the scene YAML's keys (docs/SCENES.md), the only place obstacles come from.
 void DynamicObstacle::validate(const std::string& where) const {
   switch (shape) {
     case Shape::Box:
       for (int k = 0; k < 3; ++k)
         if (!(size[k] > 0.0) || !std::isfinite(size[k]))
-          throw InputError(where + ".size", "must be positive");
+          throw InputError(where + ".size_m", "must be positive");
       break;
     case Shape::Cylinder:
-      if (!(height > 0.0) || !std::isfinite(height)) throw InputError(where + ".height", "must be positive");
+      if (!(height > 0.0) || !std::isfinite(height))
+        throw InputError(where + ".height_m", "must be positive");
       [[fallthrough]];
     case Shape::Sphere:
-      if (!(radius > 0.0) || !std::isfinite(radius)) throw InputError(where + ".radius", "must be positive");
+      if (!(radius > 0.0) || !std::isfinite(radius))
+        throw InputError(where + ".radius_m", "must be positive");
       break;
   }
   const ObstacleMotion& m = motion;
-  if (!m.start.allFinite()) throw InputError(where + ".start", "must be finite");
-  if (!m.velocity.allFinite()) throw InputError(where + ".velocity", "must be finite");
+  const std::string law = where + ".motion." +
+                          (m.kind == ObstacleMotion::Kind::Bounce      ? "bounce"
+                           : m.kind == ObstacleMotion::Kind::Waypoints ? "waypoints"
+                                                                       : "constant_velocity");
   if (m.kind == ObstacleMotion::Kind::Waypoints) {
-    if (m.points.empty()) throw InputError(where + ".waypoints", "needs at least one waypoint");
-    if (m.points.size() != m.times.size()) throw InputError(where + ".waypoints", "needs one time per point");
+    if (m.points.empty()) throw InputError(law, "needs at least one waypoint");
+    if (m.points.size() != m.times.size()) throw InputError(law, "needs one time per point");
     for (std::size_t i = 0; i < m.points.size(); ++i) {
-      if (!std::isfinite(m.times[i]) || !m.points[i].allFinite())
-        throw InputError(where + ".waypoints[" + std::to_string(i) + "]", "must be finite");
+      const std::string at = law + "[" + std::to_string(i) + "]";
+      if (!std::isfinite(m.times[i]) || !m.points[i].allFinite()) throw InputError(at, "must be finite");
       if (i > 0 && !(m.times[i] > m.times[i - 1]))
-        throw InputError(where + ".waypoints[" + std::to_string(i) + "].t_s", "times must strictly increase");
+        throw InputError(at + ".t_s", "times must strictly increase");
     }
+    return;
   }
+  if (!m.start.allFinite()) throw InputError(law + ".start", "must be finite");
+  if (!m.velocity.allFinite()) throw InputError(law + ".velocity_mps", "must be finite");
   if (m.kind == ObstacleMotion::Kind::Bounce) {
-    if (!m.boxMin.allFinite() || !m.boxMax.allFinite())
-      throw InputError(where + ".bounce_box", "must be finite");
+    if (!m.boxMin.allFinite() || !m.boxMax.allFinite()) throw InputError(law + ".box_min", "must be finite");
     for (int k = 0; k < 3; ++k)
       if (m.boxMax[k] < m.boxMin[k] || m.start[k] < m.boxMin[k] || m.start[k] > m.boxMax[k])
-        throw InputError(where + ".bounce_box", "must contain the start and have min <= max");
+        throw InputError(law + ".box_min", "box_min .. box_max must contain the start and have min <= max");
   }
 }
 

@@ -47,9 +47,10 @@ struct DynamicObstacle {
   double maxSpeed() const;
   /** Radius of a sphere about the centre that contains the whole shape, m. */
   double boundingRadius() const;
-  /** Throws InputError naming `where` on non-positive sizes, non-finite numbers, waypoint times
-   *  that do not strictly increase, mismatched waypoint lists or an empty bounce box that does
-   *  not contain the start. */
+  /** Throws InputError naming `where` plus the scene YAML key (`.radius_m`,
+   *  `.motion.waypoints[i].t_s`, ...) on non-positive sizes, non-finite numbers, waypoint times
+   *  that do not strictly increase, mismatched waypoint lists or a bounce box that is inverted
+   *  or does not contain the start. */
   void validate(const std::string& where) const;
 };
 

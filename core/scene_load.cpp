@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/dynamic_obstacle_yaml.h"
 #include "core/errors.h"
 #include "core/params.h"
 #include "core/scene.h"
@@ -252,6 +253,9 @@ std::shared_ptr<Scene> loadYamlScene(const std::string& path) {
   if (top.has("goal")) scene->goal = parseEndpoint(top, "goal");
   if (top.has("payload")) scene->payload = parsePayload(top);
   if (top.has("grasp_radius_m")) scene->graspRadius = parseGraspRadius(top, path);
+  if (top.has("dynamic_obstacles"))
+    scene->dynamicObstacles =
+        parseDynamicObstacles(top.raw("dynamic_obstacles"), path + ": dynamic_obstacles");
   top.finish();
   for (const auto* which : {"start", "goal"}) {
     const auto& e = std::string(which) == "start" ? scene->start : scene->goal;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/dynamic_obstacle_yaml.h"
 #include "core/errors.h"
 #include "core/scene.h"
 
@@ -138,6 +139,7 @@ std::string sceneToYaml(const Scene& scene, const std::string& mapFile) {
        << ", offset: " << vec(p.offset) << "}\n";
   }
   if (scene.graspRadius) os << "grasp_radius_m: " << shortestDecimal(*scene.graspRadius) << "\n";
+  os << dynamicObstaclesYaml(scene.dynamicObstacles);
   return os.str();
 }
 

@@ -12,6 +12,7 @@
 
 #include "app/command.h"
 #include "core/decimal_text.h"
+#include "core/dynamic_obstacle_yaml.h"
 #include "core/errors.h"
 #include "core/scene_generator.h"
 
@@ -116,6 +117,11 @@ int runInfo(const std::string& file, const std::string& field) {
     os << "payload: none\n";
   }
   if (s->graspRadius) os << "grasp_radius_m: " << num(*s->graspRadius) << "\n";
+  os << "dynamic_obstacles: " << s->dynamicObstacles.size() << "\n";
+  for (const auto& o : s->dynamicObstacles)
+    os << "  " << o.name << ": " << dynamicObstacleShapeName(o.shape) << " bounding_radius_m "
+       << num(o.boundingRadius()) << " " << obstacleMotionName(o.motion.kind) << " start "
+       << csv(o.centreAt(0.0)) << " max_speed_mps " << num(o.maxSpeed()) << "\n";
   std::cout << os.str();
   return 0;
 }

@@ -41,6 +41,62 @@ cases:
   - {name: info_random_bt, files: {r.bt: {random_bytes: 4096, seed: 7}}, args: [scene, info, "{tmp}/r.bt"], stderr: "{tmp}/r.bt"}
   - {name: info_random_ot, files: {r.ot: {random_bytes: 4096, seed: 8}}, args: [scene, info, "{tmp}/r.ot"], stderr: "{tmp}/r.ot"}
   - {name: info_directory, args: [scene, info, "{tmp}"], stderr: "{tmp}"}
+  # ---- scene YAML: dynamic_obstacles (issue 17), through scene info and plan
+  - name: dynamic_unknown_key_info
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, colour: red, motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}}}
+"}
+    args: [scene, info, "{tmp}/s.yaml"]
+    stderr: "colour"
+  - name: dynamic_unknown_key_plan
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, colour: red, motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}}}
+", p.yaml: *pipeline}
+    args: [plan, --scene, "{tmp}/s.yaml", --pipeline, "{tmp}/p.yaml", --out, "{tmp}/o.json"]
+    stderr: "colour"
+    no_output: ["{tmp}/o.json"]
+  - name: dynamic_negative_size_info
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: box, size_m: [0.4,-0.4,1], motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}}}
+"}
+    args: [scene, info, "{tmp}/s.yaml"]
+    stderr: "dynamic_obstacles[0].size_m"
+  - name: dynamic_negative_size_plan
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: box, size_m: [0.4,-0.4,1], motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}}}
+", p.yaml: *pipeline}
+    args: [plan, --scene, "{tmp}/s.yaml", --pipeline, "{tmp}/p.yaml", --out, "{tmp}/o.json"]
+    stderr: "dynamic_obstacles[0].size_m"
+    no_output: ["{tmp}/o.json"]
+  - name: dynamic_non_increasing_times_info
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {waypoints: [{t_s: 1, position: [3,1,1.5]}, {t_s: 0.5, position: [3,2,1.5]}]}}
+"}
+    args: [scene, info, "{tmp}/s.yaml"]
+    stderr: "dynamic_obstacles[0].motion.waypoints[1].t_s"
+  - name: dynamic_non_increasing_times_plan
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {waypoints: [{t_s: 1, position: [3,1,1.5]}, {t_s: 0.5, position: [3,2,1.5]}]}}
+", p.yaml: *pipeline}
+    args: [plan, --scene, "{tmp}/s.yaml", --pipeline, "{tmp}/p.yaml", --out, "{tmp}/o.json"]
+    stderr: "dynamic_obstacles[0].motion.waypoints[1].t_s"
+    no_output: ["{tmp}/o.json"]
+  - name: dynamic_two_motions_info
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}, bounce: {start: [3,1,1.5], velocity_mps: [0,1,0], box_min: [0,0,0], box_max: [6,4,3]}}}
+"}
+    args: [scene, info, "{tmp}/s.yaml"]
+    stderr: "dynamic_obstacles[0].motion: has both"
+  - name: dynamic_two_motions_plan
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {constant_velocity: {start: [3,1,1.5], velocity_mps: [0,0.5,0]}, bounce: {start: [3,1,1.5], velocity_mps: [0,1,0], box_min: [0,0,0], box_max: [6,4,3]}}}
+", p.yaml: *pipeline}
+    args: [plan, --scene, "{tmp}/s.yaml", --pipeline, "{tmp}/p.yaml", --out, "{tmp}/o.json"]
+    stderr: "dynamic_obstacles[0].motion: has both"
+    no_output: ["{tmp}/o.json"]
+  - name: dynamic_no_motion_info
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {}}
+"}
+    args: [scene, info, "{tmp}/s.yaml"]
+    stderr: "dynamic_obstacles[0].motion: needs exactly one"
+  - name: dynamic_no_motion_plan
+    files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\nbounds: {min: [0,0,0], max: [6,4,3]}\nstart: {position: [0.8,2,1.5]}\ngoal: {position: [5.2,2,1.5]}\ndynamic_obstacles:\n  - {shape: sphere, radius_m: 0.2, motion: {}}
+", p.yaml: *pipeline}
+    args: [plan, --scene, "{tmp}/s.yaml", --pipeline, "{tmp}/p.yaml", --out, "{tmp}/o.json"]
+    stderr: "dynamic_obstacles[0].motion: needs exactly one"
+    no_output: ["{tmp}/o.json"]
   # ---- scene YAML fields
   - name: scene_unknown_key
     files: {s.yaml: "name: a\nmap: {resolution: 0.1, primitives: [{type: box, centre: [1,1,1], size: [1,1,1]}]}\nbounds: {min: [0,0,0], max: [4,4,3]}\ncolour: red\n"}

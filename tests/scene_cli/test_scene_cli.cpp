@@ -145,4 +145,27 @@ TEST(SceneCli, BadInputExitsTwoWithOneLine) {
   expectOneLineError(run("scene info '" + geb + "' --field colour"), "");
 }
 
+TEST(SceneCli, InfoListsMovingObstacles) {
+  const fs::path dir = scratch("info_dynamic");
+  std::ofstream(dir / "m.yaml")
+      << "name: m\nmap: {resolution: 0.1, primitives: [{type: box, centre: [3,2,1.5], size: [0.6,0.6,3]}]}\n"
+         "bounds: {min: [0,0,0], max: [6,4,3]}\ndynamic_obstacles:\n"
+         "  - {name: walker, shape: cylinder, radius_m: 0.25, height_m: 1.8, motion: {constant_velocity: "
+         "{start: [2,1,0.9], velocity_mps: [0,0.6,0.8]}}}\n"
+         "  - {shape: sphere, radius_m: 0.3, motion: {waypoints: [{t_s: 0, position: [4,1,1]}, {t_s: 2, "
+         "position: [4,3,1]}]}}\n";
+  const CliRun r = run("scene info '" + (dir / "m.yaml").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line :
+       {"dynamic_obstacles: 2\n",
+        "  walker: cylinder bounding_radius_m 0.9340770846134703 constant_velocity start 2,1,0.9 "
+        "max_speed_mps 1\n",
+        "  obstacle_1: sphere bounding_radius_m 0.3 waypoints start 4,1,1 max_speed_mps 1\n"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  // A static scene says it has none.
+  ASSERT_EQ(run("scene generate --preset pillars --seed 1 --length 6 --out '" + dir.string() + "'").code, 0);
+  EXPECT_NE(run("scene info '" + (dir / "pillars.yaml").string() + "'").out.find("dynamic_obstacles: 0\n"),
+            std::string::npos);
+}
+
 }  // namespace
