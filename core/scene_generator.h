@@ -29,6 +29,11 @@ struct SceneGeneratorOptions {
   /** grasp_transport: fixed ring radius while carrying the payload, m (2 r + 0.08 must be a
    *  multiple of the preset's 0.02 m resolution, i.e. r a multiple of 0.01 m). */
   double graspRadius = 0.15;
+  /** Moving obstacles crossing the corridor (crossing, narrow_gaps, pillars; grasp_transport has
+   *  none); -1 = the preset's default (crossing: 3, the others: 0). */
+  int movingObstacles = -1;
+  /** Speed of the moving obstacles, m/s (0 = they stand where they start). */
+  double obstacleSpeedMps = 1.0;
 };
 
 namespace detail {
@@ -54,6 +59,26 @@ class SceneRng {
 Scene generateNarrowGaps(std::uint64_t seed, const SceneGeneratorOptions& options);
 Scene generateGraspTransport(std::uint64_t seed, const SceneGeneratorOptions& options);
 Scene generatePillars(std::uint64_t seed, const SceneGeneratorOptions& options);
+Scene generateCrossing(std::uint64_t seed, const SceneGeneratorOptions& options);
+
+/** Where corridor crossers (addCorridorCrossers) may be placed. */
+struct CrosserRegion {
+  /** Range of the crossing lines along x, m. */
+  double xMin = 0.0, xMax = 0.0;
+  /** Height of the obstacles' centres, m. */
+  double z = 1.5;
+  /** x of walls to keep clear of: a crosser's line is at least `keepOut` plus its half size
+   *  from each, m. */
+  std::vector<double> avoidX;
+  double keepOut = 1.0;
+};
+
+/** Adds `count` moving obstacles (spheres, boxes, upright cylinders) that cross the corridor
+ *  along y at `speedMps`, bouncing between its sides (y in the scene bounds), named
+ *  `<prefix><i>`. Seeded by `seed` alone, so the static layout drawn from the preset's own
+ *  generator stays the same with and without them. */
+void addCorridorCrossers(Scene& scene, int count, double speedMps, const CrosserRegion& region,
+                         std::uint64_t seed, const std::string& prefix);
 
 /** Rounds to a multiple of `step`. */
 double snapTo(double x, double step);
@@ -72,8 +97,12 @@ void finishScene(Scene& scene);
 
 }  // namespace detail
 
-/** Names of the presets: narrow_gaps, grasp_transport, pillars. */
+/** Names of the static presets (no moving obstacles by default; what the registry-driven
+ *  test grid runs): narrow_gaps, grasp_transport, pillars. */
 std::vector<std::string> scenePresetNames();
+
+/** Names of the presets built around moving obstacles: crossing. */
+std::vector<std::string> dynamicScenePresetNames();
 
 /** Generates a preset scene. InputError for an unknown preset (listing the known ones). */
 Scene generateScene(const std::string& preset, std::uint64_t seed, const SceneGeneratorOptions& options = {});

@@ -35,28 +35,48 @@ std::string gridCsv(const Eigen::Vector3d& v, double resolution) {
          decimalAtResolution(v.z(), resolution);
 }
 
-int runGenerate(const std::string& preset, const std::string& seedText, const std::string& out, double length,
-                bool haveLength) {
+/** Options of `scene generate` beyond the preset and seed; the flags say which were given. */
+struct GenerateFlags {
+  double length = 40.0;
+  bool haveLength = false;
+  int movingObstacles = -1;
+  double obstacleSpeedMps = 1.0;
+};
+
+// A generator's range error under the option's name ("length" -> "--length").
+[[noreturn]] void rethrowAsOption(const InputError& e) {
+  const std::string what = std::string(e.what()).substr(e.where().size() + 2);
+  if (e.where() == "length") throw InputError("--length", what);
+  if (e.where() == "movingObstacles") throw InputError("--moving-obstacles", what);
+  if (e.where() == "obstacleSpeed") throw InputError("--obstacle-speed", what);
+  throw e;
+}
+
+int runGenerate(const std::string& preset, const std::string& seedText, const std::string& out,
+                const GenerateFlags& flags) {
   bool known = false;
   std::string list;
-  for (const auto& n : scenePresetNames()) {
+  std::vector<std::string> names = scenePresetNames();
+  for (const auto& n : dynamicScenePresetNames()) names.push_back(n);
+  for (const auto& n : names) {
     known = known || n == preset;
     list += (list.empty() ? "" : ", ") + n;
   }
   if (!known) throw InputError("--preset", "unknown preset '" + preset + "' (known: " + list + ")");
   const std::uint64_t seed = parseSeed(seedText, "--seed");
   SceneGeneratorOptions options;
-  if (haveLength) {
-    if (preset == "grasp_transport") throw InputError("--length", "grasp_transport has a fixed size");
-    options.length = length;
+  if (flags.haveLength) {
+    if (preset == "grasp_transport" || preset == "crossing")
+      throw InputError("--length", preset + " has a fixed size");
+    options.length = flags.length;
   }
+  options.movingObstacles = flags.movingObstacles;
+  options.obstacleSpeedMps = flags.obstacleSpeedMps;
   Scene scene;
   try {
     scene = generateScene(preset, seed, options);
   } catch (const InputError& e) {
-    if (e.where() == "length")
-      throw InputError("--length", std::string(e.what()).substr(e.where().size() + 2));
-    throw;
+    rethrowAsOption(e);
   }
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -131,13 +151,20 @@ CommandRegistrar generateReg(
        auto preset = std::make_shared<std::string>();
        auto seed = std::make_shared<std::string>("1");
        auto out = std::make_shared<std::string>();
-       auto length = std::make_shared<double>(40.0);
-       cmd.add_option("--preset", *preset, "narrow_gaps, grasp_transport or pillars")->required();
+       auto flags = std::make_shared<GenerateFlags>();
+       cmd.add_option("--preset", *preset, "narrow_gaps, grasp_transport, pillars or crossing")->required();
        cmd.add_option("--seed", *seed, "Random seed (default 1)");
        cmd.add_option("--out", *out, "Output directory (created if missing)")->required();
-       CLI::Option* len = cmd.add_option("--length", *length, "Field length along x, m (default 40)");
-       return std::function<int()>(
-           [=] { return runGenerate(*preset, *seed, *out, *length, len->count() > 0); });
+       CLI::Option* len = cmd.add_option("--length", flags->length, "Field length along x, m (default 40)");
+       cmd.add_option(
+           "--moving-obstacles", flags->movingObstacles,
+           "Moving obstacles crossing the corridor (crossing: default 3; narrow_gaps, pillars: 0)");
+       cmd.add_option("--obstacle-speed", flags->obstacleSpeedMps,
+                      "Speed of the moving obstacles, m/s (default 1)");
+       return std::function<int()>([=] {
+         flags->haveLength = len->count() > 0;
+         return runGenerate(*preset, *seed, *out, *flags);
+       });
      }});
 
 CommandRegistrar infoReg({"scene", "info", "Summarise a scene YAML or a .bt/.ot map", [](CLI::App& cmd) {

@@ -27,6 +27,11 @@ cases:
   - {name: generate_unknown_preset, args: [scene, generate, --preset, tunnels, --seed, "1", --out, "{tmp}/o"], stderr: "tunnels", no_output: ["{tmp}/o/tunnels.yaml"]}
   - {name: generate_bad_seed, args: [scene, generate, --preset, narrow_gaps, --seed, abc, --out, "{tmp}/o"], stderr: "--seed"}
   - {name: generate_negative_seed, args: [scene, generate, --preset, narrow_gaps, --seed, "-3", --out, "{tmp}/o"], stderr: "--seed"}
+  - {name: generate_negative_obstacle_speed, args: [scene, generate, --preset, crossing, --obstacle-speed, "-1", --out, "{tmp}/o"], stderr: "--obstacle-speed", no_output: ["{tmp}/o/crossing.yaml"]}
+  - {name: generate_nan_obstacle_speed, args: [scene, generate, --preset, crossing, --obstacle-speed, nan, --out, "{tmp}/o"], stderr: "--obstacle-speed", no_output: ["{tmp}/o/crossing.yaml"]}
+  - {name: generate_negative_moving_obstacles, args: [scene, generate, --preset, narrow_gaps, --moving-obstacles, "-4", --out, "{tmp}/o"], stderr: "--moving-obstacles", no_output: ["{tmp}/o/narrow_gaps.yaml"]}
+  - {name: generate_moving_obstacles_grasp, args: [scene, generate, --preset, grasp_transport, --moving-obstacles, "2", --out, "{tmp}/o"], stderr: "--moving-obstacles", no_output: ["{tmp}/o/grasp_transport.yaml"]}
+  - {name: generate_crossing_length, args: [scene, generate, --preset, crossing, --length, "20", --out, "{tmp}/o"], stderr: "--length", no_output: ["{tmp}/o/crossing.yaml"]}
   - name: generate_out_is_a_file
     files: {blocker: "x"}
     args: [scene, generate, --preset, narrow_gaps, --seed, "1", --out, "{tmp}/blocker"]
