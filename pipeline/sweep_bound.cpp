@@ -74,4 +74,17 @@ double sweptDistanceBound(const TrajectoryPiece& piece, double s0, double tau, d
   return translation + attitude * reach + radiusGrowth;
 }
 
+PieceTime pieceTimeAt(const PiecewiseTrajectory& trajectory, double t) {
+  PieceTime at;
+  trajectory.locate(t, at.piece, at.local);
+  const std::vector<TrajectoryPiece>& pieces = trajectory.pieces();
+  at.remaining = pieces[at.piece].duration - at.local;
+  if (at.remaining < 1e-9 && at.piece + 1 < pieces.size()) {
+    at.local -= pieces[at.piece].duration;
+    ++at.piece;
+    at.remaining = pieces[at.piece].duration - at.local;
+  }
+  return at;
+}
+
 }  // namespace morphplan

@@ -33,4 +33,17 @@ struct SweptBody {
 double sweptDistanceBound(const TrajectoryPiece& piece, double s0, double tau, double yaw,
                           const SweptBody& body);
 
+/** Where global time t is for the sweep bound: the piece of the interval that starts at t (at, or
+ *  a rounding error before, a piece's end, the next piece, at a local time a rounding error below
+ *  0 where its polynomial is just as exact) and the time left in it. */
+struct PieceTime {
+  /** Index of the piece. */
+  std::size_t piece = 0;
+  /** Local time in it and the time left to its end, s. */
+  double local = 0.0, remaining = 0.0;
+};
+
+/** The PieceTime of global time t on a non-empty trajectory. */
+PieceTime pieceTimeAt(const PiecewiseTrajectory& trajectory, double t);
+
 }  // namespace morphplan

@@ -69,27 +69,6 @@ std::optional<Failure> failedSampleCheck(const VerificationInput& in, const Traj
 // linearly with the step, so only a body already touching at the tolerance gets here).
 constexpr double kMinSweepStepS = 1e-6;
 
-// Where global time t is for the sweep bound: the piece of the interval that starts at t (at, or
-// a rounding error before, a piece's end, the next piece, at a local time a rounding error below
-// 0 where its polynomial is just as exact) and the time left in it.
-struct PieceTime {
-  std::size_t piece = 0;
-  double local = 0.0, remaining = 0.0;
-};
-
-PieceTime pieceTimeAt(const PiecewiseTrajectory& trajectory, double t) {
-  PieceTime at;
-  trajectory.locate(t, at.piece, at.local);
-  const std::vector<TrajectoryPiece>& pieces = trajectory.pieces();
-  at.remaining = pieces[at.piece].duration - at.local;
-  if (at.remaining < 1e-9 && at.piece + 1 < pieces.size()) {
-    at.local -= pieces[at.piece].duration;
-    ++at.piece;
-    at.remaining = pieces[at.piece].duration - at.local;
-  }
-  return at;
-}
-
 // The time of the sample after the one at t with speed `speed`: at most maxStep and maxTravel of
 // travel later and never past the end of t's piece (the sweep bound holds within one piece);
 // `sweep` gets the bound on the body's motion over the step.
@@ -275,6 +254,19 @@ std::optional<Failure> firstCollisionFailure(const VerificationInput& in, const 
   }
 }
 
+// The first failure of the moving-obstacle checks over the poses (empty without moving obstacles).
+std::optional<Failure> firstMovingFailure(const VerificationInput& in, const DenseSamples& samples) {
+  const CheckedPoses poses{samples.times, samples.poses, samples.sweeps, sweptBodyOf(in.problem)};
+  std::optional<Failure> first;
+  for (const VerificationCheck& check : verificationChecks()) {
+    const MovingCheckFn* fn = std::get_if<MovingCheckFn>(&check.run);
+    if (!fn) continue;
+    if (const std::optional<CheckFailure> at = (*fn)(in, poses); at && (!first || at->t < first->at.t))
+      first = Failure{check.name, *at};
+  }
+  return first;
+}
+
 }  // namespace
 
 VerificationResult verifyTrajectory(const PlanningProblem& problem, const PiecewiseTrajectory& trajectory,
@@ -303,10 +295,15 @@ VerificationResult verifyTrajectory(const PlanningProblem& problem, const Piecew
   // The first colliding pose before the first sample failing a sample check wins: a sample's
   // sample checks come before its collision checks, as in one combined sweep.
   const DenseSamples samples = sampleUntilFailure(in);
+  std::optional<Failure> failure;
   if (const FclCollisionChecker* checker = problem.collision.checker.get())
-    if (std::optional<Failure> failure = firstCollisionFailure(in, *checker, samples, res))
-      return finish(failure);
-  return finish(samples.failure);
+    failure = firstCollisionFailure(in, *checker, samples, res);
+  // The moving shapes over the same poses: a contact before the static one (or before the
+  // failing sample) wins; at the same time the static collision, earlier in the table.
+  if (std::optional<Failure> moving = firstMovingFailure(in, samples);
+      moving && (!failure || moving->at.t < failure->at.t))
+    failure = moving;
+  return finish(failure ? failure : samples.failure);
 }
 
 }  // namespace morphplan

@@ -42,8 +42,8 @@ struct VerificationOptions {
 struct VerificationResult {
   bool passed = false;
   /** The failed check's name, one of verificationCheckNames() (verification_checks.h):
-   *  "collision", "payload_collision", "max_vel", "max_acc", "max_radius_rate", "max_radius_acc",
-   *  "radius_range", "endpoint", "empty" (empty when passed). */
+   *  "collision", "payload_collision", "moving_obstacles", "max_vel", "max_acc", "max_radius_rate",
+   *  "max_radius_acc", "radius_range", "endpoint", "empty" (empty when passed). */
   std::string failedCheck;
   /** Time and position of the first failure. */
   double time = 0.0;
@@ -58,7 +58,9 @@ struct VerificationResult {
 };
 
 /** Verifies `trajectory` for `problem` with problem.collision.checker (whose shape carries the
- *  payload when the problem has one): the named checks of verification_checks.h in their
+ *  payload when the problem has one) and, when the scene has moving obstacles, the body against
+ *  them at every pose's scene time with a conservative sweep in time between the poses
+ *  (moving_obstacle_sweep.h): the named checks of verification_checks.h in their
  *  table's order, the collision checks through the grouped FCL search of
  *  grouped_collision_search.h (exact: the first colliding pose is the same as with one query
  *  per pose). */

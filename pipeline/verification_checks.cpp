@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/moving_obstacle_sweep.h"
 #include "pipeline/trajectory_verifier.h"
 
 namespace morphplan {
@@ -100,6 +101,8 @@ const std::vector<VerificationCheck>& verificationChecks() {
       // The payload first: a pose where both collide is reported as the payload's.
       {"payload_collision", payloadFree},
       {"collision", bodyFree},
+      // Body and payload against the moving shapes, swept in time between the poses.
+      {"moving_obstacles", firstMovingObstacleContact},
   };
   return checks;
 }

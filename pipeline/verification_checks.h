@@ -10,6 +10,7 @@
 
 #include "collision/fcl_checker.h"
 #include "core/trajectory.h"
+#include "pipeline/sweep_bound.h"
 #include "plugins/api/planning_problem.h"
 
 namespace morphplan {
@@ -46,19 +47,35 @@ using SampleCheckFn = bool (*)(const VerificationInput& input, const TrajectoryS
  *  shape colliding is their union) and names the part: false (with `detail`) when it collides. */
 using PoseCheckFn = bool (*)(const FclCollisionChecker& checker, const BodyPose& pose, std::string& detail);
 
+/** The poses the collision checks cleared, in time order (trajectory time), with the bound on how
+ *  far any body point moves from pose j to pose j + 1 (sweep_bound.h; 0 after the last). */
+struct CheckedPoses {
+  const std::vector<double>& times;
+  const std::vector<BodyPose>& poses;
+  const std::vector<double>& sweeps;
+  /** The body's reach for sweep bounds on finer intervals. */
+  SweptBody body;
+};
+
+/** Runs once on the checked poses against the scene's moving obstacles (at scene time
+ *  problem.startTimeS + t); the earliest failure, or nullopt. */
+using MovingCheckFn = std::optional<CheckFailure> (*)(const VerificationInput& input,
+                                                      const CheckedPoses& poses);
+
 /** One named check. */
 struct VerificationCheck {
   /** The `failedCheck` string. */
   const char* name;
   /** The check; its type says when it runs. */
-  std::variant<TrajectoryCheckFn, SampleCheckFn, PoseCheckFn> run;
+  std::variant<TrajectoryCheckFn, SampleCheckFn, PoseCheckFn, MovingCheckFn> run;
 };
 
 /** Every check in the order that decides which failure is reported: the whole-trajectory
  *  checks first (in table order), then along the samples the earliest failing sample, where a
- *  sample's checks (in table order) come before its pose's collision checks (in table order):
+ *  sample's checks (in table order) come before its pose's collision checks (in table order),
+ *  and a static collision before a moving-obstacle contact at the same time:
  *  "empty", "endpoint", "max_vel", "max_acc", "radius_range", "max_radius_rate",
- *  "max_radius_acc", "payload_collision", "collision". */
+ *  "max_radius_acc", "payload_collision", "collision", "moving_obstacles". */
 const std::vector<VerificationCheck>& verificationChecks();
 
 /** The names of verificationChecks(), in order. */

@@ -83,7 +83,7 @@ TEST(VerificationChecks, TheTableListsEveryCheckInReportingOrder) {
   EXPECT_EQ(
       verificationCheckNames(),
       (std::vector<std::string>{"empty", "endpoint", "max_vel", "max_acc", "radius_range", "max_radius_rate",
-                                "max_radius_acc", "payload_collision", "collision"}));
+                                "max_radius_acc", "payload_collision", "collision", "moving_obstacles"}));
   for (const VerificationCheck& check : verificationChecks()) {
     const bool hasFunction = std::visit([](auto fn) { return fn != nullptr; }, check.run);
     EXPECT_TRUE(hasFunction) << check.name;
@@ -125,6 +125,17 @@ TEST(VerificationChecks, EachCheckFailsOnATrajectoryViolatingIt) {
   const PlanningProblem carrying = problem(true);
   ASSERT_TRUE(carrying.payload.has_value());
   EXPECT_EQ(failedCheck(carrying, flight(carrying, 0.17, 0.17)), "payload_collision");
+  // A sphere crossing the flight line at y = 1, x = 3 when the robot is there (t = 10 s of the
+  // 20 s flight): free of the static map, caught by the moving-obstacle check.
+  auto moving = std::make_shared<Scene>(*lowBoxRoom());
+  DynamicObstacle crosser;
+  crosser.name = "crosser";
+  crosser.radius = 0.2;
+  crosser.motion.start = Eigen::Vector3d(3.0, 1.0 - 0.5 * 10.0, 1.2);
+  crosser.motion.velocity = Eigen::Vector3d(0.0, 0.5, 0.0);
+  moving->dynamicObstacles.push_back(crosser);
+  const PlanningProblem crossed = makePlanningProblem(moving, RobotModel::loadDefault(), PipelineConfig());
+  EXPECT_EQ(failedCheck(crossed, flight(crossed, 0.17, 0.17)), "moving_obstacles");
 }
 
 TEST(VerificationChecks, TheEarliestFailureAlongTheFlightIsReported) {
