@@ -13,6 +13,7 @@ const char* toString(PlanStatus status) {
     case PlanStatus::OptimizerFailed: return "optimizer_failed";
     case PlanStatus::VerificationFailed: return "verification_failed";
     case PlanStatus::Unreachable: return "unreachable";
+    case PlanStatus::DynamicUnsupported: return "dynamic_unsupported";
   }
   return "unknown";
 }

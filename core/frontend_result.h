@@ -18,6 +18,9 @@ enum class PlanStatus {
   VerificationFailed,
   /** Start and goal lie in disconnected free space (collision/reachability.h): no search ran. */
   Unreachable,
+  /** The scene has moving obstacles and the front-end cannot plan around them (it knows no
+   *  time): a named refusal instead of a silent static plan. */
+  DynamicUnsupported,
 };
 
 /** "success", "no_path", ... */

@@ -16,7 +16,7 @@ constexpr PlanStatus kStatuses[] = {PlanStatus::Success,          PlanStatus::No
                                     PlanStatus::Timeout,          PlanStatus::OutOfNodes,
                                     PlanStatus::StartInCollision, PlanStatus::GoalInCollision,
                                     PlanStatus::OptimizerFailed,  PlanStatus::VerificationFailed,
-                                    PlanStatus::Unreachable};
+                                    PlanStatus::Unreachable,      PlanStatus::DynamicUnsupported};
 
 /** A double as JSON; non-finite values become null (JSON has no NaN). */
 json number(double x) {

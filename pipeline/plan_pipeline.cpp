@@ -7,6 +7,7 @@
 #include "collision/distance_field.h"
 #include "core/errors.h"
 #include "pipeline/attempt_repair.h"
+#include "pipeline/frozen_obstacles.h"
 #include "pipeline/reachability_precheck.h"
 #include "pipeline/run_timings.h"
 
@@ -95,6 +96,20 @@ void startRecord(PlanRecord& rec, const PlanningProblem& problem, const Pipeline
   rec.payload = problem.payload;
   rec.yaw = yaw;
   rec.frontendOnly = options.frontendOnly;
+  if (options.ignoreDynamicObstacles) rec.pipeline["ignore_dynamic_obstacles"] = true;
+}
+
+/** The problem the ignore-motion baseline plans on: the moving obstacles frozen at the start
+ *  into the static map, the collision models rebuilt for it. */
+PlanningProblem frozenProblem(const PlanningProblem& problem, const PipelineConfig& cfg) {
+  PlanningProblem p = problem;
+  if (!problem.scene || problem.scene->dynamicObstacles.empty()) return p;
+  p.scene = freezeDynamicObstacles(problem.scene, problem.startTimeS);
+  BodyShape shape;
+  if (problem.collision.checker) shape = problem.collision.checker->shape();
+  p.collision =
+      buildCollisionModels(*p.scene, shape, problem.sampling, cfg.fieldMaxDistance, cfg.fieldMethod);
+  return p;
 }
 
 /** Reachability pre-check (issue #13 item 4), for every front-end and --frontend-only too: a
@@ -118,6 +133,15 @@ bool passReachabilityPrecheck(PlanRecord& rec, const std::string& frontendType,
 /** Runs the front-end into the record; false when the run ends here (failure or --frontend-only). */
 bool runFrontEnd(PlanRecord& rec, FrontEnd& frontEnd, const std::string& type, const PlanningProblem& problem,
                  const PipelineConfig& cfg, const PlanRunOptions& options) {
+  if (problem.scene && !problem.scene->dynamicObstacles.empty() && !frontEnd.handlesMovingObstacles()) {
+    rec.status = rec.frontend.status = PlanStatus::DynamicUnsupported;
+    rec.message = rec.frontend.message = "front-end " + type +
+                                         " does not handle moving obstacles and the scene has " +
+                                         std::to_string(problem.scene->dynamicObstacles.size());
+    rec.frontend.frontend = type;
+    rec.metrics["frontend_time_s"] = 0.0;
+    return false;
+  }
   PlanningProblem feProblem = problem;
   feProblem.timeBudgetS = std::min(problem.timeBudgetS, cfg.totalTimeBudgetS);
   if (options.verbose) std::cerr << "front-end " << type << " ...\n";
@@ -149,9 +173,11 @@ PlanningProblem attemptProblem(const PlanningProblem& problem, const PipelineCon
 /** Optimizer and verifier attempts under the retry policy; fills run and its record's status. */
 class AttemptLoop {
  public:
-  AttemptLoop(PlanRunResult& run, const PlanningProblem& problem, const PipelineConfig& cfg,
-              const PlanRunOptions& options, Clock::time_point t0, double yaw)
-      : run_(run), problem_(problem), cfg_(cfg), options_(options), t0_(t0) {
+  /** `problem` is what the optimizer plans on, `truth` what the verifier checks against (the
+   *  same but for the ignore-motion baseline). */
+  AttemptLoop(PlanRunResult& run, const PlanningProblem& problem, const PlanningProblem& truth,
+              const PipelineConfig& cfg, const PlanRunOptions& options, Clock::time_point t0, double yaw)
+      : run_(run), problem_(problem), truth_(truth), cfg_(cfg), options_(options), t0_(t0) {
     verification_ = options.verification;
     verification_.yaw = yaw;
   }
@@ -225,7 +251,7 @@ class AttemptLoop {
 
   Outcome verify() {
     PlanRecord& rec = run_.record;
-    run_.verification = verifyTrajectory(problem_, run_.optimizer.trajectory, verification_);
+    run_.verification = verifyTrajectory(truth_, run_.optimizer.trajectory, verification_);
     verifyTime_ += run_.verification.wallTimeS;
     if (options_.verbose)
       std::cerr << "verification: " << (run_.verification.passed ? "passed" : run_.verification.message)
@@ -240,12 +266,14 @@ class AttemptLoop {
     rec.status = PlanStatus::VerificationFailed;
     rec.message = "verification failed: " + run_.verification.message;
     const std::string& check = run_.verification.failedCheck;
-    return check == "collision" || check == "payload_collision" ? Outcome::Collided
-                                                                : Outcome::OtherCheckFailed;
+    return check == "collision" || check == "payload_collision" || check == "moving_obstacles"
+               ? Outcome::Collided
+               : Outcome::OtherCheckFailed;
   }
 
   PlanRunResult& run_;
   const PlanningProblem& problem_;
+  const PlanningProblem& truth_;
   const PipelineConfig& cfg_;
   const PlanRunOptions& options_;
   Clock::time_point t0_;
@@ -278,13 +306,14 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
   const MetricOptions metricOptions = metricOptionsFor(*stages.optimizer);
   startRecord(rec, problem, cfg, stages, options, metricOptions.yaw);
 
-  if (!passReachabilityPrecheck(rec, stages.frontendType, problem, options) ||
-      !runFrontEnd(rec, *stages.frontEnd, stages.frontendType, problem, cfg, options)) {
+  const PlanningProblem planned = options.ignoreDynamicObstacles ? frozenProblem(problem, cfg) : problem;
+  if (!passReachabilityPrecheck(rec, stages.frontendType, planned, options) ||
+      !runFrontEnd(rec, *stages.frontEnd, stages.frontendType, planned, cfg, options)) {
     rec.wallTimeS = secondsSince(t0);
     rec.timings = runTimings(problem, rec);
     return run;
   }
-  AttemptLoop attempts(run, problem, cfg, options, t0, metricOptions.yaw);
+  AttemptLoop attempts(run, planned, problem, cfg, options, t0, metricOptions.yaw);
   attempts.run(*stages.optimizer);
   if (rec.status == PlanStatus::Success) recordMetrics(rec, problem, metricOptions, options);
   rec.metrics["optimizer_time_s"] = attempts.optimizerTimeS();

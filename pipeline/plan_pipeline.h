@@ -28,6 +28,10 @@ struct PlanRunOptions {
   VerificationOptions verification;
   /** Progress lines on stderr. */
   bool verbose = false;
+  /** The ignore-motion baseline of issue 17: the front-end and optimizer plan on the scene's
+   *  moving obstacles frozen where they are at the start (pipeline/frozen_obstacles.h), the
+   *  verification checks the real motion. No effect on a scene without moving obstacles. */
+  bool ignoreDynamicObstacles = false;
 };
 
 /** Everything a run produced. */
@@ -43,9 +47,10 @@ struct PlanRunResult {
 };
 
 /** Runs the pipeline on a prepared problem (collision models built; its timeBudgetS is the
- *  front-end budget): build both plugins, front-end, optimizer and verification attempts under
- *  the pipeline's RetryPolicy (retry k asks the optimizer for a copy with its penalties raised
- *  by weight_factor^k), then the metrics with the optimizer's objective weights. */
+ *  front-end budget): build both plugins, refuse a front-end that does not handle the scene's
+ *  moving obstacles (PlanStatus::DynamicUnsupported, FrontEnd::handlesMovingObstacles), front-end, optimizer
+ * and verification attempts under the pipeline's RetryPolicy (retry k asks the optimizer for a copy with its
+ * penalties raised by weight_factor^k), then the metrics with the optimizer's objective weights. */
 PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& pipeline,
                               const PluginRegistry& registry, const PlanRunOptions& options = {});
 

@@ -110,4 +110,8 @@ Waypoint kinodynamicWaypoint(double t, const Eigen::Vector4d& p, const Eigen::Ve
   return w;
 }
 
+bool hasMovingObstacles(const PlanningProblem& problem) {
+  return problem.scene && !problem.scene->dynamicObstacles.empty();
+}
+
 }  // namespace morphplan

@@ -32,6 +32,10 @@ void seedOmpl(std::uint64_t seed);
 std::optional<double> resolveGoalRadius(const PlanningProblem& problem,
                                         const std::function<bool(double radius)>& freeAt);
 
+/** True when the problem's scene has moving obstacles (which a front-end that knows no time
+ *  must refuse with PlanStatus::DynamicUnsupported). */
+bool hasMovingObstacles(const PlanningProblem& problem);
+
 /** One front-end run: checks that the problem has its models (InputError naming the front-end
  *  otherwise), starts the clock, and fills the result's status, message and wall time. */
 class FrontEndRun {

@@ -214,6 +214,9 @@ OmplGeometricFrontEnd::OmplGeometricFrontEnd(OmplGeometricConfig config, std::st
 FrontEndResult OmplGeometricFrontEnd::plan(const PlanningProblem& problem) {
   FrontEndRun run(problem, name_);
   FrontEndResult& res = run.result();
+  if (hasMovingObstacles(problem))
+    return run.finish(PlanStatus::DynamicUnsupported,
+                      "this planner searches space only, not time; the scene has moving obstacles");
 
   seedOmpl(problem.seed);
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();

@@ -387,6 +387,10 @@ OmplSstFrontEnd::OmplSstFrontEnd(OmplSstConfig config, std::string name)
 FrontEndResult OmplSstFrontEnd::plan(const PlanningProblem& problem) {
   FrontEndRun run(problem, name_);
   FrontEndResult& res = run.result();
+  // SST's state has no time (it could gain one, its controls carry durations): refused for now.
+  if (hasMovingObstacles(problem))
+    return run.finish(PlanStatus::DynamicUnsupported,
+                      "this planner searches space only, not time; the scene has moving obstacles");
   const ShapeClearance& clr = *problem.collision.clearance;
   const double lo = problem.lowerRadius(), hi = problem.upperRadius();
   const SstContext ctx{problem, clr, BodyExtent::of(clr), lo, hi, hi - lo < 1e-9};

@@ -200,7 +200,8 @@ TEST_F(PlanRecordTest, StatusStringsAndExitCodes) {
       {PlanStatus::GoalInCollision, "goal_in_collision"},
       {PlanStatus::OptimizerFailed, "optimizer_failed"},
       {PlanStatus::VerificationFailed, "verification_failed"},
-      {PlanStatus::Unreachable, "unreachable"}};
+      {PlanStatus::Unreachable, "unreachable"},
+      {PlanStatus::DynamicUnsupported, "dynamic_unsupported"}};
   for (const auto& [status, text] : all) {
     EXPECT_EQ(toString(status), text);
     EXPECT_EQ(parsePlanStatus(text, "x"), status);
