@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "bench/collision_bench.h"
+#include "bench/dynamic_bench.h"
 #include "bench/figure8_bench.h"
 #include "bench/frontends_bench.h"
 #include "bench/maps_bench.h"
@@ -88,6 +89,7 @@ std::vector<BenchFile> mergeBenchOutputs(const std::vector<std::string>& dirs) {
   if (bench == "figure8") return mergeFigure8Bench(shards);
   if (bench == "collision") return mergeCollisionBench(shards);
   if (bench == "maps") return mergeMapsBench(shards);
+  if (bench == "dynamic") return mergeDynamicBench(shards);
   throw InputError(dirs.front(), "unknown bench '" + bench + "'");
 }
 
