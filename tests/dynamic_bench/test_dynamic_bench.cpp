@@ -85,9 +85,13 @@ TEST(DynamicBench, EverySpeedAndVariantHasARowAndTheBaselineRuns) {
     EXPECT_NE(baseline.status, "dynamic_unsupported");  // the frozen scene is static
     // A verified success never collides in the re-check.
     for (const DynamicVariantRun& v : s.variants)
-      if (v.success) EXPECT_FALSE(v.trueCollision) << v.status;
+      if (v.success) {
+        EXPECT_FALSE(v.trueCollision) << v.status;
+      }
     // A baseline trajectory the re-check finds colliding was refused by the verifier.
-    if (baseline.trueCollision) EXPECT_FALSE(baseline.success);
+    if (baseline.trueCollision) {
+      EXPECT_FALSE(baseline.success);
+    }
   }
   const std::vector<DynamicRow> rows = dynamicRows(runs);
   ASSERT_EQ(rows.size(), 4u);
@@ -106,7 +110,8 @@ TEST(DynamicBench, EverySpeedAndVariantHasARowAndTheBaselineRuns) {
     DynamicBenchOptions part = o;
     part.shard = Shard{i, 2};
     dirs.push_back(test::scratchDir("dynamic_shard_" + std::to_string(i)));
-    test::writeBytes(dirs.back() + "/" + kShardFileName, shardFileText(dynamicShardFile(part, runDynamicBench(part))));
+    test::writeBytes(dirs.back() + "/" + kShardFileName,
+                     shardFileText(dynamicShardFile(part, runDynamicBench(part))));
   }
   const std::vector<BenchFile> merged = mergeBenchOutputs(dirs);
   std::string runsCsv;
@@ -115,7 +120,8 @@ TEST(DynamicBench, EverySpeedAndVariantHasARowAndTheBaselineRuns) {
   // Header plus 2 scenes x 2 variants, with the statuses of the unsharded run.
   EXPECT_EQ(std::count(runsCsv.begin(), runsCsv.end(), '\n'), 1 + 2 * 2);
   for (const DynamicSceneRun& s : runs.scenes)
-    for (const DynamicVariantRun& v : s.variants) EXPECT_NE(runsCsv.find("," + v.status + ","), std::string::npos);
+    for (const DynamicVariantRun& v : s.variants)
+      EXPECT_NE(runsCsv.find("," + v.status + ","), std::string::npos);
 }
 
 TEST(DynamicBench, BadOptionsAreInputErrors) {

@@ -78,7 +78,7 @@ TEST_P(DynamicSupport, EveryFrontEndHandlesMovingObstaclesOrSaysSo) {
 INSTANTIATE_TEST_SUITE_P(Registered, DynamicSupport,
                          ::testing::ValuesIn(makeBuiltinRegistry().frontEndNames()));
 
-TEST(DynamicSupport, OmplFrontEndsCalledDirectlyRefuseMovingObstacles) {
+TEST(MovingObstacleSupport, OmplFrontEndsCalledDirectlyRefuseMovingObstacles) {
   const PluginRegistry registry = makeBuiltinRegistry();
   const PlanningProblem problem =
       test::makeProblem(crossingScene(), test::shippedPipeline("shape_adaptive.yaml"));
@@ -93,7 +93,7 @@ TEST(DynamicSupport, OmplFrontEndsCalledDirectlyRefuseMovingObstacles) {
   EXPECT_GE(ompl, 8);
 }
 
-TEST(DynamicSupport, FreezingPutsTheObstaclesIntoTheStaticMap) {
+TEST(MovingObstacleSupport, FreezingPutsTheObstaclesIntoTheStaticMap) {
   const ScenePtr scene = crossingScene();
   const ScenePtr frozen = freezeDynamicObstacles(scene, 2.0);
   EXPECT_TRUE(frozen->dynamicObstacles.empty());
@@ -108,7 +108,7 @@ TEST(DynamicSupport, FreezingPutsTheObstaclesIntoTheStaticMap) {
   EXPECT_EQ(freezeDynamicObstacles(open, 0.0), open);
 }
 
-TEST(DynamicSupport, TheIgnoreMotionBaselineIsVerifiedAgainstTheRealMotion) {
+TEST(MovingObstacleSupport, TheIgnoreMotionBaselineIsVerifiedAgainstTheRealMotion) {
   // Frozen at t = 0 the gate is far outside the room: the baseline plans straight through
   // x = 3, and the verification against the moving gate refuses every such trajectory.
   const PlanRunResult baseline = plan(closingGateScene(), "kinodynamic_astar", true);
