@@ -17,6 +17,9 @@ class KinodynamicAStar : public FrontEnd {
   /** @param name registered name reported in results. */
   explicit KinodynamicAStar(KinodynamicAStarConfig config, std::string name = "kinodynamic_astar");
   FrontEndResult plan(const PlanningProblem& problem) override;
+  /** True: the search carries time in its nodes and checks every primitive against the moving
+   *  obstacles at the times it is flown (astar_time_checker.h). */
+  bool handlesMovingObstacles() const override { return true; }
   /** The configuration. */
   const KinodynamicAStarConfig& config() const { return config_; }
 
