@@ -45,6 +45,10 @@ double PlanningProblem::upperRadius() const {
   return robot->maxRadius();
 }
 
+bool PlanningProblem::holdsStartState() const {
+  return stitchedStart || !startAcceleration.isZero(0.0) || !startJerk.isZero(0.0) || startRadiusRate != 0.0;
+}
+
 CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape, const BodySampling& sampling,
                                      double maxDistance, EdtMethod method,
                                      const std::optional<std::string>& cacheDir) {
@@ -64,6 +68,8 @@ CollisionModels buildCollisionModels(const Scene& scene, const BodyShape& shape,
   const auto t2 = Clock::now();
   models.checker = std::make_shared<FclCollisionChecker>(scene, shape);
   const auto t3 = Clock::now();
+  if (!scene.dynamicObstacles.empty())
+    models.moving = std::make_shared<MovingObstacleSet>(scene.dynamicObstacles, shape);
   models.buildTimes.fieldS = seconds(t0, t1);
   models.buildTimes.fclTreeS = seconds(t2, t3);
   return models;

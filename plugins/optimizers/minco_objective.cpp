@@ -1,12 +1,14 @@
 #include "plugins/optimizers/minco_objective.h"
 
+#include "plugins/optimizers/moving_safety.h"
 #include "plugins/optimizers/polynomial_extrema.h"
 #include "plugins/optimizers/time_map.h"
 
 namespace morphplan {
 
 MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head,
-                               const Minco4::BoundaryState& tail, int pieces)
+                               const Minco4::BoundaryState& tail, int pieces,
+                               const std::optional<Eigen::RowVector4d>& headJerk)
     : settings_(std::move(settings)),
       pieces_(pieces),
       radiusFree_(settings_.penalty.radiusFree),
@@ -17,7 +19,13 @@ MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::Boundar
     h.col(3) << heldRadius_, 0.0, 0.0;
     t.col(3) << heldRadius_, 0.0, 0.0;
   }
-  minco_.setConditions(h, t, pieces_);
+  if (headJerk) {
+    Eigen::RowVector4d j = *headJerk;
+    if (!radiusFree_) j(3) = 0.0;
+    minco_.setConditions(h, j, t, pieces_);
+  } else {
+    minco_.setConditions(h, t, pieces_);
+  }
   waypoints_.setZero(4, pieces_ - 1);
   durations_.setOnes(pieces_);
 }
@@ -202,6 +210,9 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
     partialCoeffs_.middleRows<6>(6 * i) += gc;
     partialTimes_(i) += gT;
   }
+  if (settings_.moving)
+    cost += addMovingSafety(settings_.penalty, *settings_.moving, settings_.startTimeS, coeffs, durations_, K,
+                            partialCoeffs_, partialTimes_, samples);
   if (breakdown) {
     breakdown->positionEnergy = settings_.positionEnergyWeight * energyColumns.head<3>().sum();
     breakdown->radiusEnergy = settings_.radiusEnergyWeight * energyColumns(3);

@@ -4,8 +4,10 @@
 // SORR integrated with trapezoid weights; variables are the unconstrained time variables tau
 // (one per piece), the interior positions and, when the radius is free, the interior radii.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
+#include "collision/moving_obstacles.h"
 #include "core/trajectory.h"
 #include "plugins/optimizers/minco.h"
 #include "plugins/optimizers/penalty_terms.h"
@@ -26,6 +28,11 @@ struct ObjectiveSettings {
    *  is zero, so L-BFGS never moves them (its directions are built from gradient differences
    *  and steps, both zero in those coordinates). */
   std::vector<int> pinnedWaypoints;
+  /** The scene's moving obstacles (null: none), sampled at each sample's scene time
+   *  startTimeS + (time along the trajectory) by the same safety penalty (moving_safety.h). */
+  const MovingObstacleSet* moving = nullptr;
+  /** Scene time of the trajectory's start, s. */
+  double startTimeS = 0.0;
 };
 
 /** Cost split for reporting. */
@@ -38,9 +45,11 @@ struct ObjectiveBreakdown {
 /** J(x) with its analytic gradient. */
 class MincoObjective {
  public:
-  /** @param head, tail boundary states (rows p, v, a; columns x, y, z, r); @param pieces M. */
+  /** @param head, tail boundary states (rows p, v, a; columns x, y, z, r); @param pieces M;
+   *  @param headJerk when set, the head jerk is fixed too (Minco4's C^3 first joint; M >= 2). */
   MincoObjective(ObjectiveSettings settings, const Minco4::BoundaryState& head,
-                 const Minco4::BoundaryState& tail, int pieces);
+                 const Minco4::BoundaryState& tail, int pieces,
+                 const std::optional<Eigen::RowVector4d>& headJerk = std::nullopt);
 
   /** Number of variables: M + 3 (M - 1), plus M - 1 when the radius is free. */
   int dimension() const;
