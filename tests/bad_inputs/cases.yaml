@@ -20,7 +20,7 @@ fixtures:
     optimizer: {type: minco_shape_adaptive}
 cases:
   # ---- command line itself
-  - {name: unknown_command, args: [fly], stderr: "fly"}
+  - {name: unknown_command, args: [teleport], stderr: "teleport"}
   - {name: no_command, args: [], stderr: "error: "}
   - {name: scene_no_subcommand, args: [scene], stderr: "error: "}
   # ---- scene generate
