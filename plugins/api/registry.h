@@ -70,8 +70,10 @@ class PluginRegistry {
 /** The C entry point every plugin library exports:
  *  `extern "C" int morphplan_register_plugins(morphplan::PluginRegistry* registry, int apiVersion)`.
  *  It returns 0 on success. apiVersion is MORPHPLAN_PLUGIN_API_VERSION of the host; a plugin
- *  built against another version should return non-zero. */
-#define MORPHPLAN_PLUGIN_API_VERSION 1
+ *  built against another version should return non-zero. Version 2: PlanningProblem's stitched
+ *  start and scene time, CollisionModels::moving, FrontEnd::handlesMovingObstacles and
+ *  Controller::replaceReference (a plugin built against version 1 has another class layout). */
+#define MORPHPLAN_PLUGIN_API_VERSION 2
 extern "C" {
 typedef int (*morphplan_register_plugins_fn)(morphplan::PluginRegistry* registry, int apiVersion);
 }
