@@ -197,35 +197,14 @@ void DistanceField::openCache(const std::string& dir) {
 
 void DistanceField::computeWhole() {
   Lazy& z = *lazy_;
-  const int edge = 1 << shift_;
   for (std::size_t t = 0; t < tileTotal_; ++t) {
     if (table_[t].load(std::memory_order_relaxed)) continue;
     z.owned[t].reset(new float[z.tileFloats]);  // filled next
     std::fill(z.owned[t].get(), z.owned[t].get() + z.tileFloats, static_cast<float>(maxDistance_));
   }
   // Every voxel is written to its own tile and, on a tile's low face, to the apron of the
-  // tiles below (up to 8 copies at a corner).
-  const auto store = [&](int x, int y, int zz, float value) {
-    int tx[2], lx[2], ty[2], ly[2], tz[2], lz[2];
-    const auto owners = [&](int v, int* tv, int* lv) {
-      tv[0] = v >> shift_;
-      lv[0] = v & mask_;
-      if (lv[0] == 0 && v > 0) {
-        tv[1] = tv[0] - 1;
-        lv[1] = edge;
-        return 2;
-      }
-      return 1;
-    };
-    const int nx = owners(x, tx, lx), ny = owners(y, ty, ly), nz = owners(zz, tz, lz);
-    for (int a = 0; a < nx; ++a)
-      for (int b = 0; b < ny; ++b)
-        for (int c = 0; c < nz; ++c) {
-          float* tile =
-              z.owned[(static_cast<std::size_t>(tx[a]) * tiles_.y() + ty[b]) * tiles_.z() + tz[c]].get();
-          if (tile) tile[lx[a] * strideX_ + ly[b] * strideY_ + lz[c]] = value;
-        }
-  };
+  // tiles below (up to 8 copies at a corner): the incremental update's store.
+  const auto store = [this](int x, int y, int zz, float value) { storeUpdated(x, y, zz, value); };
   if (occupiedCount_ > 0) {
     VoxelBox all;
     all.dims = dims_;
