@@ -1,36 +1,22 @@
 // `morphplan check` and `morphplan bench collision` through the built executable.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "collision_test_util.h"
+#include "tests/factory/cli.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-};
+using morphplan::test::CliRun;
 
 CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(MORPHPLAN_CLI_PATH) + " " + args + " 2>/dev/null";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args);
 }
 
 double value(const std::string& out, const std::string& key) {
@@ -55,29 +41,29 @@ class CollisionCommands : public ::testing::Test {
 TEST_F(CollisionCommands, CheckExitCodesFollowTheVerdict) {
   const std::string map = "--scene " + morphplan::test::geb079Path();
   const CliRun open = run("check " + map + " --position 10,0,1.2 --radius 0.15");
-  EXPECT_EQ(open.exitCode, 0) << open.out;
+  EXPECT_EQ(open.code, 0) << open.out;
   EXPECT_NE(open.out.find("verdict free"), std::string::npos);
   EXPECT_GT(value(open.out, "clearance_m"), 0.2);
   EXPECT_EQ(value(open.out, "sample_points"), 48);
 
   const CliRun wall = run("check " + map + " --position -2.52,-6.92,1.16 --radius 0.15 --cap-rings 3");
-  EXPECT_EQ(wall.exitCode, 1) << wall.out;
+  EXPECT_EQ(wall.code, 1) << wall.out;
   EXPECT_NE(wall.out.find("fcl_collision yes"), std::string::npos);
   EXPECT_LT(value(wall.out, "clearance_m"), 0.0);
 
   // A position outside the map is bad input (issue: out-of-bounds positions are errors).
   const CliRun out = run("check " + map + " --position 40,0,1.2 --radius 0.15");
-  EXPECT_EQ(out.exitCode, 2) << out.out;
+  EXPECT_EQ(out.code, 2) << out.out;
 }
 
 TEST_F(CollisionCommands, CheckRejectsBadInput) {
   const std::string map = "--scene " + morphplan::test::geb079Path();
-  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.3").exitCode, 2);
-  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.1").exitCode, 2);
-  EXPECT_EQ(run("check " + map + " --position 10,0 --radius 0.15").exitCode, 2);
-  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.15 --roll nan").exitCode, 2);
-  EXPECT_EQ(run("check --scene /nonexistent.bt --position 10,0,1.2 --radius 0.15").exitCode, 2);
-  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.15 --n-theta 2").exitCode, 2);
+  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.3").code, 2);
+  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.1").code, 2);
+  EXPECT_EQ(run("check " + map + " --position 10,0 --radius 0.15").code, 2);
+  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.15 --roll nan").code, 2);
+  EXPECT_EQ(run("check --scene /nonexistent.bt --position 10,0,1.2 --radius 0.15").code, 2);
+  EXPECT_EQ(run("check " + map + " --position 10,0,1.2 --radius 0.15 --n-theta 2").code, 2);
 }
 
 TEST_F(CollisionCommands, PayloadChangesTheCheck) {
@@ -93,7 +79,7 @@ TEST_F(CollisionCommands, BenchWritesCsvAndMarkdown) {
   const fs::path dir =
       fs::temp_directory_path() / ("morphplan_bench_collision_" + std::to_string(::getpid()));
   const CliRun r = run("bench collision --samples 60 --n-theta 8,16 --n-l 2 --seed 3 --out " + dir.string());
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream csv(dir / "collision.csv");
   std::string line;
   int lines = 0;
@@ -101,8 +87,8 @@ TEST_F(CollisionCommands, BenchWritesCsvAndMarkdown) {
   EXPECT_EQ(lines, 3);  // header + two resolutions
   EXPECT_TRUE(fs::exists(dir / "collision.md"));
   EXPECT_NE(r.out.find("| 16 | 2 | 48 |"), std::string::npos) << r.out;
-  EXPECT_EQ(run("bench collision --samples 10 --n-theta 2 --out " + dir.string()).exitCode, 2);
-  EXPECT_EQ(run("bench collision --samples 10 --payload sphere --out " + dir.string()).exitCode, 2);
+  EXPECT_EQ(run("bench collision --samples 10 --n-theta 2 --out " + dir.string()).code, 2);
+  EXPECT_EQ(run("bench collision --samples 10 --payload sphere --out " + dir.string()).code, 2);
   fs::remove_all(dir);
 }
 

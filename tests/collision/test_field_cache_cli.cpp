@@ -1,34 +1,24 @@
 // The cache through `morphplan plan`: the plan is byte-identical cold, warm and without a
 // cache (wall times aside), and a --cache that is a file is one error line and exit 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
 
 #include "collision_test_util.h"
+#include "tests/factory/cli.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string err;
-};
+using morphplan::test::CliRun;
 
-// Runs `[env] morphplan args`, stderr to errFile.
-CliRun runCli(const std::string& args, const std::string& errFile, const std::string& env = "") {
-  CliRun r;
-  const std::string cmd = (env.empty() ? "env -u MORPHPLAN_CACHE_DIR " : "env " + env + " ") +
-                          MORPHPLAN_CLI_PATH + " " + args + " >/dev/null 2>" + errFile;
-  const int status = std::system(cmd.c_str());
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = morphplan::test::readBytes(errFile);
-  return r;
+// Runs `morphplan args` with the user's MORPHPLAN_CACHE_DIR unset, or with `env` set instead.
+CliRun runPlan(const std::string& args, const std::string& env = "") {
+  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args,
+                                 env.empty() ? "env -u MORPHPLAN_CACHE_DIR" : "env " + env);
 }
 
 // The plan JSON without the wall-clock entries ("..._time_s": number).
@@ -53,22 +43,18 @@ class PlanCache : public ::testing::Test {
 TEST_F(PlanCache, PlanIsIdenticalWithAndWithoutTheCache) {
   const std::string scene = morphplan::test::sourcePath("configs/scenes/geb079_demo.yaml");
   // The default pipeline with budgets no loaded machine reaches, so the clock never decides.
-  std::string yaml =
-      morphplan::test::readBytes(morphplan::test::sourcePath("configs/pipelines/default.yaml"));
-  yaml = std::regex_replace(yaml, std::regex("time_budget_s: \\{[^}]*\\}"),
-                            "time_budget_s: {frontend: 60.0, optimizer: 60.0, total: 180.0}");
-  ASSERT_NE(yaml.find("frontend: 60.0"), std::string::npos);
-  const std::string pipeline = dir_ + "/default_unhurried.yaml";
-  morphplan::test::writeBytes(pipeline, yaml);
+  const std::string pipeline =
+      morphplan::test::writeUnhurriedPipeline("default.yaml", dir_ + "/default_unhurried.yaml");
+  ASSERT_FALSE(pipeline.empty());
   const std::string base = "plan --scene " + scene + " --pipeline " + pipeline + " --seed 3 --out ";
   const std::string cache = dir_ + "/cache";
-  ASSERT_EQ(runCli(base + dir_ + "/none.json", dir_ + "/none.err").exitCode, 0);
-  ASSERT_EQ(runCli(base + dir_ + "/cold.json --cache " + cache, dir_ + "/cold.err").exitCode, 0);
+  ASSERT_EQ(runPlan(base + dir_ + "/none.json").code, 0);
+  ASSERT_EQ(runPlan(base + dir_ + "/cold.json --cache " + cache).code, 0);
   ASSERT_TRUE(fs::is_directory(cache));
   ASSERT_FALSE(fs::is_empty(cache));
   // The environment variable names the same folder: this run reads the file the cold one wrote.
-  const CliRun warm = runCli(base + dir_ + "/warm.json", dir_ + "/warm.err", "MORPHPLAN_CACHE_DIR=" + cache);
-  ASSERT_EQ(warm.exitCode, 0);
+  const CliRun warm = runPlan(base + dir_ + "/warm.json", "MORPHPLAN_CACHE_DIR=" + cache);
+  ASSERT_EQ(warm.code, 0);
   EXPECT_EQ(warm.err.find("warning"), std::string::npos) << warm.err;
   const std::string none = withoutTimes(morphplan::test::readBytes(dir_ + "/none.json"));
   ASSERT_GT(none.size(), 1000u);
@@ -82,11 +68,11 @@ TEST_F(PlanCache, CacheThatIsAFileIsOneErrorLineAndExit2) {
   const std::string scene = morphplan::test::sourcePath("configs/scenes/geb079_demo.yaml");
   const std::string pipeline = morphplan::test::sourcePath("configs/pipelines/default.yaml");
   const std::string base = "plan --scene " + scene + " --pipeline " + pipeline + " --out " + dir_ + "/p.json";
-  const CliRun r = runCli(base + " --cache " + file, dir_ + "/p.err");
-  EXPECT_EQ(r.exitCode, 2);
+  const CliRun r = runPlan(base + " --cache " + file);
+  EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "error: --cache: " + file + " is a file, not a folder\n");
-  const CliRun e = runCli(base, dir_ + "/e.err", "MORPHPLAN_CACHE_DIR=" + file);
-  EXPECT_EQ(e.exitCode, 2);
+  const CliRun e = runPlan(base, "MORPHPLAN_CACHE_DIR=" + file);
+  EXPECT_EQ(e.code, 2);
   EXPECT_EQ(e.err, "error: MORPHPLAN_CACHE_DIR: " + file + " is a file, not a folder\n");
   EXPECT_FALSE(fs::exists(dir_ + "/p.json"));
 }

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "bench/figure8_bench.h"
 #include "core/plan_record.h"
 #include "core/robot_model.h"
+#include "tests/factory/cli.h"
 
 using namespace morphplan;
 
@@ -20,24 +20,10 @@ namespace {
 // must not share stdout.txt (regression: a sanitizer run read another test's output).
 const std::string kDir = std::string(MORPHPLAN_BINARY_DIR) + "/test_control_cli_" + std::to_string(getpid());
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using morphplan::test::CliRun;
 
 CliRun run(const std::string& args) {
-  std::system(("mkdir -p " + kDir).c_str());
-  const std::string outFile = kDir + "/stdout.txt";
-  const std::string cmd =
-      std::string(MORPHPLAN_CLI_PATH) + " " + args + " > " + outFile + " 2> " + kDir + "/stderr.txt";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(outFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.out = ss.str();
-  return r;
+  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args);
 }
 
 std::string writePlan(const std::string& name) {
@@ -119,9 +105,7 @@ TEST(TrackCli, BadOnboardKeyIsExitTwoNamingTheKey) {
           writeFile("bad_onboard.yaml", "accelerometer_bias: {random_walk_mps2_per_sqrt_s: -1}\n") +
           " --out " + kDir + "/onboard.csv");
   EXPECT_EQ(r.code, 2);
-  std::ifstream err(kDir + "/stderr.txt");
-  std::string line;
-  std::getline(err, line);
+  const std::string line = r.err.substr(0, r.err.find('\n'));
   EXPECT_EQ(line.rfind("error: ", 0), 0u) << line;
   EXPECT_NE(line.find("accelerometer_bias.random_walk_mps2_per_sqrt_s"), std::string::npos) << line;
 }

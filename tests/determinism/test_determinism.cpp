@@ -6,6 +6,7 @@
 
 #include "pipeline/builtin_plugins.h"
 #include "tests/determinism/cli_runner.h"
+#include "tests/factory/files.h"
 
 namespace {
 
@@ -58,16 +59,8 @@ void writeText(const fs::path& path, const std::string& text) {
 /** Copies a shipped pipeline with generous budgets: a stage that stops on the clock gives a
  *  timing-dependent answer by design, so determinism is checked where work, not time, ends it. */
 void writeGenerousPipeline(const std::string& shippedName, const fs::path& out) {
-  std::istringstream in(readFile(fs::path(MORPHPLAN_SOURCE_DIR) / "configs" / "pipelines" / shippedName));
-  std::string text;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("time_budget_s:", 0) == 0)
-      line = "time_budget_s: {frontend: 30.0, optimizer: 20.0, total: 60.0}";
-    text += line + "\n";
-  }
-  ASSERT_NE(text.find("time_budget_s: {frontend: 30.0"), std::string::npos)
+  ASSERT_FALSE(morphplan::test::writeUnhurriedPipeline(shippedName, out.string()).empty())
       << shippedName << " has no time_budget_s line";
-  writeText(out, text);
 }
 
 /** Plans twice with the same seed and expects the same JSON minus timing; returns the first. */

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace morphplan::test {
@@ -24,6 +25,16 @@ std::string readBytes(const std::string& path) {
 void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << bytes;
+}
+
+std::string writeUnhurriedPipeline(const std::string& shippedName, const std::string& outPath) {
+  const std::string yaml = readBytes(sourcePath("configs/pipelines/" + shippedName));
+  static const std::regex budgets("time_budget_s: \\{[^}]*\\}");
+  if (std::distance(std::sregex_iterator(yaml.begin(), yaml.end(), budgets), std::sregex_iterator()) != 1)
+    return "";
+  writeBytes(outPath, std::regex_replace(yaml, budgets,
+                                         "time_budget_s: {frontend: 60.0, optimizer: 60.0, total: 180.0}"));
+  return outPath;
 }
 
 std::string scratchDir(const std::string& name) {

@@ -189,7 +189,11 @@ TEST(PlanPipeline, MaxSizeHoldsTheRadius) {
 
 TEST(GraspTransport, PostGraspPlanWithPayloadVerifies) {
   const ScenePtr scene = std::make_shared<Scene>(generateScene("grasp_transport", 1));
-  const PipelineConfig cfg = test::shippedPipeline("grasp_transport.yaml");
+  PipelineConfig cfg = test::shippedPipeline("grasp_transport.yaml");
+  // Budgets no loaded machine reaches: the test is about the payload, not the clock
+  // (regression: under load the 3 s total ran out in the 0.02 m field build).
+  cfg.frontendTimeBudgetS = cfg.optimizerTimeBudgetS = 60.0;
+  cfg.totalTimeBudgetS = 180.0;
   ASSERT_TRUE(cfg.usePayload);
   ASSERT_EQ(cfg.radiusMode, RadiusMode::Fixed);
   PluginRegistry registry = makeBuiltinRegistry();

@@ -1,15 +1,16 @@
 // `morphplan plan` exit codes and outputs (docs/CONTRACT.md): 0 success, 1 no verified solution
 // (JSON still written), 2 bad input (one error line, no output file).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "tests/factory/cli.h"
+#include "tests/factory/files.h"
 
 namespace {
 
@@ -18,10 +19,7 @@ namespace fs = std::filesystem;
 const std::string kCli = MORPHPLAN_CLI_PATH;
 const std::string kPipelines = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/";
 
-struct CliRun {
-  int code;
-  std::string err;
-};
+using morphplan::test::CliRun;
 
 fs::path workDir() {
   static fs::path dir = [] {
@@ -34,13 +32,15 @@ fs::path workDir() {
 }
 
 CliRun run(const std::string& args) {
-  const fs::path errFile = workDir() / "stderr.txt";
-  const std::string cmd = "'" + kCli + "' " + args + " > /dev/null 2> '" + errFile.string() + "'";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  return morphplan::test::runCli(kCli, args);
+}
+
+// grasp_transport.yaml with budgets no loaded machine reaches (tests/factory/files.h): these
+// tests check outputs, not the clock (regression: a loaded machine timed the plan out).
+std::string unhurriedGraspPipeline() {
+  static const std::string path = morphplan::test::writeUnhurriedPipeline(
+      "grasp_transport.yaml", (workDir() / "grasp_transport_unhurried.yaml").string());
+  return path;
 }
 
 std::string graspScene() {
@@ -61,8 +61,8 @@ nlohmann::json readJson(const fs::path& p) {
 TEST(PlanCli, SuccessWritesAVerifiedPlanAndCsv) {
   const fs::path out = workDir() / "ok.json", csv = workDir() / "ok.csv";
   fs::remove(out);
-  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                       "grasp_transport.yaml' --out '" + out.string() + "' --csv '" + csv.string() + "'");
+  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + unhurriedGraspPipeline() +
+                       "' --out '" + out.string() + "' --csv '" + csv.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = readJson(out);
   EXPECT_EQ(j["status"], "success");
@@ -81,8 +81,8 @@ TEST(PlanCli, SuccessWritesAVerifiedPlanAndCsv) {
 
 TEST(PlanCli, FrontendOnlyWritesTheFrontEndPath) {
   const fs::path out = workDir() / "fe.json";
-  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                       "grasp_transport.yaml' --frontend-only --out '" + out.string() + "'");
+  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + unhurriedGraspPipeline() +
+                       "' --frontend-only --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = readJson(out);
   EXPECT_EQ(j["status"], "success");

@@ -1,11 +1,9 @@
 // `plan --timings` and what the plan JSON records of the run: the wall time per stage and the
 // start and goal used (docs/CONTRACT.md, "Plan JSON").
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,20 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/factory/cli.h"
 #include "tests/factory/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPipelines = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/";
 const std::vector<std::string> kStages = {"read",     "octree",    "field",        "fcl_tree", "reachability",
                                           "frontend", "optimizer", "verification", "write",    "total"};
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using morphplan::test::CliRun;
 
 fs::path workDir() {
   static fs::path dir = [] {
@@ -37,17 +32,16 @@ fs::path workDir() {
   return dir;
 }
 
-// The file's bytes (tests/factory/files.h).
-std::string slurp(const fs::path& p) {
-  return morphplan::test::readBytes(p.string());
+CliRun run(const std::string& args) {
+  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args);
 }
 
-CliRun run(const std::string& args) {
-  const fs::path out = workDir() / "stdout.txt", err = workDir() / "stderr.txt";
-  const std::string cmd = std::string("'") + MORPHPLAN_CLI_PATH + "' " + args + " > '" + out.string() +
-                          "' 2> '" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+// grasp_transport.yaml with budgets no loaded machine reaches (tests/factory/files.h): these
+// tests check outputs, not the clock (regression: a loaded machine timed the plan out).
+std::string unhurriedGraspPipeline() {
+  static const std::string path = morphplan::test::writeUnhurriedPipeline(
+      "grasp_transport.yaml", (workDir() / "grasp_transport_unhurried.yaml").string());
+  return path;
 }
 
 std::string graspScene() {
@@ -69,8 +63,8 @@ std::vector<double> vec3(const std::string& text) {
 
 TEST(PlanTimings, EveryStageIsPrintedAfterTheStatusAndTheStagesFitInTheTotal) {
   const fs::path out = workDir() / "timed.json";
-  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                       "grasp_transport.yaml' --timings --out '" + out.string() + "'");
+  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + unhurriedGraspPipeline() +
+                       "' --timings --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   std::stringstream lines(r.out);
   std::vector<std::string> names;
@@ -113,8 +107,8 @@ TEST(PlanTimings, EveryStageIsPrintedAfterTheStatusAndTheStagesFitInTheTotal) {
 
 TEST(PlanTimings, WithoutTheFlagNoTimingLines) {
   const fs::path out = workDir() / "untimed.json";
-  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + kPipelines +
-                       "grasp_transport.yaml' --frontend-only --out '" + out.string() + "'");
+  const CliRun r = run("plan --scene '" + graspScene() + "' --pipeline '" + unhurriedGraspPipeline() +
+                       "' --frontend-only --out '" + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.find("timing "), std::string::npos) << r.out;
 }
@@ -135,8 +129,8 @@ TEST(PlanTimings, SceneBlockRecordsTheStartAndGoalUsed) {
   for (const auto& [path, extra] :
        {std::pair{fromScene, std::string()},
         std::pair{given, " --start " + startText.str() + " --goal " + goalText.str()}}) {
-    const CliRun r = run("plan --scene " + scene + " --pipeline '" + kPipelines +
-                         "grasp_transport.yaml' --frontend-only --out '" + path.string() + "'" + extra);
+    const CliRun r = run("plan --scene " + scene + " --pipeline '" + unhurriedGraspPipeline() +
+                         "' --frontend-only --out '" + path.string() + "'" + extra);
     ASSERT_EQ(r.code, 0) << r.err;
   }
   std::ifstream a(fromScene), b(given);

@@ -1,63 +1,36 @@
 // `morphplan scene generate|info` run as a real process: exit codes, outputs and the one-line
 // `error: <where>: <what>` messages of the contract.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/factory/cli.h"
+#include "tests/factory/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using morphplan::test::CliRun;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return morphplan::test::readBytes(p.string());
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return morphplan::test::scratchDir("cli_" + name);
 }
 
 CliRun run(const std::string& args) {
-  static int counter = 0;
-  // One directory per test process: ctest runs the tests of this file as parallel processes,
-  // each counting from 0 (regression: one test read another's out0.txt).
-  const fs::path dir =
-      fs::path(MORPHPLAN_BINARY_DIR) / "test_scratch" / ("cli_io_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / ("out" + std::to_string(counter) + ".txt");
-  const fs::path err = dir / ("err" + std::to_string(counter++) + ".txt");
-  const std::string cmd = std::string("'") + MORPHPLAN_CLI_PATH + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args);
 }
 
 // The contract's bad-input form: exactly one line "error: <where>: <what>".
 void expectOneLineError(const CliRun& r, const std::string& prefix) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("error: " + prefix, 0), 0u) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
+  const std::string problem = morphplan::test::oneLineErrorProblem(r, prefix);
+  EXPECT_TRUE(problem.empty()) << problem;
 }
 
 TEST(SceneCli, GenerateWritesYamlAndBtAndIsByteStable) {
