@@ -1,6 +1,7 @@
 #include "app/fly_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,7 +52,7 @@ json flightLog(const fs::path& path, json& events) {
   const auto rows = readCsv(path, kLogHeader);
   const std::size_t stride = std::max<std::size_t>(1, (rows.size() + 3999) / 4000);
   json t = json::array(), ref = json::array(), act = json::array(), err = json::array(), rRef = json::array(),
-       rAct = json::array();
+       rAct = json::array(), q = json::array();
   double sq = 0.0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
@@ -63,12 +64,15 @@ json flightLog(const fs::path& path, json& events) {
       std::string name;
       while (std::getline(ss, name, ';')) events.push_back({{"t", number(row, 0, path)}, {"name", name}});
     }
-    if (i % stride != 0) continue;
+    // Every event row is kept too, so the robot is drawn where each event happened.
+    const bool eventRow = row.size() > 19 && !row[19].empty();
+    if (i % stride != 0 && !eventRow && i + 1 != rows.size()) continue;
     t.push_back(rounded(number(row, 0, path)));
     for (int k = 0; k < 3; ++k) {
       ref.push_back(rounded(number(row, 12 + k, path)));
       act.push_back(rounded(number(row, 1 + k, path)));
     }
+    for (int k = 0; k < 4; ++k) q.push_back(rounded(number(row, 7 + k, path)));
     err.push_back(rounded(std::sqrt(e2), 1e5));
     rRef.push_back(rounded(number(row, 18, path), 1e5));
     rAct.push_back(rounded(number(row, 11, path), 1e5));
@@ -77,71 +81,98 @@ json flightLog(const fs::path& path, json& events) {
   json series = {{"name", "flight"}, {"rows", rows.size()}, {"rmse_m", rmse}, {"t", t},
                  {"ref", ref},       {"act", act},          {"err", err},     {"r_ref", rRef}};
   series["r_act"] = rAct;
-  return {{"file", path.filename().string()}, {"controllers", json::array({series})}};
+  series["q"] = q;
+  return {{"file", path.filename().string()}, {"fly", true}, {"controllers", json::array({series})}};
 }
 
-/** committed.csv grouped by commit: kind, commit time and the samples as waypoints. */
-void committedPlans(const fs::path& path, const std::string& pipeline, std::size_t maxPlans, FlyView& view) {
+/** committed.csv as one entry per commit: label, kind, commit time and its samples (global
+ *  time, position, radius), every commit kept and each thinned alike when they are too many. */
+json committedTrajectories(const fs::path& path, std::size_t maxSamples) {
   struct Commit {
-    double t0 = 0.0;
+    double t0 = 0.0, discontinuity = 0.0;
     std::string kind;
-    std::vector<Waypoint> waypoints;
+    std::vector<std::array<double, 5>> samples;  // t, x, y, z, r
   };
   std::map<int, Commit> commits;
+  std::size_t total = 0;
   for (const auto& row : readCsv(path, "index,commit_t,kind,discontinuity,t_local,t,x,y,z,r")) {
     Commit& c = commits[static_cast<int>(number(row, 0, path))];
     c.t0 = number(row, 1, path);
     c.kind = row.size() > 2 ? row[2] : "";
-    Waypoint w;
-    w.t = number(row, 5, path);
-    w.p = Eigen::Vector3d(number(row, 6, path), number(row, 7, path), number(row, 8, path));
-    w.r = number(row, 9, path);
-    c.waypoints.push_back(w);
+    c.discontinuity = number(row, 3, path);
+    c.samples.push_back({number(row, 5, path), number(row, 6, path), number(row, 7, path),
+                         number(row, 8, path), number(row, 9, path)});
+    ++total;
   }
-  std::size_t planCount = 0;
-  for (const auto& [i, c] : commits) planCount += c.kind == "plan";
-  const std::size_t keepEvery =
-      std::max<std::size_t>(1, (planCount + maxPlans - 1) / std::max<std::size_t>(1, maxPlans));
-  std::size_t seen = 0;
+  const std::size_t stride =
+      std::max<std::size_t>(1, (total + maxSamples - 1) / std::max<std::size_t>(1, maxSamples));
+  json out = json::array();
   for (const auto& [i, c] : commits) {
-    if (c.kind == "plan" && seen++ % keepEvery != 0) continue;
-    PlanRecord plan;
-    plan.status = PlanStatus::Success;
-    plan.pipeline = {{"name", pipeline + " " + c.kind}};
-    plan.frontend.frontend = c.kind;
-    plan.frontend.waypoints = c.waypoints;
+    json t = json::array(), p = json::array(), r = json::array();
+    for (std::size_t k = 0; k < c.samples.size(); ++k) {
+      if (k % stride != 0 && k + 1 != c.samples.size()) continue;
+      const auto& s = c.samples[k];
+      t.push_back(rounded(s[0]));
+      for (int d = 1; d <= 3; ++d) p.push_back(rounded(s[d], 1e3));
+      r.push_back(rounded(s[4]));
+    }
     std::ostringstream label;
     label << "commit " << i << " @ " << rounded(c.t0, 100) << " s (" << c.kind << ")";
-    view.plans.push_back(std::move(plan));
-    view.labels.push_back(label.str());
+    out.push_back({{"index", i},
+                   {"label", label.str()},
+                   {"kind", c.kind},
+                   {"t0", c.t0},
+                   {"discontinuity", c.discontinuity},
+                   {"t", t},
+                   {"p", p},
+                   {"r", r}});
   }
+  return out;
+}
+
+/** map_reveals.csv grouped by scan: scan times, cumulative voxel counts, voxel centres. */
+json revealsJson(const fs::path& path, std::size_t maxReveals, std::size_t& total) {
+  const auto rows = readCsv(path, "t,x,y,z");
+  total = rows.size();
+  json t = json::array(), count = json::array(), p = json::array();
+  for (std::size_t i = 0; i < rows.size() && i < maxReveals; ++i) {
+    const double ti = number(rows[i], 0, path);
+    if (t.empty() || t.back().get<double>() != ti) {
+      t.push_back(ti);
+      count.push_back(i);
+    }
+    count.back() = i + 1;
+    for (int k = 1; k <= 3; ++k) p.push_back(number(rows[i], k, path));
+  }
+  return {{"t", t}, {"count", count}, {"p", p}};
 }
 
 }  // namespace
 
-FlyView readFlyView(const std::string& dir, std::size_t maxPlans, std::size_t maxReveals) {
+FlyView readFlyView(const std::string& dir, std::size_t maxReveals, std::size_t maxTrajectorySamples) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw InputError(dir, "not a directory");
   FlyView view;
-  std::ifstream summaryFile(root / "fly.json");
-  if (!summaryFile) throw InputError((root / "fly.json").string(), "no such file");
+  const fs::path summaryPath = root / "fly.json";
+  std::ifstream summaryFile(summaryPath);
+  if (!summaryFile)
+    throw InputError(summaryPath.string(), "no such file (not a `morphplan fly` output folder?)");
   json summary;
   try {
     summary = json::parse(summaryFile);
   } catch (const std::exception&) {
-    throw InputError((root / "fly.json").string(), "not valid JSON");
+    throw InputError(summaryPath.string(), "not valid JSON");
   }
-  json events = json::array(), reveals = json::array();
+  if (!summary.is_object()) throw InputError(summaryPath.string(), "not a JSON object");
+  json events = json::array();
   view.log = flightLog(root / "log.csv", events);
-  committedPlans(root / "committed.csv", summary.value("pipeline", std::string("fly")), maxPlans, view);
-  const auto revealRows = readCsv(root / "map_reveals.csv", "t,x,y,z");
-  for (std::size_t i = 0; i < revealRows.size() && i < maxReveals; ++i) {
-    const auto& r = revealRows[i];
-    reveals.push_back({{"t", number(r, 0, root / "map_reveals.csv")},
-                       {"p", {number(r, 1, root), number(r, 2, root), number(r, 3, root)}}});
-  }
-  view.timeline = {
-      {"summary", summary}, {"events", events}, {"reveals", reveals}, {"reveals_total", revealRows.size()}};
+  std::size_t revealsTotal = 0;
+  const json reveals = revealsJson(root / "map_reveals.csv", maxReveals, revealsTotal);
+  view.timeline = {{"summary", summary},
+                   {"events", events},
+                   {"reveals", reveals},
+                   {"reveals_total", revealsTotal},
+                   {"trajectories", committedTrajectories(root / "committed.csv", maxTrajectorySamples)}};
   return view;
 }
 

@@ -1,31 +1,30 @@
 #pragma once
-// `morphplan view --fly DIR`: a `morphplan fly` output folder as viewer data. The committed
-// trajectories become plans (front-end style paths over global time, every k-th plan and every
-// safe stop), the flight (log.csv) a log with the reference and the flown path, and the
-// timeline (events and the map voxels each scan revealed) a `fly` block of the page data.
+// `morphplan view --fly DIR`: a `morphplan fly` output folder as viewer data. The flight
+// (log.csv) becomes a log with the reference, the flown path and attitude; the timeline (events,
+// every committed trajectory, the map voxels each scan revealed, the fly.json summary) the `fly`
+// block of the page data (docs/VIEWER.md).
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
-
-#include "core/plan_record.h"
 
 namespace morphplan::app {
 
 /** What the viewer shows of one flight folder. */
 struct FlyView {
-  /** Committed trajectories as plans (waypoints at the committed.csv samples, global time). */
-  std::vector<PlanRecord> plans;
-  /** Labels ("commit 12 @ 1.30 s (plan)") to use as the plans' file names. */
-  std::vector<std::string> labels;
-  /** The flight as a log entry of the page data (`logs[]`: one series, reference vs flown). */
+  /** The flight as a log entry of the page data (`logs[]`: one series "flight", reference vs
+   *  flown, with the attitude `q` (w, x, y, z per row) for the robot; `fly: true`). */
   nlohmann::json log;
-  /** `fly`: summary (fly.json), events [{t, name}], reveals [{t, p: [x, y, z]}] (capped). */
+  /** `fly`: events [{name, t}] (every event of log.csv), reveals {t: scan times, count:
+   *  voxels revealed up to and including each scan, p: x, y, z per voxel}, reveals_total (rows
+   *  of map_reveals.csv), summary (fly.json as written), trajectories [{label, kind, t0,
+   *  discontinuity, t, p, r}] (every commit, global times). */
   nlohmann::json timeline;
 };
 
 /** Reads DIR/fly.json, log.csv, committed.csv and map_reveals.csv (InputError naming a missing
- *  or malformed one); keeps at most `maxPlans` committed trajectories (every safe stop, the
- *  plans evenly thinned) and `maxReveals` revealed voxels. */
-FlyView readFlyView(const std::string& dir, std::size_t maxPlans = 40, std::size_t maxReveals = 20000);
+ *  or malformed one); keeps the first `maxReveals` revealed voxels and at most
+ *  `maxTrajectorySamples` committed-trajectory samples (each commit thinned alike, its ends kept). */
+FlyView readFlyView(const std::string& dir, std::size_t maxReveals = 300000,
+                    std::size_t maxTrajectorySamples = 200000);
 
 }  // namespace morphplan::app

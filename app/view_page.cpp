@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/view_obstacles.h"
 #include "core/errors.h"
 #include "core/octree_boxes.h"
 #include "core/robot_model.h"
@@ -269,6 +270,8 @@ json viewPageData(const Scene& scene, const std::vector<PlanRecord>& plans,
       plan["label"] = plan["label"].get<std::string>() + " (" + plan["file"].get<std::string>() + ")";
   data["logs"] = json::array();
   for (const auto& path : logPaths) data["logs"].push_back(logJson(path));
+  data["duration_s"] = pageDurationS(data, scene);
+  data["scene"]["moving_obstacles"] = movingObstaclesJson(scene, data["duration_s"].get<double>());
   return data;
 }
 

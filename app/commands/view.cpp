@@ -9,6 +9,7 @@
 
 #include "app/command.h"
 #include "app/fly_view.h"
+#include "app/view_obstacles.h"
 #include "app/view_page.h"
 #include "core/errors.h"
 #include "core/plan_record.h"
@@ -58,16 +59,22 @@ std::string resolveRecordedScene(const std::string& recorded, const std::string&
 /** `view --fly DIR --scene FILE`: the flight's committed trajectories, its log and timeline. */
 int runFlyView(const ViewOptions& opt) {
   if (opt.scene.empty()) throw InputError("--fly", "needs --scene FILE (the true scene flown)");
+  if (!opt.plans.empty()) throw InputError("--fly", "shows one flight; plan files cannot be added to it");
   if (!fs::is_regular_file(opt.scene)) throw InputError(opt.scene, "no such file");
   const ScenePtr scene = loadScene(opt.scene);
   FlyView view = readFlyView(opt.fly);
-  nlohmann::json data = viewPageData(*scene, view.plans, view.labels, opt.logs, opt.title, opt.maxBoxes);
+  nlohmann::json data = viewPageData(*scene, {}, {}, opt.logs, opt.title, opt.maxBoxes);
   data["logs"].push_back(view.log);
   data["fly"] = view.timeline;
+  // The flight is longer than any plan: the moving obstacles are sampled over all of it.
+  data["duration_s"] = pageDurationS(data, *scene);
+  data["scene"]["moving_obstacles"] = movingObstaclesJson(*scene, data["duration_s"].get<double>());
   const std::string html = viewPageHtml(data);
   writeFileAtomically(opt.out, html);
-  std::cerr << "view: flight " << opt.fly << ", " << view.plans.size() << " committed trajectories, "
-            << view.timeline["events"].size() << " events -> " << opt.out << "\n";
+  std::cerr << "view: flight " << opt.fly << ", " << view.timeline["trajectories"].size()
+            << " committed trajectories, " << view.timeline["events"].size() << " events, "
+            << view.timeline["reveals_total"] << " revealed voxels -> " << opt.out << " ("
+            << html.size() / 1024 << " KiB)\n";
   return 0;
 }
 

@@ -15,7 +15,7 @@ import { test } from 'node:test';
 
 import { CHROMIUM, launchBrowser, openPage, pixelStats, changedPixels } from './browser.mjs';
 
-const CASES = ['bad_input', 'browser', 'geb079'];
+const CASES = ['bad_input', 'browser', 'geb079', 'fly', 'moving'];
 
 function args() {
   const here = dirname(fileURLToPath(import.meta.url));
@@ -25,12 +25,15 @@ function args() {
   out.repo = out.repo || join(here, '..', '..');
   out.cli = out.cli || process.env.MORPHPLAN_CLI || join(out.repo, 'build', 'bin', 'morphplan');
   out.work = out.work || join(tmpdir(), 'morphplan-viewer-test');
+  // The C++ motion model's obstacle positions (tests/viewer/obstacle_positions.cpp).
+  out.oracle = out.oracle || join(dirname(out.cli), '..', 'tests', 'viewer', 'viewer_obstacle_positions');
   if (!out.case) {
     // `npm test`: every case in turn, each in its own process (as ctest runs them).
     let failed = 0;
     for (const c of CASES) {
+      const extra = out.oracle ? ['--oracle', out.oracle] : [];
       const r = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--cli', out.cli, '--repo', out.repo,
-        '--work', join(out.work, c), '--case', c], { stdio: 'inherit' });
+        '--work', join(out.work, c), '--case', c, ...extra], { stdio: 'inherit' });
       if (r.status !== 0 && r.status !== 77) failed += 1;
     }
     process.exit(failed ? 1 : 0);
@@ -203,6 +206,21 @@ if (opt.case === 'bad_input') {
     expectInputError(morphplan(['view', plan, '--scene', scene, '--log', text, '--out', join(work, 'x.html')]), text);
   });
 
+  test('a fly folder without fly.json (or no folder) is an error naming it', () => {
+    const folder = join(work, 'not_a_flight');
+    mkdirSync(folder, { recursive: true });
+    writeFileSync(join(folder, 'log.csv'), 't\n');
+    const r = morphplan(['view', '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]);
+    expectInputError(r, join(folder, 'fly.json'));
+    assert.equal(r.stderr.trim().split('\n').length, 1, r.stderr);
+    assert.ok(!existsSync(join(work, 'x.html')));
+    const missing = join(work, 'no_such_flight');
+    expectInputError(morphplan(['view', '--fly', missing, '--scene', scene, '--out', join(work, 'x.html')]), missing);
+    writeFileSync(join(folder, 'fly.json'), '[1, 2]');
+    expectInputError(morphplan(['view', '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]), join(folder, 'fly.json'));
+    expectInputError(morphplan(['view', plan, '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]), '--fly');
+  });
+
   test('an unbuilt viewer bundle says how to build it', () => {
     const empty = join(work, 'empty_dist');
     mkdirSync(empty, { recursive: true });
@@ -345,8 +363,198 @@ if (opt.case === 'bad_input') {
         await browser.close();
       }
     });
+  } else if (opt.case === 'fly') {
+    await flyCase();
+  } else if (opt.case === 'moving') {
+    await movingCase();
   } else {
     console.error(`unknown case ${opt.case}`);
     process.exit(2);
   }
+}
+
+/** Rows of a CSV as objects (header names as keys; numbers where they parse). */
+function readCsvRows(path) {
+  const [head, ...lines] = readFileSync(path, 'utf8').trim().split('\n');
+  const keys = head.split(',');
+  return lines.map((l) => {
+    const f = l.split(',');
+    return Object.fromEntries(keys.map((k, i) => [k, f[i] !== undefined && f[i] !== '' && !Number.isNaN(Number(f[i])) ? Number(f[i]) : f[i]]));
+  });
+}
+
+/** A real `morphplan fly` in the flight tests' room (a wall the depth camera reveals), viewed. */
+async function flyCase() {
+  const scene = join(fixtures, 'fly_room.yaml');
+  const dir = join(work, 'flight');
+  const r = morphplan(['fly', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'),
+    '--controller', 'geometric', '--sensor', join(repo, 'configs/sensors/depth_camera.yaml'), '--horizon', '6',
+    '--max-time', '20', '--seed', '7', '--out', dir]);
+  assert.ok(r.code === 0 || r.code === 1, `fly exit ${r.code}: ${r.stderr}`);
+  const summary = JSON.parse(readFileSync(join(dir, 'fly.json'), 'utf8'));
+  console.log(`# fly: ${summary.status}, ${summary.replans} replans, ${summary.safe_stops} safe stops`);
+  const page = view(['--fly', dir, '--scene', scene], 'fly.html');
+  const reveals = readCsvRows(join(dir, 'map_reveals.csv'));
+  const scanTimes = [...new Set(reveals.map((x) => x.t))];
+  const commits = [];
+  for (const row of readCsvRows(join(dir, 'committed.csv')))
+    if (!commits.length || commits[commits.length - 1].index !== row.index) commits.push({ index: row.index, t: row.commit_t, kind: row.kind });
+  const log = readCsvRows(join(dir, 'log.csv'));
+  assert.ok(scanTimes.length >= 3, `the flight revealed voxels in only ${scanTimes.length} scans`);
+  assert.ok(commits.length >= 3, `only ${commits.length} commits`);
+
+  test('a fly log in headless Chromium', async (t) => {
+    const browser = await launchBrowser();
+    try {
+      const { page: p, problems } = await openPage(browser, page);
+      const fly = () => p.evaluate(() => window.morphplanViewer.fly());
+      const at = (time) => p.evaluate((x) => window.morphplanViewer.setTime(x), time);
+      await t.test('loads with no console errors and draws a non-blank view', async () => {
+        assert.deepEqual(problems, []);
+        const stats = await pixelStats(p);
+        assert.ok(stats.stddev > 12 && stats.foreground > 0.03, JSON.stringify(stats));
+      });
+      await t.test('revealed voxels at time t are the map_reveals.csv rows up to t', async () => {
+        const probes = [0, ...scanTimes.slice(0, 6), ...scanTimes.map((x, i) => (i + 1 < scanTimes.length ? (x + scanTimes[i + 1]) / 2 : x + 0.5)).filter((_, i) => i % 3 === 0), scanTimes[scanTimes.length - 1] + 1];
+        for (const time of probes) {
+          await at(time);
+          const expected = reveals.filter((x) => x.t <= time + 1e-9).length;
+          const got = (await fly()).revealed;
+          assert.equal(got, expected, `at t = ${time}: ${got} voxels drawn, map_reveals.csv has ${expected}`);
+          assert.equal(await p.locator('#revealed-count').textContent(), `${expected} voxels`);
+        }
+      });
+      await t.test('the active committed trajectory changes when the slider crosses a commit time', async () => {
+        // Commit times straddled exactly through the page hook, then once through the slider itself.
+        for (let k = 1; k < commits.length; k += Math.max(1, Math.floor(commits.length / 8))) {
+          const c = commits[k];
+          await at(c.t - 0.0005);
+          assert.equal((await fly()).active, commits[k - 1].index, `just before commit ${c.index} at ${c.t}`);
+          await at(c.t + 0.0005);
+          const st = await fly();
+          assert.equal(st.active, c.index, `just after commit ${c.index} at ${c.t}`);
+          assert.ok(st.activeLabel.startsWith(`commit ${c.index} @`), st.activeLabel);
+          assert.equal(await p.locator('#active-commit').textContent(), st.activeLabel);
+        }
+        const k = commits.findIndex((c, i) => i > 0 && c.t - commits[i - 1].t > 0.05 && i + 1 < commits.length && commits[i + 1].t - c.t > 0.05);
+        assert.ok(k > 0, 'no commit with 50 ms either side');
+        await p.locator('#time').fill(String(commits[k].t - 0.02));
+        const before = await fly();
+        await p.locator('#time').fill(String(commits[k].t + 0.02));
+        const after = await fly();
+        assert.equal(before.active, commits[k - 1].index);
+        assert.equal(after.active, commits[k].index);
+        assert.ok(after.fadedVertices > before.fadedVertices, 'the replaced trajectory joins the faded ones');
+        assert.ok(after.activeTube);
+      });
+      await t.test('the robot is on the flown path', async () => {
+        for (const f of [0.1, 0.5, 0.9]) {
+          const row = log[Math.floor(f * (log.length - 1))];
+          await at(row.t);
+          const st = await fly();
+          const d = Math.hypot(st.robot.p[0] - row.x, st.robot.p[1] - row.y, st.robot.p[2] - row.z);
+          assert.ok(d < 2e-3, `robot ${d} m off log.csv at t = ${row.t}`);
+          assert.ok(Math.abs(st.robot.r - row.r) < 1e-3, `radius ${st.robot.r} vs ${row.r}`);
+        }
+      });
+      await t.test('clicking an event moves the timeline to it', async () => {
+        const buttons = p.locator('#event-list button');
+        const n = await buttons.count();
+        assert.ok(n >= 1, 'no notable event listed');
+        const notable = (x) => (typeof x.events === 'string' ? x.events.split(';') : []).filter((e) => e && e !== 'replan' && e !== 'commit');
+        const events = log.filter((x) => notable(x).length);
+        assert.equal(n, events.reduce((k, x) => k + notable(x).length, 0));
+        await at(0);
+        const last = buttons.nth(n - 1);
+        await last.click();
+        const want = Number(await last.getAttribute('data-t'));
+        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - want) < 1e-9);
+        assert.ok(Math.abs(want - events[events.length - 1].t) < 1e-9);
+        await at(0);
+        await p.locator('#event-marks .mark').first().click();
+        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - events[0].t) < 1e-9);
+      });
+      await t.test('the fly.json summary is shown', async () => {
+        const cell = (key) => p.locator(`#fly-summary tr[data-key="${key}"] td`).textContent();
+        assert.equal(await cell('status'), summary.status);
+        assert.equal(await cell('replans'), String(summary.replans));
+        assert.equal(await cell('safe_stops'), String(summary.safe_stops));
+        assert.equal(await cell('replan_latency_s.p99'), (summary.replan_latency_s.p99 * 1000).toFixed(1));
+        assert.equal(await cell('known_fraction'), summary.known_fraction.toFixed(3));
+      });
+      await t.test('a screenshot is written', async () => {
+        await at(log[Math.floor(log.length * 0.4)].t);
+        await p.waitForTimeout(300);
+        await p.screenshot({ path: join(work, 'fly.png'), fullPage: true });
+      });
+    } finally {
+      await browser.close();
+    }
+  });
+}
+
+/** Moving obstacles of every motion law: the drawn centre at time t against the C++ model. */
+async function movingCase() {
+  assert.ok(existsSync(opt.oracle), `${opt.oracle}: not built (target viewer_obstacle_positions)`);
+  const scene = join(fixtures, 'moving.yaml');
+  const page = view(['--scene', scene], 'moving.html');
+  // Waypoint times, times near bounces and arbitrary ones (a fixed pseudo-random sequence).
+  const times = [0, 0.25, 0.5, 1.1, 2.3, 2.31, 3.1, 4.0, 6.7, 8.0, 9.99];
+  let x = 12345;
+  for (let i = 0; i < 25; ++i) {
+    x = (x * 1103515245 + 12345) % 2147483648;
+    times.push(Math.round((x / 2147483648) * 10 * 1e4) / 1e4);
+  }
+  const r = spawnSync(opt.oracle, [scene, ...times.map(String)], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const oracle = {};
+  for (const line of r.stdout.trim().split('\n')) {
+    const [name, t, ...c] = line.split(' ');
+    oracle[`${name}@${Number(t)}`] = c.map(Number);
+  }
+
+  test('moving obstacles are drawn where the C++ motion model puts them', async () => {
+    const browser = await launchBrowser();
+    try {
+      const { page: p, problems } = await openPage(browser, page);
+      assert.deepEqual(problems, []);
+      const duration = await p.evaluate(() => window.morphplanViewer.duration);
+      assert.ok(duration >= 9.99, `page duration ${duration}`);
+      let worst = 0;
+      const moved = new Set();
+      let first = null;
+      for (const t of times) {
+        await p.evaluate((x) => window.morphplanViewer.setTime(x), t);
+        const drawn = await p.evaluate(() => window.morphplanViewer.obstacles());
+        assert.deepEqual(drawn.map((o) => o.name), ['drifter', 'shuttle', 'bouncer']);
+        first = first || drawn;
+        for (const [i, o] of drawn.entries()) {
+          const want = oracle[`${o.name}@${t}`];
+          const d = Math.hypot(...o.p.map((v, k) => v - want[k]));
+          worst = Math.max(worst, d);
+          assert.ok(d < 1e-3, `${o.name} at t = ${t}: drawn ${o.p}, model ${want} (${d} m)`);
+          if (Math.hypot(...o.p.map((v, k) => v - first[i].p[k])) > 0.1) moved.add(o.name);
+        }
+      }
+      console.log(`# worst drawn-vs-model distance ${(worst * 1000).toFixed(3)} mm over ${times.length} times`);
+      assert.equal(moved.size, 3, `not every obstacle moved: ${[...moved]}`);
+      // Through the slider too, and the picture changes with the obstacles.
+      await p.evaluate(() => window.morphplanViewer.setView('top'));
+      await p.locator('#time').fill('0');
+      await p.waitForTimeout(300);
+      const before = await p.locator('#view3d canvas').screenshot();
+      await p.locator('#time').fill('4.44');
+      await p.waitForTimeout(300);
+      const after = await p.locator('#view3d canvas').screenshot();
+      assert.ok((await changedPixels(p, before, after)) > 100);
+      for (const o of await p.evaluate(() => window.morphplanViewer.obstacles())) {
+        const check = spawnSync(opt.oracle, [scene, '4.44'], { encoding: 'utf8' }).stdout;
+        const want = check.split('\n').find((l) => l.startsWith(`${o.name} `)).split(' ').slice(2).map(Number);
+        assert.ok(Math.hypot(...o.p.map((v, k) => v - want[k])) < 1e-3, o.name);
+      }
+      await p.screenshot({ path: join(work, 'moving.png'), fullPage: true });
+    } finally {
+      await browser.close();
+    }
+  });
 }

@@ -52,6 +52,15 @@ export class Charts {
       });
       this.add(`track-${i}`, `Position: reference vs actual [m] (${c.name})`, values, series);
     });
+    // A flight changes its size: its reference and flown radius.
+    data.logs.filter((log) => log.fly).forEach((log) =>
+      log.controllers.filter((c) => c.r_ref.length && c.r_act.length).forEach((c) =>
+        this.add('fly-radius', 'Radius: reference vs flown [m]', [c.t, c.r_ref, c.r_act], [
+          { label: 'r ref', stroke: '#7d8da1', dash: [5, 4], width: 1.2 },
+          { label: 'r', stroke: logColour(0), width: 1.6 },
+        ]),
+      ),
+    );
     if (controllers.length) {
       const err = uPlot.join(controllers.map(({ c }) => [c.t, c.err]));
       this.add(

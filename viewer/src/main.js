@@ -4,6 +4,9 @@ import 'uplot/dist/uPlot.min.css';
 import './style.css';
 
 import { Charts } from './charts.js';
+import { FlyLayer } from './fly3d.js';
+import { buildEvents, buildFlySummary } from './flypanel.js';
+import { MovingObstacles } from './obstacles.js';
 import { logColour, planColour, radiusGradientCss } from './colors.js';
 import { logStateAt, planStateAt } from './samples.js';
 import { View3D } from './view3d.js';
@@ -102,6 +105,14 @@ function buildLegend(side, data, onToggle) {
       );
     }),
   );
+  (data.scene.moving_obstacles || []).forEach((o) =>
+    list.appendChild(
+      el('li', { class: 'obstacle', title: 'moving obstacle (scene dynamic_obstacles)' }, [
+        el('label', {}, [el('span', { class: 'swatch', style: 'background:#8e44ad' }), el('span', { class: 'name', text: `moving: ${o.name}` })]),
+        el('span', { class: 'file', text: o.shape }),
+      ]),
+    ),
+  );
   const { r_min: rMin, r_max: rMax } = data.robot;
   const bar = el('div', { class: 'colourbar' }, [
     el('span', { text: `r ${rMin.toFixed(3)}` }),
@@ -111,12 +122,16 @@ function buildLegend(side, data, onToggle) {
   side.append(el('h2', { text: 'Trajectories' }), list, bar);
 }
 
-function buildControls(side, view) {
+function buildControls(side, view, mapMode) {
   const select = (label, options, onChange) => {
     const s = el('select', {}, options.map(([v, t]) => el('option', { value: v, text: t })));
     s.addEventListener('change', () => onChange(s.value));
     return el('label', { class: 'control' }, [label, s]);
   };
+  const mapSelect = select('Map', [['solid', 'solid'], ['translucent', 'translucent'], ['ghost', 'ghost'], ['hidden', 'hidden']], (v) => view.setMapMode(v));
+  mapSelect.querySelector('select').id = 'map-mode';
+  mapSelect.querySelector('select').value = mapMode;
+  view.setMapMode(mapMode);
   const zMin = view.boundsMin.z;
   const zMax = view.boundsMax.z;
   const clip = el('input', { type: 'range', id: 'clip', min: String(zMin), max: String(zMax), step: '0.05', value: String(zMax) });
@@ -136,7 +151,7 @@ function buildControls(side, view) {
   side.append(
     el('h2', { text: 'View' }),
     select('Tube colour', [['radius', 'radius'], ['plan', 'trajectory']], (v) => view.setColourMode(v)),
-    select('Map', [['solid', 'solid'], ['translucent', 'translucent'], ['hidden', 'hidden']], (v) => view.setMapMode(v)),
+    mapSelect,
     el('label', { class: 'control' }, ['Map below z', clip]),
     el('div', { class: 'control' }, ['Camera', views]),
   );
@@ -167,7 +182,7 @@ function buildMetrics(section, data) {
   }
   const logs = [];
   data.logs.forEach((log) => log.controllers.forEach((c) => logs.push(c)));
-  const parts = [el('h2', { text: 'Metrics' }), table];
+  const parts = plans.length ? [el('h2', { text: 'Metrics' }), table] : [];
   if (logs.length) {
     const lt = el('table', { id: 'tracking-table' }, [
       el('thead', {}, [el('tr', {}, [el('th', { text: 'controller' }), el('th', { text: 'rows' }), el('th', { text: 'position RMSE [mm]' })])]),
@@ -182,7 +197,7 @@ function main() {
   const data = readData();
   document.title = data.title;
   const ui = buildLayout(data);
-  const duration = Math.max(0, ...data.plans.filter((p) => p.samples).map((p) => p.samples.t[p.samples.t.length - 1]),
+  const duration = Math.max(0, data.duration_s || 0, ...data.plans.filter((p) => p.samples).map((p) => p.samples.t[p.samples.t.length - 1]),
     ...data.logs.flatMap((l) => l.controllers.map((c) => (c.t.length ? c.t[c.t.length - 1] : 0))));
 
   let renders = 0;
@@ -192,10 +207,22 @@ function main() {
   } catch (err) {
     ui.viewBox.appendChild(el('p', { class: 'error', text: `3-D view unavailable: ${err.message}` }));
   }
+  const fly = data.fly && view ? new FlyLayer(view, data) : null;
+  if (fly) view.addLayer(fly);
+  const movers = view && data.scene.moving_obstacles && data.scene.moving_obstacles.length
+    ? new MovingObstacles(view.scene, data.scene.moving_obstacles) : null;
+  if (movers) view.addLayer(movers);
   buildLegend(ui.side, data, (i, on) => view && view.setPlanVisible(i, on));
   const current = el('div', { class: 'current', id: 'current' });
   ui.side.append(el('h2', { text: 'At time t' }), current);
-  if (view) buildControls(ui.side, view);
+  let events = null;
+  if (data.fly) {
+    events = buildEvents(el, data.fly, duration, (t) => setTime(t));
+    ui.side.append(el('h2', { text: 'Events' }), events.list, events.note);
+  }
+  // A flight's true map is ghosted: what the robot knew is the revealed voxels.
+  if (view) buildControls(ui.side, view, data.fly ? 'ghost' : 'solid');
+  if (data.fly) ui.metrics.append(el('h2', { text: 'Flight (fly.json)' }), buildFlySummary(el, data.fly));
   buildMetrics(ui.metrics, data);
 
   // Timeline.
@@ -204,7 +231,9 @@ function main() {
   const readout = el('span', { class: 'readout', id: 'readout' });
   const rate = el('select', { id: 'rate' }, ['0.25', '0.5', '1', '2', '4'].map((v) => el('option', { value: v, text: `${v}\u00d7` })));
   rate.value = '1';
-  ui.timeline.append(play, slider, readout, rate);
+  const track = el('div', { class: 'slider-wrap' }, [slider]);
+  if (events) track.appendChild(events.marks);
+  ui.timeline.append(play, track, readout, rate);
 
   let charts = null;
   let time = 0;
@@ -230,6 +259,11 @@ function main() {
         rows.push(el('tr', {}, [el('th', { text: c.name }), el('td', { colspan: '3', text: s ? `error ${(s.err * 1000).toFixed(2)} mm` : '\u2013' })]));
       }),
     );
+    if (fly) {
+      const st = fly.state();
+      rows.push(el('tr', {}, [el('th', { text: 'committed' }), el('td', { colspan: '3', id: 'active-commit', text: st.activeLabel || '\u2013' })]));
+      rows.push(el('tr', {}, [el('th', { text: 'revealed' }), el('td', { colspan: '3', id: 'revealed-count', text: `${st.revealed} voxels` })]));
+    }
     current.replaceChildren(el('table', {}, [el('tbody', {}, rows)]));
   };
   charts = new Charts(ui.charts, data, setTime);
@@ -273,7 +307,7 @@ function main() {
     ready: true,
     webgl: !!view,
     duration,
-    legend: () => [...document.querySelectorAll('#legend li:not(.log) .name')].map((n) => n.textContent),
+    legend: () => [...document.querySelectorAll('#legend li[data-plan] .name')].map((n) => n.textContent),
     time: () => time,
     setTime,
     renders: () => renders,
@@ -309,6 +343,10 @@ function main() {
     robots: () => (view ? view.plans : []).map((e) => ({ robot: !!e.robot, payload: !!(e.robot && e.robot.payload) })),
     benchRender: (n) => (view ? view.benchRender(n) : null),
     mapInstances: () => (view && view.mapMesh ? view.mapMesh.count : 0),
+    /** A flight's drawn state (null without one): revealed voxel count, active commit, robot. */
+    fly: () => (fly ? fly.state() : null),
+    /** Drawn centre of every moving obstacle. */
+    obstacles: () => (movers ? movers.drawn() : []),
   };
 }
 

@@ -37,13 +37,14 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 import { logColour, planColour, radiusRgb } from './colors.js';
 import { planStateAt } from './samples.js';
+import { radiusTube } from './tube.js';
 
 function v3(a) {
   return new Vector3(a[0], a[1], a[2]);
 }
 
 /** Rotor positions at radius r, interpolated from the robot model's table (body frame). */
-function rotorPositions(robot, r) {
+export function rotorPositions(robot, r) {
   const table = robot.rotors;
   if (!table || !table.length) {
     // Schematic: on the ring's diagonals (warned about when the page was made).
@@ -98,7 +99,10 @@ export class View3D {
     this.addEndpoints();
     this.plans = data.plans.map((plan, i) => this.addPlan(plan, i));
     this.logs = [];
-    data.logs.forEach((log) => log.controllers.forEach((c) => this.addLogPath(c, this.logs.length)));
+    // A flight's own log is drawn by the fly layer (the path up to the timeline's time).
+    data.logs.filter((log) => !log.fly).forEach((log) => log.controllers.forEach((c) => this.addLogPath(c, this.logs.length)));
+    /** Things that follow the timeline besides the plans (flight, moving obstacles): setTime(t). */
+    this.layers = [];
 
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enableDamping = false;
@@ -238,31 +242,11 @@ export class View3D {
       for (let i = 0; i < s.t.length; i += stride) take(i);
       take(s.t.length - 1);
       if (pts.length >= 2) {
-        const curve = new CatmullRomCurve3(pts, false, 'centripetal');
-        const segments = Math.min(2000, pts.length * 2);
-        const radial = 10;
         const tubeRadius = Math.min(0.06, Math.max(0.018, this.diag * 0.0016));
-        const geometry = new TubeGeometry(curve, segments, tubeRadius, radial, false);
-        // TubeGeometry walks the curve by arc length: find the radius at each ring the same way.
-        const cum = [0];
-        for (let i = 1; i < pts.length; ++i) cum.push(cum[i - 1] + pts[i].distanceTo(pts[i - 1]));
-        const total = cum[cum.length - 1] || 1;
-        const radiusColours = [];
-        const planColours = [];
-        let k = 0;
-        for (let i = 0; i <= segments; ++i) {
-          const d = (i / segments) * total;
-          while (k + 2 < cum.length && cum[k + 1] < d) ++k;
-          const w = cum[k + 1] > cum[k] ? Math.min(1, (d - cum[k]) / (cum[k + 1] - cum[k])) : 0;
-          const r = radii[k] + w * (radii[Math.min(k + 1, radii.length - 1)] - radii[k]);
-          const rgb = radiusRgb(r, rMin, rMax);
-          for (let j = 0; j <= radial; ++j) {
-            radiusColours.push(rgb[0], rgb[1], rgb[2]);
-            planColours.push(colour.r, colour.g, colour.b);
-          }
-        }
-        entry.radiusColours = new Float32BufferAttribute(radiusColours, 3);
-        entry.planColours = new Float32BufferAttribute(planColours, 3);
+        const tube = radiusTube(pts, radii, tubeRadius, rMin, rMax, colour);
+        const geometry = tube.geometry;
+        entry.radiusColours = tube.radiusColours;
+        entry.planColours = tube.planColours;
         geometry.setAttribute('color', entry.radiusColours);
         entry.tube = new Mesh(geometry, new MeshPhongMaterial({ vertexColors: true, shininess: 30 }));
         group.add(entry.tube);
@@ -332,14 +316,9 @@ export class View3D {
     for (const entry of this.plans) {
       if (!entry.robot) continue;
       const st = planStateAt(entry.plan.samples, time);
-      const g = entry.robot.group;
-      g.position.set(st.p[0], st.p[1], st.p[2]);
-      g.quaternion.set(st.q[1], st.q[2], st.q[3], st.q[0]);
-      const r = st.r;
-      entry.robot.ring.scale.set(r, r, r);
-      entry.robot.cylinder.scale.set(r, r, 1);
-      rotorPositions(this.data.robot, r).forEach((l, k) => entry.robot.rotors[k].position.set(l[0], l[1], l[2]));
+      this.poseRobot(entry.robot, st.p, st.q, st.r);
     }
+    for (const layer of this.layers) layer.setTime(time);
     if (followed) {
       const delta = followed.group.position.clone().sub(before);
       this.camera.position.add(delta);
@@ -349,11 +328,27 @@ export class View3D {
     this.requestRender();
   }
 
-  /** The robot the camera follows: the first shown plan's, in 'follow' mode. */
+  /** Poses a robot of makeRobot: position p, attitude q (w, x, y, z), ring radius r. */
+  poseRobot(robot, p, q, r) {
+    robot.group.position.set(p[0], p[1], p[2]);
+    robot.group.quaternion.set(q[1], q[2], q[3], q[0]);
+    robot.ring.scale.set(r, r, r);
+    robot.cylinder.scale.set(r, r, 1);
+    rotorPositions(this.data.robot, r).forEach((l, k) => robot.rotors[k].position.set(l[0], l[1], l[2]));
+  }
+
+  /** Adds something that follows the timeline (an object with setTime(t)). */
+  addLayer(layer) {
+    this.layers.push(layer);
+  }
+
+  /** The robot the camera follows: the first shown plan's (else the flight's), in 'follow' mode. */
   followed() {
     if (!this.following) return null;
     const entry = this.plans.find((e) => e.robot && e.group.visible);
-    return entry ? entry.robot : null;
+    if (entry) return entry.robot;
+    const layer = this.layers.find((l) => l.robot);
+    return layer ? layer.robot : null;
   }
 
   setPlanVisible(index, visible) {
@@ -370,13 +365,15 @@ export class View3D {
     this.requestRender();
   }
 
-  /** 'solid', 'translucent' or 'hidden'. */
+  /** 'solid', 'translucent', 'ghost' (faint: the true map behind a flight's revealed one) or
+   *  'hidden'. */
   setMapMode(mode) {
     if (!this.mapMesh) return;
+    const see = mode === 'translucent' || mode === 'ghost';
     this.mapMesh.visible = mode !== 'hidden';
-    this.mapMaterial.transparent = mode === 'translucent';
-    this.mapMaterial.opacity = mode === 'translucent' ? 0.3 : 1;
-    this.mapMaterial.depthWrite = mode !== 'translucent';
+    this.mapMaterial.transparent = see;
+    this.mapMaterial.opacity = mode === 'ghost' ? 0.1 : see ? 0.3 : 1;
+    this.mapMaterial.depthWrite = !see;
     this.mapMaterial.needsUpdate = true;
     this.requestRender();
   }
