@@ -423,6 +423,28 @@ async function flyCase() {
           assert.equal(got, expected, `at t = ${time}: ${got} voxels drawn, map_reveals.csv has ${expected}`);
           assert.equal(await p.locator('#revealed-count').textContent(), `${expected} voxels`);
         }
+        // Drawn where map_reveals.csv puts them (the instances' centres, to 0.1 mm).
+        const mid = scanTimes[Math.floor(scanTimes.length / 2)];
+        await at(mid);
+        const centres = await p.evaluate(() => window.morphplanViewer.revealedCentres());
+        const key = (c) => c.map((v) => Math.round(v * 1e4)).join(',');
+        const want = reveals.filter((x) => x.t <= mid).map((x) => key([x.x, x.y, x.z]));
+        assert.deepEqual(centres.map(key), want);
+        // And visible: with the true map hidden, across the scan that revealed most voxels (the
+        // robot moves under a millimetre) the picture changes.
+        const counts = scanTimes.map((t) => (t > 0.01 ? reveals.filter((x) => x.t === t).length : 0));
+        const big = scanTimes[counts.indexOf(Math.max(...counts))];
+        await p.evaluate(() => window.morphplanViewer.setMapMode('hidden'));
+        await at(big - 0.0005);
+        await p.waitForTimeout(300);
+        const before = await p.locator('#view3d canvas').screenshot();
+        await at(big + 0.0005);
+        await p.waitForTimeout(300);
+        const after = await p.locator('#view3d canvas').screenshot();
+        const changed = await changedPixels(p, before, after);
+        console.log(`# ${changed} pixels changed by the ${Math.max(...counts)} voxels of the scan at ${big} s`);
+        assert.ok(changed > 200, `only ${changed} pixels changed`);
+        await p.evaluate(() => window.morphplanViewer.setMapMode('ghost'));
       });
       await t.test('the active committed trajectory changes when the slider crosses a commit time', async () => {
         // Commit times straddled exactly through the page hook, then once through the slider itself.

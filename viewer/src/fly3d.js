@@ -166,6 +166,19 @@ export class FlyLayer {
     }
   }
 
+  /** Centres [x, y, z] of the revealed voxels drawn now, read back from the instances. */
+  revealedCentres() {
+    const m = new Matrix4();
+    const p = new Vector3();
+    const out = [];
+    for (let i = 0; i < this.revealMesh.count; ++i) {
+      this.revealMesh.getMatrixAt(i, m);
+      p.setFromMatrixPosition(m);
+      out.push([p.x, p.y, p.z]);
+    }
+    return out;
+  }
+
   /** What is drawn now (tests): revealed voxel count, active commit, faded vertices, robot. */
   state() {
     const c = this.active >= 0 ? this.fly.trajectories[this.active] : null;

@@ -345,6 +345,8 @@ function main() {
     mapInstances: () => (view && view.mapMesh ? view.mapMesh.count : 0),
     /** A flight's drawn state (null without one): revealed voxel count, active commit, robot. */
     fly: () => (fly ? fly.state() : null),
+    /** Centres of the revealed voxels drawn now, in reveal order. */
+    revealedCentres: () => (fly ? fly.revealedCentres() : []),
     /** Drawn centre of every moving obstacle. */
     obstacles: () => (movers ? movers.drawn() : []),
   };

@@ -4,13 +4,11 @@ import {
   AmbientLight,
   BoxGeometry,
   BufferGeometry,
-  CatmullRomCurve3,
   Color,
   CylinderGeometry,
   DirectionalLight,
   DoubleSide,
   EdgesGeometry,
-  Float32BufferAttribute,
   Group,
   HemisphereLight,
   InstancedMesh,
@@ -29,13 +27,12 @@ import {
   Scene,
   SphereGeometry,
   TorusGeometry,
-  TubeGeometry,
   Vector3,
   WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-import { logColour, planColour, radiusRgb } from './colors.js';
+import { logColour, planColour } from './colors.js';
 import { planStateAt } from './samples.js';
 import { radiusTube } from './tube.js';
 
