@@ -515,7 +515,43 @@ async function flyCase() {
   });
 }
 
-/** Moving obstacles of every motion law: the drawn centre at time t against the C++ model. */
+/** The C++ model's centres (name@t -> [x, y, z]) of the scene's obstacles at `times`. */
+function modelCentres(scene, times) {
+  const r = spawnSync(opt.oracle, [scene, ...times.map(String)], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const out = {};
+  for (const line of r.stdout.trim().split('\n')) {
+    const [name, t, ...c] = line.split(' ');
+    out[`${name}@${Number(t)}`] = c.map(Number);
+  }
+  return out;
+}
+
+/** Sets each time on the page and compares every drawn centre with the model; returns the worst
+ *  distance and the names of the obstacles that moved over the times. */
+async function compareDrawn(p, scene, times) {
+  const oracle = modelCentres(scene, times);
+  let worst = 0;
+  let first = null;
+  const moved = new Set();
+  for (const t of times) {
+    await p.evaluate((x) => window.morphplanViewer.setTime(x), t);
+    const drawn = await p.evaluate(() => window.morphplanViewer.obstacles());
+    assert.deepEqual(drawn.map((o) => o.name), ['drifter', 'shuttle', 'bouncer']);
+    first = first || drawn;
+    for (const [i, o] of drawn.entries()) {
+      const want = oracle[`${o.name}@${t}`];
+      const d = Math.hypot(...o.p.map((v, k) => v - want[k]));
+      worst = Math.max(worst, d);
+      assert.ok(d < 1e-3, `${o.name} at t = ${t}: drawn ${o.p}, model ${want} (${d} m)`);
+      if (Math.hypot(...o.p.map((v, k) => v - first[i].p[k])) > 0.1) moved.add(o.name);
+    }
+  }
+  return { worst, moved };
+}
+
+/** Moving obstacles of every motion law: the drawn centre at time t against the C++ model, on a
+ *  scene-only page, a plan page and a fly page of the same scene. */
 async function movingCase() {
   assert.ok(existsSync(opt.oracle), `${opt.oracle}: not built (target viewer_obstacle_positions)`);
   const scene = join(fixtures, 'moving.yaml');
@@ -527,37 +563,26 @@ async function movingCase() {
     x = (x * 1103515245 + 12345) % 2147483648;
     times.push(Math.round((x / 2147483648) * 10 * 1e4) / 1e4);
   }
-  const r = spawnSync(opt.oracle, [scene, ...times.map(String)], { encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stderr);
-  const oracle = {};
-  for (const line of r.stdout.trim().split('\n')) {
-    const [name, t, ...c] = line.split(' ');
-    oracle[`${name}@${Number(t)}`] = c.map(Number);
-  }
+  const others = [];
+  const planFile = join(work, 'moving_plan.json');
+  const planned = morphplan(['plan', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'), '--seed', '1', '--out', planFile]);
+  if (planned.code === 0) others.push(['plan', view([planFile, '--scene', scene], 'moving_plan.html')]);
+  else console.log(`# plan on ${scene}: exit ${planned.code}; no plan page`);
+  const flight = join(work, 'moving_flight');
+  const flown = morphplan(['fly', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'),
+    '--controller', 'geometric', '--sensor', join(repo, 'configs/sensors/depth_camera.yaml'), '--horizon', '6',
+    '--max-time', '3', '--seed', '1', '--out', flight]);
+  assert.ok(existsSync(join(flight, 'fly.json')), `fly exit ${flown.code}: ${flown.stderr}`);
+  others.push(['fly', view(['--fly', flight, '--scene', scene], 'moving_fly.html')]);
 
-  test('moving obstacles are drawn where the C++ motion model puts them', async () => {
+  test('moving obstacles are drawn where the C++ motion model puts them', async (t) => {
     const browser = await launchBrowser();
     try {
       const { page: p, problems } = await openPage(browser, page);
       assert.deepEqual(problems, []);
       const duration = await p.evaluate(() => window.morphplanViewer.duration);
       assert.ok(duration >= 9.99, `page duration ${duration}`);
-      let worst = 0;
-      const moved = new Set();
-      let first = null;
-      for (const t of times) {
-        await p.evaluate((x) => window.morphplanViewer.setTime(x), t);
-        const drawn = await p.evaluate(() => window.morphplanViewer.obstacles());
-        assert.deepEqual(drawn.map((o) => o.name), ['drifter', 'shuttle', 'bouncer']);
-        first = first || drawn;
-        for (const [i, o] of drawn.entries()) {
-          const want = oracle[`${o.name}@${t}`];
-          const d = Math.hypot(...o.p.map((v, k) => v - want[k]));
-          worst = Math.max(worst, d);
-          assert.ok(d < 1e-3, `${o.name} at t = ${t}: drawn ${o.p}, model ${want} (${d} m)`);
-          if (Math.hypot(...o.p.map((v, k) => v - first[i].p[k])) > 0.1) moved.add(o.name);
-        }
-      }
+      const { worst, moved } = await compareDrawn(p, scene, times);
       console.log(`# worst drawn-vs-model distance ${(worst * 1000).toFixed(3)} mm over ${times.length} times`);
       assert.equal(moved.size, 3, `not every obstacle moved: ${[...moved]}`);
       // Through the slider too, and the picture changes with the obstacles.
@@ -569,12 +594,20 @@ async function movingCase() {
       await p.waitForTimeout(300);
       const after = await p.locator('#view3d canvas').screenshot();
       assert.ok((await changedPixels(p, before, after)) > 100);
-      for (const o of await p.evaluate(() => window.morphplanViewer.obstacles())) {
-        const check = spawnSync(opt.oracle, [scene, '4.44'], { encoding: 'utf8' }).stdout;
-        const want = check.split('\n').find((l) => l.startsWith(`${o.name} `)).split(' ').slice(2).map(Number);
-        assert.ok(Math.hypot(...o.p.map((v, k) => v - want[k])) < 1e-3, o.name);
-      }
+      const want = modelCentres(scene, [4.44]);
+      for (const o of await p.evaluate(() => window.morphplanViewer.obstacles()))
+        assert.ok(Math.hypot(...o.p.map((v, k) => v - want[`${o.name}@4.44`][k])) < 1e-3, o.name);
       await p.screenshot({ path: join(work, 'moving.png'), fullPage: true });
+      for (const [kind, file] of others)
+        await t.test(`and on the ${kind} page of the scene`, async () => {
+          const { page: q, problems: qp } = await openPage(browser, file);
+          assert.deepEqual(qp, []);
+          const d = await q.evaluate(() => window.morphplanViewer.duration);
+          const r = await compareDrawn(q, scene, times.filter((x) => x <= d).concat([d]));
+          console.log(`# ${kind} page (${d.toFixed(2)} s): worst ${(r.worst * 1000).toFixed(3)} mm`);
+          assert.ok(r.moved.size >= 1);
+          await q.close();
+        });
     } finally {
       await browser.close();
     }
