@@ -6,7 +6,7 @@
 // A browser case exits 77 (ctest: skipped) when Chromium is absent.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -503,6 +503,17 @@ async function flyCase() {
         assert.equal(await cell('safe_stops'), String(summary.safe_stops));
         assert.equal(await cell('replan_latency_s.p99'), (summary.replan_latency_s.p99 * 1000).toFixed(1));
         assert.equal(await cell('known_fraction'), summary.known_fraction.toFixed(3));
+      });
+      await t.test('keys of fly.json the page does not know are ignored', async () => {
+        // As another helper's `sensed` block would be: objects, arrays, a new scalar.
+        const copy = join(work, 'flight_sensed');
+        cpSync(dir, copy, { recursive: true });
+        writeFileSync(join(copy, 'fly.json'), JSON.stringify({ ...summary, sensed: { tracks: [{ id: 1, err_m: [0.1, 0.2] }], p99: null }, new_scalar_s: 1.5 }));
+        const other = view(['--fly', copy, '--scene', scene], 'fly_sensed.html');
+        const { page: q, problems: qp } = await openPage(browser, other);
+        assert.deepEqual(qp, []);
+        assert.equal(await q.locator('#fly-summary tr[data-key="status"] td').textContent(), summary.status);
+        await q.close();
       });
       await t.test('a screenshot is written', async () => {
         await at(log[Math.floor(log.length * 0.4)].t);
