@@ -2,11 +2,12 @@
 // headless Chromium (loads from file:// without console errors, draws a non-blank 3-D view,
 // the slider moves the robot, the legend lists every trajectory, a screenshot is written).
 //   node tests/viewer/viewer_test.mjs --cli build/bin/morphplan --repo . --work /tmp/v --case browser
-// Cases: bad_input, browser, geb079; without --case all of them (`npm test` in viewer/).
+// Cases: bad_input, browser, geb079, fly (fly_case.mjs), moving (moving_case.mjs); without --case
+// all of them (`npm test` in viewer/).
 // A browser case exits 77 (ctest: skipped) when Chromium is absent.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { cpSync, existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -14,6 +15,8 @@ import { fileURLToPath } from 'node:url';
 import { test } from 'node:test';
 
 import { CHROMIUM, launchBrowser, openPage, pixelStats, changedPixels } from './browser.mjs';
+import { flyCase } from './fly_case.mjs';
+import { movingCase } from './moving_case.mjs';
 
 const CASES = ['bad_input', 'browser', 'geb079', 'fly', 'moving'];
 
@@ -364,263 +367,11 @@ if (opt.case === 'bad_input') {
       }
     });
   } else if (opt.case === 'fly') {
-    await flyCase();
+    await flyCase({ morphplan, view, work, repo, fixtures });
   } else if (opt.case === 'moving') {
-    await movingCase();
+    await movingCase({ morphplan, view, work, repo, fixtures, oracle: opt.oracle });
   } else {
     console.error(`unknown case ${opt.case}`);
     process.exit(2);
   }
-}
-
-/** Rows of a CSV as objects (header names as keys; numbers where they parse). */
-function readCsvRows(path) {
-  const [head, ...lines] = readFileSync(path, 'utf8').trim().split('\n');
-  const keys = head.split(',');
-  return lines.map((l) => {
-    const f = l.split(',');
-    return Object.fromEntries(keys.map((k, i) => [k, f[i] !== undefined && f[i] !== '' && !Number.isNaN(Number(f[i])) ? Number(f[i]) : f[i]]));
-  });
-}
-
-/** A real `morphplan fly` in the flight tests' room (a wall the depth camera reveals), viewed. */
-async function flyCase() {
-  const scene = join(fixtures, 'fly_room.yaml');
-  const dir = join(work, 'flight');
-  const r = morphplan(['fly', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'),
-    '--controller', 'geometric', '--sensor', join(repo, 'configs/sensors/depth_camera.yaml'), '--horizon', '6',
-    '--max-time', '20', '--seed', '7', '--out', dir]);
-  assert.ok(r.code === 0 || r.code === 1, `fly exit ${r.code}: ${r.stderr}`);
-  const summary = JSON.parse(readFileSync(join(dir, 'fly.json'), 'utf8'));
-  console.log(`# fly: ${summary.status}, ${summary.replans} replans, ${summary.safe_stops} safe stops`);
-  const page = view(['--fly', dir, '--scene', scene], 'fly.html');
-  const reveals = readCsvRows(join(dir, 'map_reveals.csv'));
-  const scanTimes = [...new Set(reveals.map((x) => x.t))];
-  const commits = [];
-  for (const row of readCsvRows(join(dir, 'committed.csv')))
-    if (!commits.length || commits[commits.length - 1].index !== row.index) commits.push({ index: row.index, t: row.commit_t, kind: row.kind });
-  const log = readCsvRows(join(dir, 'log.csv'));
-  assert.ok(scanTimes.length >= 3, `the flight revealed voxels in only ${scanTimes.length} scans`);
-  assert.ok(commits.length >= 3, `only ${commits.length} commits`);
-
-  test('a fly log in headless Chromium', async (t) => {
-    const browser = await launchBrowser();
-    try {
-      const { page: p, problems } = await openPage(browser, page);
-      const fly = () => p.evaluate(() => window.morphplanViewer.fly());
-      const at = (time) => p.evaluate((x) => window.morphplanViewer.setTime(x), time);
-      await t.test('loads with no console errors and draws a non-blank view', async () => {
-        assert.deepEqual(problems, []);
-        const stats = await pixelStats(p);
-        assert.ok(stats.stddev > 12 && stats.foreground > 0.03, JSON.stringify(stats));
-      });
-      await t.test('revealed voxels at time t are the map_reveals.csv rows up to t', async () => {
-        const probes = [0, ...scanTimes.slice(0, 6), ...scanTimes.map((x, i) => (i + 1 < scanTimes.length ? (x + scanTimes[i + 1]) / 2 : x + 0.5)).filter((_, i) => i % 3 === 0), scanTimes[scanTimes.length - 1] + 1];
-        for (const time of probes) {
-          await at(time);
-          const expected = reveals.filter((x) => x.t <= time + 1e-9).length;
-          const got = (await fly()).revealed;
-          assert.equal(got, expected, `at t = ${time}: ${got} voxels drawn, map_reveals.csv has ${expected}`);
-          assert.equal(await p.locator('#revealed-count').textContent(), `${expected} voxels`);
-        }
-        // Drawn where map_reveals.csv puts them (the instances' centres, to 0.1 mm).
-        const mid = scanTimes[Math.floor(scanTimes.length / 2)];
-        await at(mid);
-        const centres = await p.evaluate(() => window.morphplanViewer.revealedCentres());
-        const key = (c) => c.map((v) => Math.round(v * 1e4)).join(',');
-        const want = reveals.filter((x) => x.t <= mid).map((x) => key([x.x, x.y, x.z]));
-        assert.deepEqual(centres.map(key), want);
-        // And visible: with the true map hidden, across the scan that revealed most voxels (the
-        // robot moves under a millimetre) the picture changes.
-        const counts = scanTimes.map((t) => (t > 0.01 ? reveals.filter((x) => x.t === t).length : 0));
-        const big = scanTimes[counts.indexOf(Math.max(...counts))];
-        await p.evaluate(() => window.morphplanViewer.setMapMode('hidden'));
-        await at(big - 0.0005);
-        await p.waitForTimeout(300);
-        const before = await p.locator('#view3d canvas').screenshot();
-        await at(big + 0.0005);
-        await p.waitForTimeout(300);
-        const after = await p.locator('#view3d canvas').screenshot();
-        const changed = await changedPixels(p, before, after);
-        console.log(`# ${changed} pixels changed by the ${Math.max(...counts)} voxels of the scan at ${big} s`);
-        assert.ok(changed > 200, `only ${changed} pixels changed`);
-        await p.evaluate(() => window.morphplanViewer.setMapMode('ghost'));
-      });
-      await t.test('the active committed trajectory changes when the slider crosses a commit time', async () => {
-        // Commit times straddled exactly through the page hook, then once through the slider itself.
-        for (let k = 1; k < commits.length; k += Math.max(1, Math.floor(commits.length / 8))) {
-          const c = commits[k];
-          await at(c.t - 0.0005);
-          assert.equal((await fly()).active, commits[k - 1].index, `just before commit ${c.index} at ${c.t}`);
-          await at(c.t + 0.0005);
-          const st = await fly();
-          assert.equal(st.active, c.index, `just after commit ${c.index} at ${c.t}`);
-          assert.ok(st.activeLabel.startsWith(`commit ${c.index} @`), st.activeLabel);
-          assert.equal(await p.locator('#active-commit').textContent(), st.activeLabel);
-        }
-        const k = commits.findIndex((c, i) => i > 0 && c.t - commits[i - 1].t > 0.05 && i + 1 < commits.length && commits[i + 1].t - c.t > 0.05);
-        assert.ok(k > 0, 'no commit with 50 ms either side');
-        await p.locator('#time').fill(String(commits[k].t - 0.02));
-        const before = await fly();
-        await p.locator('#time').fill(String(commits[k].t + 0.02));
-        const after = await fly();
-        assert.equal(before.active, commits[k - 1].index);
-        assert.equal(after.active, commits[k].index);
-        assert.ok(after.fadedVertices > before.fadedVertices, 'the replaced trajectory joins the faded ones');
-        assert.ok(after.activeTube);
-      });
-      await t.test('the robot is on the flown path', async () => {
-        for (const f of [0.1, 0.5, 0.9]) {
-          const row = log[Math.floor(f * (log.length - 1))];
-          await at(row.t);
-          const st = await fly();
-          const d = Math.hypot(st.robot.p[0] - row.x, st.robot.p[1] - row.y, st.robot.p[2] - row.z);
-          assert.ok(d < 2e-3, `robot ${d} m off log.csv at t = ${row.t}`);
-          assert.ok(Math.abs(st.robot.r - row.r) < 1e-3, `radius ${st.robot.r} vs ${row.r}`);
-        }
-      });
-      await t.test('clicking an event moves the timeline to it', async () => {
-        const buttons = p.locator('#event-list button');
-        const n = await buttons.count();
-        assert.ok(n >= 1, 'no notable event listed');
-        const notable = (x) => (typeof x.events === 'string' ? x.events.split(';') : []).filter((e) => e && e !== 'replan' && e !== 'commit');
-        const events = log.filter((x) => notable(x).length);
-        assert.equal(n, events.reduce((k, x) => k + notable(x).length, 0));
-        await at(0);
-        const last = buttons.nth(n - 1);
-        await last.click();
-        const want = Number(await last.getAttribute('data-t'));
-        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - want) < 1e-9);
-        assert.ok(Math.abs(want - events[events.length - 1].t) < 1e-9);
-        await at(0);
-        await p.locator('#event-marks .mark').first().click();
-        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - events[0].t) < 1e-9);
-      });
-      await t.test('the fly.json summary is shown', async () => {
-        const cell = (key) => p.locator(`#fly-summary tr[data-key="${key}"] td`).textContent();
-        assert.equal(await cell('status'), summary.status);
-        assert.equal(await cell('replans'), String(summary.replans));
-        assert.equal(await cell('safe_stops'), String(summary.safe_stops));
-        assert.equal(await cell('replan_latency_s.p99'), (summary.replan_latency_s.p99 * 1000).toFixed(1));
-        assert.equal(await cell('known_fraction'), summary.known_fraction.toFixed(3));
-      });
-      await t.test('keys of fly.json the page does not know are ignored', async () => {
-        // As another helper's `sensed` block would be: objects, arrays, a new scalar.
-        const copy = join(work, 'flight_sensed');
-        cpSync(dir, copy, { recursive: true });
-        writeFileSync(join(copy, 'fly.json'), JSON.stringify({ ...summary, sensed: { tracks: [{ id: 1, err_m: [0.1, 0.2] }], p99: null }, new_scalar_s: 1.5 }));
-        const other = view(['--fly', copy, '--scene', scene], 'fly_sensed.html');
-        const { page: q, problems: qp } = await openPage(browser, other);
-        assert.deepEqual(qp, []);
-        assert.equal(await q.locator('#fly-summary tr[data-key="status"] td').textContent(), summary.status);
-        await q.close();
-      });
-      await t.test('a screenshot is written', async () => {
-        await at(log[Math.floor(log.length * 0.4)].t);
-        await p.waitForTimeout(300);
-        await p.screenshot({ path: join(work, 'fly.png'), fullPage: true });
-      });
-    } finally {
-      await browser.close();
-    }
-  });
-}
-
-/** The C++ model's centres (name@t -> [x, y, z]) of the scene's obstacles at `times`. */
-function modelCentres(scene, times) {
-  const r = spawnSync(opt.oracle, [scene, ...times.map(String)], { encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stderr);
-  const out = {};
-  for (const line of r.stdout.trim().split('\n')) {
-    const [name, t, ...c] = line.split(' ');
-    out[`${name}@${Number(t)}`] = c.map(Number);
-  }
-  return out;
-}
-
-/** Sets each time on the page and compares every drawn centre with the model; returns the worst
- *  distance and the names of the obstacles that moved over the times. */
-async function compareDrawn(p, scene, times) {
-  const oracle = modelCentres(scene, times);
-  let worst = 0;
-  let first = null;
-  const moved = new Set();
-  for (const t of times) {
-    await p.evaluate((x) => window.morphplanViewer.setTime(x), t);
-    const drawn = await p.evaluate(() => window.morphplanViewer.obstacles());
-    assert.deepEqual(drawn.map((o) => o.name), ['drifter', 'shuttle', 'bouncer']);
-    first = first || drawn;
-    for (const [i, o] of drawn.entries()) {
-      const want = oracle[`${o.name}@${t}`];
-      const d = Math.hypot(...o.p.map((v, k) => v - want[k]));
-      worst = Math.max(worst, d);
-      assert.ok(d < 1e-3, `${o.name} at t = ${t}: drawn ${o.p}, model ${want} (${d} m)`);
-      if (Math.hypot(...o.p.map((v, k) => v - first[i].p[k])) > 0.1) moved.add(o.name);
-    }
-  }
-  return { worst, moved };
-}
-
-/** Moving obstacles of every motion law: the drawn centre at time t against the C++ model, on a
- *  scene-only page, a plan page and a fly page of the same scene. */
-async function movingCase() {
-  assert.ok(existsSync(opt.oracle), `${opt.oracle}: not built (target viewer_obstacle_positions)`);
-  const scene = join(fixtures, 'moving.yaml');
-  const page = view(['--scene', scene], 'moving.html');
-  // Waypoint times, times near bounces and arbitrary ones (a fixed pseudo-random sequence).
-  const times = [0, 0.25, 0.5, 1.1, 2.3, 2.31, 3.1, 4.0, 6.7, 8.0, 9.99];
-  let x = 12345;
-  for (let i = 0; i < 25; ++i) {
-    x = (x * 1103515245 + 12345) % 2147483648;
-    times.push(Math.round((x / 2147483648) * 10 * 1e4) / 1e4);
-  }
-  const others = [];
-  const planFile = join(work, 'moving_plan.json');
-  const planned = morphplan(['plan', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'), '--seed', '1', '--out', planFile]);
-  if (planned.code === 0) others.push(['plan', view([planFile, '--scene', scene], 'moving_plan.html')]);
-  else console.log(`# plan on ${scene}: exit ${planned.code}; no plan page`);
-  const flight = join(work, 'moving_flight');
-  const flown = morphplan(['fly', '--scene', scene, '--pipeline', join(repo, 'configs/pipelines/shape_adaptive.yaml'),
-    '--controller', 'geometric', '--sensor', join(repo, 'configs/sensors/depth_camera.yaml'), '--horizon', '6',
-    '--max-time', '3', '--seed', '1', '--out', flight]);
-  assert.ok(existsSync(join(flight, 'fly.json')), `fly exit ${flown.code}: ${flown.stderr}`);
-  others.push(['fly', view(['--fly', flight, '--scene', scene], 'moving_fly.html')]);
-
-  test('moving obstacles are drawn where the C++ motion model puts them', async (t) => {
-    const browser = await launchBrowser();
-    try {
-      const { page: p, problems } = await openPage(browser, page);
-      assert.deepEqual(problems, []);
-      const duration = await p.evaluate(() => window.morphplanViewer.duration);
-      assert.ok(duration >= 9.99, `page duration ${duration}`);
-      const { worst, moved } = await compareDrawn(p, scene, times);
-      console.log(`# worst drawn-vs-model distance ${(worst * 1000).toFixed(3)} mm over ${times.length} times`);
-      assert.equal(moved.size, 3, `not every obstacle moved: ${[...moved]}`);
-      // Through the slider too, and the picture changes with the obstacles.
-      await p.evaluate(() => window.morphplanViewer.setView('top'));
-      await p.locator('#time').fill('0');
-      await p.waitForTimeout(300);
-      const before = await p.locator('#view3d canvas').screenshot();
-      await p.locator('#time').fill('4.44');
-      await p.waitForTimeout(300);
-      const after = await p.locator('#view3d canvas').screenshot();
-      assert.ok((await changedPixels(p, before, after)) > 100);
-      const want = modelCentres(scene, [4.44]);
-      for (const o of await p.evaluate(() => window.morphplanViewer.obstacles()))
-        assert.ok(Math.hypot(...o.p.map((v, k) => v - want[`${o.name}@4.44`][k])) < 1e-3, o.name);
-      await p.screenshot({ path: join(work, 'moving.png'), fullPage: true });
-      for (const [kind, file] of others)
-        await t.test(`and on the ${kind} page of the scene`, async () => {
-          const { page: q, problems: qp } = await openPage(browser, file);
-          assert.deepEqual(qp, []);
-          const d = await q.evaluate(() => window.morphplanViewer.duration);
-          const r = await compareDrawn(q, scene, times.filter((x) => x <= d).concat([d]));
-          console.log(`# ${kind} page (${d.toFixed(2)} s): worst ${(r.worst * 1000).toFixed(3)} mm`);
-          assert.ok(r.moved.size >= 1);
-          await q.close();
-        });
-    } finally {
-      await browser.close();
-    }
-  });
 }
