@@ -4,9 +4,18 @@
 import uPlot from 'uplot';
 
 import { AXIS_COLOURS, logColour, planColour } from './colors.js';
+import { eventClass, isNotable } from './flypanel.js';
 import { column } from './samples.js';
 
 const HEIGHT = 190;
+/** Event line colours (the timeline marks' colours, translucent). */
+const EVENT_STROKE = {
+  failed: 'rgba(230, 171, 2, 0.35)',
+  stop: 'rgba(214, 39, 40, 0.6)',
+  collision: 'rgba(0, 0, 0, 0.8)',
+  goal: 'rgba(44, 160, 44, 0.7)',
+  other: 'rgba(117, 112, 179, 0.4)',
+};
 
 function chartWidth(el) {
   return Math.max(240, Math.floor(el.clientWidth) - 4);
@@ -23,6 +32,8 @@ export class Charts {
     this.onPick = onPick;
     this.charts = [];
     this.time = 0;
+    // A flight's notable events as thin vertical lines on every chart.
+    this.events = data.fly ? data.fly.events.filter((e) => isNotable(e.name)) : [];
     const plans = data.plans.map((p, i) => ({ plan: p, colour: planColour(i) })).filter((x) => x.plan.samples);
     if (plans.length) {
       const joined = (key) => uPlot.join(plans.map(({ plan }) => [plan.samples.t, plan.samples[key].map((v) => v)]));
@@ -102,11 +113,30 @@ export class Charts {
           },
         ],
         setScale: [(u) => this.placeMarker(u, marker)],
+        draw: [(u) => this.drawEvents(u)],
       },
     };
     const chart = new uPlot(opts, values, card);
     this.charts.push({ chart, card, marker });
     this.placeMarker(chart, marker);
+  }
+
+  drawEvents(u) {
+    if (!this.events.length) return;
+    const { ctx } = u;
+    const { top, height } = u.bbox;
+    ctx.save();
+    ctx.lineWidth = 1;
+    for (const e of this.events) {
+      const x = Math.round(u.valToPos(e.t, 'x', true)) + 0.5;
+      if (!Number.isFinite(x) || x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+      ctx.strokeStyle = EVENT_STROKE[eventClass(e.name)] || EVENT_STROKE.other;
+      ctx.beginPath();
+      ctx.moveTo(x, top);
+      ctx.lineTo(x, top + height);
+      ctx.stroke();
+    }
+    ctx.restore();
   }
 
   placeMarker(u, marker) {
