@@ -2,7 +2,8 @@
 // headless Chromium (loads from file:// without console errors, draws a non-blank 3-D view,
 // the slider moves the robot, the legend lists every trajectory, a screenshot is written).
 //   node tests/viewer/viewer_test.mjs --cli build/bin/morphplan --repo . --work /tmp/v --case browser
-// Cases: bad_input, browser, geb079; without --case all of them (`npm test` in viewer/).
+// Cases: bad_input, browser, geb079, fly (fly_case.mjs), moving (moving_case.mjs); without --case
+// all of them (`npm test` in viewer/).
 // A browser case exits 77 (ctest: skipped) when Chromium is absent.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
@@ -14,8 +15,10 @@ import { fileURLToPath } from 'node:url';
 import { test } from 'node:test';
 
 import { CHROMIUM, launchBrowser, openPage, pixelStats, changedPixels } from './browser.mjs';
+import { flyCase } from './fly_case.mjs';
+import { movingCase } from './moving_case.mjs';
 
-const CASES = ['bad_input', 'browser', 'geb079'];
+const CASES = ['bad_input', 'browser', 'geb079', 'fly', 'moving'];
 
 function args() {
   const here = dirname(fileURLToPath(import.meta.url));
@@ -25,12 +28,15 @@ function args() {
   out.repo = out.repo || join(here, '..', '..');
   out.cli = out.cli || process.env.MORPHPLAN_CLI || join(out.repo, 'build', 'bin', 'morphplan');
   out.work = out.work || join(tmpdir(), 'morphplan-viewer-test');
+  // The C++ motion model's obstacle positions (tests/viewer/obstacle_positions.cpp).
+  out.oracle = out.oracle || join(dirname(out.cli), '..', 'tests', 'viewer', 'viewer_obstacle_positions');
   if (!out.case) {
     // `npm test`: every case in turn, each in its own process (as ctest runs them).
     let failed = 0;
     for (const c of CASES) {
+      const extra = out.oracle ? ['--oracle', out.oracle] : [];
       const r = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--cli', out.cli, '--repo', out.repo,
-        '--work', join(out.work, c), '--case', c], { stdio: 'inherit' });
+        '--work', join(out.work, c), '--case', c, ...extra], { stdio: 'inherit' });
       if (r.status !== 0 && r.status !== 77) failed += 1;
     }
     process.exit(failed ? 1 : 0);
@@ -203,6 +209,21 @@ if (opt.case === 'bad_input') {
     expectInputError(morphplan(['view', plan, '--scene', scene, '--log', text, '--out', join(work, 'x.html')]), text);
   });
 
+  test('a fly folder without fly.json (or no folder) is an error naming it', () => {
+    const folder = join(work, 'not_a_flight');
+    mkdirSync(folder, { recursive: true });
+    writeFileSync(join(folder, 'log.csv'), 't\n');
+    const r = morphplan(['view', '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]);
+    expectInputError(r, join(folder, 'fly.json'));
+    assert.equal(r.stderr.trim().split('\n').length, 1, r.stderr);
+    assert.ok(!existsSync(join(work, 'x.html')));
+    const missing = join(work, 'no_such_flight');
+    expectInputError(morphplan(['view', '--fly', missing, '--scene', scene, '--out', join(work, 'x.html')]), missing);
+    writeFileSync(join(folder, 'fly.json'), '[1, 2]');
+    expectInputError(morphplan(['view', '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]), join(folder, 'fly.json'));
+    expectInputError(morphplan(['view', plan, '--fly', folder, '--scene', scene, '--out', join(work, 'x.html')]), '--fly');
+  });
+
   test('an unbuilt viewer bundle says how to build it', () => {
     const empty = join(work, 'empty_dist');
     mkdirSync(empty, { recursive: true });
@@ -345,6 +366,10 @@ if (opt.case === 'bad_input') {
         await browser.close();
       }
     });
+  } else if (opt.case === 'fly') {
+    await flyCase({ morphplan, view, work, repo, fixtures });
+  } else if (opt.case === 'moving') {
+    await movingCase({ morphplan, view, work, repo, fixtures, oracle: opt.oracle });
   } else {
     console.error(`unknown case ${opt.case}`);
     process.exit(2);
