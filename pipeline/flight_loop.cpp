@@ -90,6 +90,8 @@ class FlightRun {
   std::unique_ptr<QuadrotorSimulator> sim_;
   ControllerPtr controller_;
   std::unique_ptr<TruthMonitor> monitor_;
+  /** The moving obstacles' sensing, prediction and truth check; null without any. */
+  std::unique_ptr<SensedObstacles> sensed_;
   Active active_;
   std::optional<Active> pending_;
   long pendingStep_ = -1;
@@ -135,6 +137,12 @@ FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& 
   std::optional<Payload> payload;
   if (pipeline_.usePayload) payload = pipeline_.payload ? pipeline_.payload : Payload{};
   monitor_ = std::make_unique<TruthMonitor>(truth_, robot_, payload);
+  if (!truth_->dynamicObstacles.empty()) {
+    BodyShape shape{robot_->height(), payload};
+    sensed_ = std::make_unique<SensedObstacles>(truth_->dynamicObstacles, shape, options_.movingObstacles,
+                                                sensor_ != nullptr);
+    if (sensor_) sensed_->attach(*sensor_);
+  }
 }
 
 void FlightRun::setUpSensor() {
@@ -234,6 +242,7 @@ void FlightRun::scan(double t) {
   ++nextScan_;
   const VehicleState& s = sim_->state();
   const RangeScan scan = sensor_->scan(s.p, s.q, t);
+  if (sensed_) sensed_->onScan(scan, t);
   if (scan.blind) return;
   lastGoodScanT_ = t;
   const MapUpdateStats stats = map_->insertScan(scan.origin, scan.hits, scan.freeEnds, scan.maxRangeM);
@@ -243,7 +252,11 @@ void FlightRun::scan(double t) {
   for (const Eigen::Vector3d& h : scan.hits)
     if (map_->observedOccupied(h) && guide_->markOccupied(h)) reveal.voxels.push_back(guide_->voxelCentre(h));
   if (log_ && !reveal.voxels.empty()) log_->reveals.push_back(std::move(reveal));
-  if (stats.changed && (remainingUnsafe(active_, t) || (pending_ && remainingUnsafe(*pending_, t)))) {
+  const bool movingUnsafe =
+      sensed_ && sensed_->sensed() &&
+      (sensed_->remainingUnsafe(active_.trajectory, active_.t0, t, options_.yaw) ||
+       (pending_ && sensed_->remainingUnsafe(pending_->trajectory, pending_->t0, t, options_.yaw)));
+  if (movingUnsafe || (stats.changed && (remainingUnsafe(active_, t) || (pending_ && remainingUnsafe(*pending_, t))))) {
     unsafe_ = true;
     event("unsafe");
   }
@@ -294,6 +307,8 @@ void FlightRun::replan(long k, double t) {
       why = "no_progress";
   }
   if (why.empty()) {
+    if (sensed_)
+      replanner_->setMovingObstacles(sensed_->forPlanning(tc, start.p, start.r, pipeline_.safetyMargin));
     ReplanResult result = replanner_->plan(*map_, start, local->position, local->radius,
                                            options_.seed + static_cast<std::uint64_t>(summary_.replans));
     latencies_.push_back(result.latencyS);
@@ -384,6 +399,7 @@ void FlightRun::finish(FlightSummary& s, double t) {
   s.replanLatencyP99S = percentile(latencies_, 0.99);
   s.mapUpdateP50S = percentile(mapUpdates_, 0.50);
   s.mapUpdateP99S = percentile(mapUpdates_, 0.99);
+  if (sensed_) s.sensedObstacles = sensed_->report();
 }
 
 FlightSummary FlightRun::run() {
@@ -395,7 +411,9 @@ FlightSummary FlightRun::run() {
     const VehicleState& s = sim_->state();
     summary_.pathLengthM += (s.p - previous).norm();
     previous = s.p;
-    if (const auto hit = monitor_->check(t, s.p, s.q, sim_->radius())) {
+    auto hit = monitor_->check(t, s.p, s.q, sim_->radius());
+    if (!hit && sensed_) hit = sensed_->truthContact(t, s.p, s.q, sim_->radius());
+    if (hit) {
       summary_.collisions = 1;
       summary_.firstCollision = hit;
       summary_.status = "collision";

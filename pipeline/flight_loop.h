@@ -13,6 +13,7 @@
 #include "core/scene.h"
 #include "pipeline/fly_log.h"
 #include "pipeline/pipeline_config.h"
+#include "pipeline/sensed_obstacles.h"
 #include "pipeline/truth_monitor.h"
 #include "plugins/api/registry.h"
 #include "sim/disturbances.h"
@@ -51,6 +52,8 @@ struct FlightOptions {
   double goalSpeedMps = 0.2;
   /** Yaw held by the references, rad. */
   double yaw = 0.0;
+  /** Moving obstacles (issue 17): sensed or known motion, prediction inflation. */
+  SensedObstacleOptions movingObstacles;
 };
 
 /** Outcome of a flight (fly.json). */
@@ -77,6 +80,9 @@ struct FlightSummary {
   double maxStitchDiscontinuity = 0.0;
   double knownFraction = 0.0;
   std::optional<TruthCollision> firstCollision;
+  /** Tracks and prediction errors, when the scene has moving obstacles (fly.json
+   *  `sensed_obstacles`). */
+  std::optional<SensedObstacleReport> sensedObstacles;
 };
 
 /** Flies the robot from the truth scene's start to its goal. InputError on bad settings (an

@@ -131,7 +131,12 @@ std::vector<ObstacleTracker::Detection> ObstacleTracker::detect(const RangeScan&
 }
 
 double ObstacleTracker::inflationAfter(const ObstacleTrack& track, double dtS) const {
-  return config_.marginM + config_.inflationSigmas * track.filter.positionStdAfter(dtS);
+  const double dt = std::max(dtS, 0.0);
+  double spread = config_.inflationSigmas * track.filter.positionStdAfter(dt);
+  if (std::isfinite(config_.maxObstacleSpeedMps))
+    spread = std::min(spread, config_.inflationSigmas * track.filter.positionStdAfter(0.0) +
+                                  (config_.maxObstacleSpeedMps + track.filter.velocity().norm()) * dt);
+  return config_.marginM + spread + config_.inflationGrowthMps * dt;
 }
 
 int ObstacleTracker::nearestTrack(const Eigen::Vector3d& centre, double timeS,
@@ -216,7 +221,7 @@ void ObstacleTracker::update(const RangeScan& scan, double timeS) {
       tracks_.end());
 }
 
-std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horizonS) {
+std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horizonS, bool keep) {
   std::vector<DynamicObstacle> out;
   out.reserve(tracks_.size());
   const double untilS = fromS + std::max(horizonS, 0.0);
@@ -228,7 +233,7 @@ std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horiz
     o.motion.kind = ObstacleMotion::Kind::ConstantVelocity;
     o.motion.velocity = t.filter.velocity();
     o.motion.start = t.filter.position() - t.filter.timeS() * o.motion.velocity;  // centre at t = 0
-    predictions_.push_back({t.label, fromS, untilS, inflation, o});
+    if (keep) predictions_.push_back({t.label, fromS, untilS, inflation, o});
     out.push_back(std::move(o));
   }
   return out;

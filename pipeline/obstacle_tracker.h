@@ -13,6 +13,7 @@
 // docs/bench_notes/tracker.md. The obstacle's shape class and size are assumed known per label
 // (from the perception front-end that labels the returns); unlabelled detections get a default.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "core/dynamic_obstacle.h"
@@ -40,9 +41,18 @@ struct ObstacleTrackerConfig {
   double gateM = 0.5;
   double gateSigmas = 3.0;
   /** Inflation of a prediction for horizon T: marginM + inflationSigmas * the position std at
-   *  the end of the horizon (from the filter's propagated covariance), m. */
+   *  the end of the horizon (from the filter's propagated covariance) + inflationGrowthMps * the
+   *  time from the last observation to the end of the horizon, m. */
   double inflationSigmas = 3.0;
   double marginM = 0.05;
+  /** Growth of the inflation radius with the prediction time, m/s (>= 0; 0: the covariance
+   *  alone). It covers what the constant-velocity model cannot: turns, speed changes. */
+  double inflationGrowthMps = 0.0;
+  /** The obstacles' speed bound, m/s (> 0; infinity: none). A young track's velocity is
+   *  barely known (initialVelocityStdMps): its covariance spread is capped at what the bound
+   *  allows, inflationSigmas * the position std now + (bound + |estimated velocity|) * dt,
+   *  since the true centre cannot be farther than that from the extrapolated one. */
+  double maxObstacleSpeedMps = std::numeric_limits<double>::infinity();
   /** A track not observed for longer than this is dropped, s. */
   double dropAfterS = 1.0;
 
@@ -81,11 +91,13 @@ class ObstacleTracker {
 
   /** One constant-velocity obstacle per track, valid for [fromS, fromS + horizonS]: the centre
    *  extrapolated from the filter and the size inflated by the inflation at fromS + horizonS
-   *  (conservative over the whole horizon). The prediction is kept for scoring. */
-  std::vector<DynamicObstacle> predict(double fromS, double horizonS);
+   *  (conservative over the whole horizon). With `keep` the prediction is kept for scoring. */
+  std::vector<DynamicObstacle> predict(double fromS, double horizonS, bool keep = true);
 
   /** The prediction errors scored so far. */
   PredictionErrorStats errors() const { return errors_.stats(); }
+  /** Tracks created so far (live or dropped). */
+  int tracksCreated() const { return nextId_; }
   /** The live tracks, in id order. */
   const std::vector<ObstacleTrack>& tracks() const { return tracks_; }
   /** The settings. */

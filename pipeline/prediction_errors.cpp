@@ -32,6 +32,9 @@ PredictionErrorStats PredictionErrorLog::stats() const {
   s.p50M = nearestRank(sorted, 0.50);
   s.p95M = nearestRank(sorted, 0.95);
   s.maxM = sorted.back();
+  double sum = 0.0;
+  for (double e : sorted) sum += e;  // ascending: the small terms first
+  s.meanM = sum / static_cast<double>(sorted.size());
   return s;
 }
 

@@ -18,6 +18,8 @@ struct PredictionErrorStats {
   std::size_t centreEscapes = 0;
   /** Centre error percentiles (nearest rank) and maximum, m; 0 without samples. */
   double p50M = 0.0, p95M = 0.0, maxM = 0.0;
+  /** Mean centre error, m; 0 without samples. */
+  double meanM = 0.0;
   /** shapeEscapes / samples (0 without samples). */
   double shapeEscapeFraction() const {
     return samples == 0 ? 0.0 : static_cast<double>(shapeEscapes) / static_cast<double>(samples);

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "pipeline/plan_pipeline.h"
+#include "pipeline/sensed_obstacles.h"
 
 namespace morphplan {
 
@@ -44,6 +45,7 @@ PlanningProblem Replanner::makeProblem(const KnownMap& map, const StitchState& s
   problem.collision.checker = map.checker();
   problem.timeBudgetS = pipeline_.frontendTimeBudgetS;
   problem.seed = seed;
+  if (!moving_.empty()) setProblemMovingObstacles(problem, moving_);
   return problem;
 }
 

@@ -6,6 +6,7 @@
 // verified safe stop that branches off the new trajectory one replan period later.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "collision/known_map.h"
 #include "core/trajectory.h"
@@ -51,6 +52,9 @@ class Replanner {
   double lowerRadius() const { return lowerRadius_; }
   double upperRadius() const { return upperRadius_; }
   const PipelineConfig& pipeline() const { return pipeline_; }
+  /** The moving obstacles every later problem plans against (issue 17: the tracker's
+   *  predictions or the true motion, pipeline/sensed_obstacles.h); empty: none. */
+  void setMovingObstacles(std::vector<DynamicObstacle> obstacles) { moving_ = std::move(obstacles); }
 
  private:
   RobotModelPtr robot_;
@@ -58,6 +62,7 @@ class Replanner {
   const PluginRegistry& registry_;
   double periodS_, deadlineS_;
   double lowerRadius_ = 0.0, upperRadius_ = 0.0;
+  std::vector<DynamicObstacle> moving_;
 };
 
 }  // namespace morphplan

@@ -20,6 +20,9 @@ struct FlyArgs {
   std::string scene, pipeline, controller, params, disturbances, sensor, prior = "none", priorScene,
                                                                          seed = "1", out;
   double maxTimeS = 120.0, replanRateHz = 10.0, horizonM = 12.0, deadlineS = 0.0;
+  /** Moving obstacles (issue 17). */
+  bool sensedMotion = false, knownMotion = false;
+  SensedObstacleOptions moving;
 };
 
 /** The shipped depth camera, when the sensor is not given. */
@@ -55,6 +58,11 @@ FlightOptions flightOptions(const FlyArgs& a) {
   if (!a.disturbances.empty()) o.disturbances = loadDisturbances(a.disturbances);
   o.controllerType = a.controller;
   if (!a.params.empty()) o.controllerParams = loadYamlFile(a.params);
+  if (a.sensedMotion && a.knownMotion) throw InputError("--sensed-motion", "conflicts with --known-motion");
+  o.movingObstacles = a.moving;
+  if (a.sensedMotion) o.movingObstacles.motion = SensedObstacleOptions::Motion::Sensed;
+  if (a.knownMotion) o.movingObstacles.motion = SensedObstacleOptions::Motion::Known;
+  o.movingObstacles.validate();
   return o;
 }
 
@@ -86,7 +94,9 @@ int runFly(const FlyArgs& a) {
   writeFileAtomically((dir / "log.csv").string(), flightLogCsv(log));
   writeFileAtomically((dir / "committed.csv").string(), committedCsv(log));
   writeFileAtomically((dir / "map_reveals.csv").string(), mapRevealsCsv(log));
-  writeFileAtomically((dir / "fly.json").string(), flightSummaryJson(summary, meta).dump(2) + "\n");
+  nlohmann::json json = flightSummaryJson(summary, meta);
+  if (summary.sensedObstacles) json["sensed_obstacles"] = sensedObstacleJson(*summary.sensedObstacles);
+  writeFileAtomically((dir / "fly.json").string(), json.dump(2) + "\n");
   std::cout << "status " << summary.status << "\n";
   std::cout << "time_to_goal_s " << summary.timeToGoalS << "\n";
   std::cerr << "fly: " << summary.status << (summary.message.empty() ? "" : " (" + summary.message + ")")
@@ -114,6 +124,15 @@ static CommandRegistrar reg(
        cmd.add_option("--horizon", a->horizonM, "Guide arc length to the local goal, m (12)");
        cmd.add_option("--replan-deadline", a->deadlineS,
                       "Wall-time bound on one plan, s; later plans count as none (0: off, deterministic)");
+       cmd.add_flag("--sensed-motion", a->sensedMotion,
+                    "Moving obstacles: plan on tracked, predicted obstacles (default with a sensor)");
+       cmd.add_flag("--known-motion", a->knownMotion, "Moving obstacles: plan on the scene's true motion");
+       cmd.add_option("--inflation-growth", a->moving.inflationGrowthMps,
+                      "Growth of a prediction's inflation radius with prediction time, m/s (0.3)");
+       cmd.add_option("--prediction-horizon", a->moving.predictionHorizonS,
+                      "Prediction time whose inflation a plan uses, s (0.5)");
+       cmd.add_option("--max-obstacle-speed", a->moving.maxObstacleSpeedMps,
+                      "Speed bound of moving obstacles the tracker assumes, m/s (2)");
        cmd.add_option("--out", a->out, "Output directory (fly.json, log.csv, committed.csv, map_reveals.csv)")
            ->required();
        return std::function<int()>([a] { return runFly(*a); });
