@@ -2,6 +2,7 @@
 // and the ignore-motion baseline; dynamic_runs.csv, dynamic.csv, dynamic.md, shard.yaml.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +11,8 @@
 #include "app/command.h"
 #include "app/commands/bench_output.h"
 #include "bench/dynamic_bench.h"
+#include "bench/dynamic_sensed.h"
+#include "bench/table1_bench.h"
 #include "collision/field_cache.h"
 #include "core/errors.h"
 
@@ -22,6 +25,10 @@ struct DynamicArgs {
   std::string speeds = "0,0.5,1.0,1.5", pipelines, out, shard = "1/1";
   int movingObstacles = -1;
   std::optional<std::string> cache;
+  /** The sensed variant (flights). */
+  bool sensed = false, sensedOnly = false;
+  std::string sensor;
+  DynamicSensedOptions sensedOptions;
 };
 
 std::vector<double> parseSpeeds(const std::string& text) {
@@ -56,6 +63,19 @@ int runDynamicCommand(const DynamicArgs& a) {
   o.progress = &std::cerr;
   o.cacheDir = resolveCacheDir(a.cache);
   makeOutputDir(a.out);
+  if (a.sensed || a.sensedOnly) {
+    DynamicSensedOptions s = a.sensedOptions;
+    s.sensorPath = a.sensor.empty()
+                       ? (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml").string()
+                       : a.sensor;
+    if (!(s.maxFlightTimeS > 0.0)) throw InputError("--max-time", "must be > 0");
+    s.moving.validate();
+    if (o.shard.count > 1) throw InputError("--sensed", "the sensed flights are not sharded");
+    const std::vector<BenchFile> files = dynamicSensedOutputs(s, runDynamicSensed(o, s));
+    writeBenchFiles(a.out, files);
+    std::cout << files.back().content;
+    if (a.sensedOnly) return 0;
+  }
   const DynamicRuns runs = runDynamicBench(o);
   const std::vector<BenchFile> files = dynamicOutputs(o, runs);
   writeBenchFiles(a.out, files);
@@ -76,6 +96,15 @@ CommandRegistrar reg(
        cmd.add_option("--moving-obstacles", a->movingObstacles, "Moving obstacles per scene (default: 3)");
        cmd.add_option("--out", a->out, "Output directory")->required();
        addShardOption(cmd, a->shard);
+       cmd.add_flag("--sensed", a->sensed,
+                    "Also fly every scene with sensed moving obstacles (fly --prior full of the static map)");
+       cmd.add_flag("--sensed-only", a->sensedOnly, "Only the sensed flights");
+       cmd.add_option("--sensor", a->sensor, "Sensed: range sensor YAML (default configs/sensors/depth_camera.yaml)");
+       cmd.add_option("--max-time", a->sensedOptions.maxFlightTimeS, "Sensed: simulated time per flight, s (60)");
+       cmd.add_option("--inflation-growth", a->sensedOptions.moving.inflationGrowthMps,
+                      "Sensed: inflation growth with prediction time, m/s (0.3)");
+       cmd.add_option("--prediction-horizon", a->sensedOptions.moving.predictionHorizonS,
+                      "Sensed: prediction time whose inflation a plan uses, s (0.5)");
        cmd.add_option("--cache", a->cache, "Distance-field cache folder (default: $MORPHPLAN_CACHE_DIR)");
        return std::function<int()>([a] { return runDynamicCommand(*a); });
      }});
