@@ -3,7 +3,7 @@
 // with each pipeline (known motion) and with the ignore-motion baseline; success, true
 // collisions (an FCL re-check of every trajectory against the moving shapes at fine time steps,
 // independent of the verifier's sweep), time to goal and planning time per pipeline and speed.
-// "Sensed" motion needs the flight loop (issue 16) and is listed as not yet measured.
+// Sensed motion (flights) is bench/dynamic_sensed.h.
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -93,7 +93,7 @@ DynamicRuns runDynamicBench(const DynamicBenchOptions& options);
 /** Rows per speed and variant, in speed then variant order. */
 std::vector<DynamicRow> dynamicRows(const DynamicRuns& runs);
 
-/** The markdown table (with the "sensed: not yet" line). */
+/** The markdown table (known motion; the sensed flights are dynamic_sensed.md). */
 std::string dynamicMarkdown(const std::vector<DynamicRow>& rows, const DynamicBenchOptions& options);
 
 /** dynamic_runs.csv, dynamic.csv, dynamic.md and shard.yaml. */

@@ -93,22 +93,13 @@ std::string dynamicMarkdown(const std::vector<DynamicRow>& rows, const DynamicBe
     md.precision(3);
     md << r.planningTimeS << " |\n";
   }
-  std::vector<double> speeds;
-  for (const DynamicRow& r : rows)
-    if (std::find(speeds.begin(), speeds.end(), r.speedMps) == speeds.end()) speeds.push_back(r.speedMps);
-  md.precision(1);
-  for (double speed : speeds)
-    md << "| " << speed
-       << " | sensed | sensed (issue 16) | not yet | not yet | not yet | not yet | not yet | "
-       << "not yet | not yet |\n";
   md << "\n`crossing` scenes, seeds " << options.seed << ".." << options.seed + options.runs - 1
      << " at every speed. True collisions: an FCL re-check of the trajectory every "
      << options.recheckStepS * 1e3
      << " ms against the static map and the moving shapes, independent of the verifier's sweep (counted "
         "among "
-        "the successes, and among every trajectory the optimizer produced). Sensed motion needs the flight "
-        "loop "
-        "(issue 16): not yet measured.\n";
+        "the successes, and among every trajectory the optimizer produced). Sensed motion: flights, "
+        "`--sensed` (dynamic_sensed.md).\n";
   return md.str();
 }
 

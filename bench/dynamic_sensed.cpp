@@ -22,7 +22,8 @@ std::string pipelineFile(const std::string& item) {
   if (fs::is_regular_file(item, ec)) return item;
   const fs::path shipped = fs::path(defaultPipelineDir()) / (item + ".yaml");
   if (fs::is_regular_file(shipped, ec)) return shipped.string();
-  throw InputError("--pipelines", "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
+  throw InputError("--pipelines",
+                   "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
 }
 
 /** Per pipeline and speed: what the table shows. Prediction errors are pooled as
@@ -42,7 +43,8 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
-std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench, const DynamicSensedOptions& o) {
+std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench,
+                                               const DynamicSensedOptions& o) {
   if (o.sensorPath.empty()) throw InputError("--sensor", "the sensed variant needs a sensor");
   o.moving.validate();
   std::vector<std::string> items = bench.pipelines;
@@ -82,7 +84,8 @@ std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench,
   return runs;
 }
 
-std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o, const std::vector<DynamicSensedRun>& runs) {
+std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o,
+                                            const std::vector<DynamicSensedRun>& runs) {
   std::ostringstream csv;
   csv << "seed,speed_mps,pipeline,status,collisions,time_to_goal_s,replans,failed_replans,safe_stops,"
          "replan_p50_s,replan_p99_s,tracks,prediction_samples,prediction_error_mean_m,prediction_error_p95_m,"
@@ -115,23 +118,26 @@ std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o, const
     row.errorMax = std::max(row.errorMax, e.maxM);
   }
   std::ostringstream md;
-  md << "| pipeline | speed (m/s) | reached | true collisions | time to goal (s) | replan p50 mean / worst p99 (s) "
+  md << "| pipeline | speed (m/s) | reached | true collisions | time to goal (s) | replan p50 mean / worst "
+        "p99 (s) "
         "| prediction error mean / worst p95 / max (m) | wrong |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order) {
     const Row& r = rows[key];
-    md << "| " << key.first << " sensed | " << fixed(key.second, 1) << " | " << r.reached << "/" << r.runs << " | "
-       << r.collisions << " | " << (r.reached ? fixed(r.timeSum / r.reached, 2) : "-") << " | "
+    md << "| " << key.first << " sensed | " << fixed(key.second, 1) << " | " << r.reached << "/" << r.runs
+       << " | " << r.collisions << " | " << (r.reached ? fixed(r.timeSum / r.reached, 2) : "-") << " | "
        << fixed(r.latencyP50Sum / r.runs, 4) << " / " << fixed(r.latencyP99Max, 3) << " | "
        << (r.samples ? fixed(r.errorWeighted / static_cast<double>(r.samples), 3) : "-") << " / "
        << fixed(r.p95Max, 3) << " / " << fixed(r.errorMax, 3) << " | "
-       << (r.samples ? fixed(100.0 * static_cast<double>(r.escapes) / static_cast<double>(r.samples), 1) + " %"
-                     : "-")
+       << (r.samples
+               ? fixed(100.0 * static_cast<double>(r.escapes) / static_cast<double>(r.samples), 1) + " %"
+               : "-")
        << " |\n";
   }
   md << "\nSensed: `fly --prior full` (the static map) with the " << fs::path(o.sensorPath).stem().string()
      << ", controller " << o.controller << ", inflation growth " << o.moving.inflationGrowthMps
      << " m/s, prediction horizon " << o.moving.predictionHorizonS << " s, obstacle speed bound "
-     << o.moving.maxObstacleSpeedMps << " m/s. Wrong = scored predictions whose truth left the inflated shape.\n";
+     << o.moving.maxObstacleSpeedMps
+     << " m/s. Wrong = scored predictions whose truth left the inflated shape.\n";
   return {{"dynamic_sensed_runs.csv", csv.str()}, {"dynamic_sensed.md", md.str()}};
 }
 

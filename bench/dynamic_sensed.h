@@ -32,11 +32,13 @@ struct DynamicSensedRun {
 };
 
 /** Flies every scene (seed x speed) with every pipeline of `bench` (sensed motion). */
-std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench, const DynamicSensedOptions& o);
+std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench,
+                                               const DynamicSensedOptions& o);
 
 /** dynamic_sensed_runs.csv (one row per flight) and dynamic_sensed.md (per pipeline and speed:
  *  reached, true collisions, mean time to goal over the reached, replan latency p50 / worst p99,
  *  prediction error mean / p95 / max over all scored predictions, wrong fraction). */
-std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o, const std::vector<DynamicSensedRun>& runs);
+std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o,
+                                            const std::vector<DynamicSensedRun>& runs);
 
 }  // namespace morphplan

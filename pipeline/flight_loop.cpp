@@ -256,7 +256,8 @@ void FlightRun::scan(double t) {
       sensed_ && sensed_->sensed() &&
       (sensed_->remainingUnsafe(active_.trajectory, active_.t0, t, options_.yaw) ||
        (pending_ && sensed_->remainingUnsafe(pending_->trajectory, pending_->t0, t, options_.yaw)));
-  if (movingUnsafe || (stats.changed && (remainingUnsafe(active_, t) || (pending_ && remainingUnsafe(*pending_, t))))) {
+  if (movingUnsafe ||
+      (stats.changed && (remainingUnsafe(active_, t) || (pending_ && remainingUnsafe(*pending_, t))))) {
     unsafe_ = true;
     event("unsafe");
   }

@@ -15,7 +15,8 @@ namespace {
 
 /** Tracker settings: the shapes per label from the truth (the perception front-end that labels
  *  the returns is assumed to know each object's class and size, see obstacle_tracker.h). */
-ObstacleTrackerConfig trackerConfig(const std::vector<DynamicObstacle>& truth, const SensedObstacleOptions& o) {
+ObstacleTrackerConfig trackerConfig(const std::vector<DynamicObstacle>& truth,
+                                    const SensedObstacleOptions& o) {
   ObstacleTrackerConfig c;
   c.shapes = truth;
   c.marginM = o.inflationMarginM;
@@ -104,7 +105,7 @@ void SensedObstacles::onScan(const RangeScan& scan, double t) {
 }
 
 std::vector<DynamicObstacle> SensedObstacles::forPlanning(double fromS, const Eigen::Vector3d& p, double r,
-                                                         double marginM) {
+                                                          double marginM) {
   planned_ = sensed_ ? tracker_.predict(fromS, options_.predictionHorizonS) : truth_;
   if (!planned_.empty()) ++report_.replansWithObstacles;
   if (!sensed_) return planned_;
@@ -151,7 +152,8 @@ bool SensedObstacles::remainingUnsafe(const PiecewiseTrajectory& trajectory, dou
 }
 
 std::optional<TruthCollision> SensedObstacles::truthContact(double t, const Eigen::Vector3d& p,
-                                                            const Eigen::Quaterniond& q, double radius) const {
+                                                            const Eigen::Quaterniond& q,
+                                                            double radius) const {
   BodyPose pose;
   pose.position = p;
   pose.rotation = q.toRotationMatrix();
@@ -176,7 +178,8 @@ void setProblemMovingObstacles(PlanningProblem& problem, const std::vector<Dynam
   problem.scene = scene;
   BodyShape shape;
   if (problem.collision.checker) shape = problem.collision.checker->shape();
-  problem.collision.moving = obstacles.empty() ? nullptr : std::make_shared<MovingObstacleSet>(obstacles, shape);
+  problem.collision.moving =
+      obstacles.empty() ? nullptr : std::make_shared<MovingObstacleSet>(obstacles, shape);
 }
 
 }  // namespace morphplan

@@ -78,7 +78,8 @@ struct SensedObstacleReport {
   /** Predictions shrunk so that the start kept its margin (see forPlanning). */
   int shrunkAtStart = 0;
   /** Settings in force. */
-  double inflationGrowthMps = 0.0, inflationMarginM = 0.0, predictionHorizonS = 0.0, maxObstacleSpeedMps = 0.0;
+  double inflationGrowthMps = 0.0, inflationMarginM = 0.0, predictionHorizonS = 0.0,
+         maxObstacleSpeedMps = 0.0;
 };
 
 /** The report as JSON (keys in CONTRACT.md / docs/FLIGHT_LOOP.md). */

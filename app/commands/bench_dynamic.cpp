@@ -65,9 +65,11 @@ int runDynamicCommand(const DynamicArgs& a) {
   makeOutputDir(a.out);
   if (a.sensed || a.sensedOnly) {
     DynamicSensedOptions s = a.sensedOptions;
-    s.sensorPath = a.sensor.empty()
-                       ? (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml").string()
-                       : a.sensor;
+    s.sensorPath =
+        a.sensor.empty()
+            ? (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml")
+                  .string()
+            : a.sensor;
     if (!(s.maxFlightTimeS > 0.0)) throw InputError("--max-time", "must be > 0");
     s.moving.validate();
     if (o.shard.count > 1) throw InputError("--sensed", "the sensed flights are not sharded");
@@ -99,8 +101,10 @@ CommandRegistrar reg(
        cmd.add_flag("--sensed", a->sensed,
                     "Also fly every scene with sensed moving obstacles (fly --prior full of the static map)");
        cmd.add_flag("--sensed-only", a->sensedOnly, "Only the sensed flights");
-       cmd.add_option("--sensor", a->sensor, "Sensed: range sensor YAML (default configs/sensors/depth_camera.yaml)");
-       cmd.add_option("--max-time", a->sensedOptions.maxFlightTimeS, "Sensed: simulated time per flight, s (60)");
+       cmd.add_option("--sensor", a->sensor,
+                      "Sensed: range sensor YAML (default configs/sensors/depth_camera.yaml)");
+       cmd.add_option("--max-time", a->sensedOptions.maxFlightTimeS,
+                      "Sensed: simulated time per flight, s (60)");
        cmd.add_option("--inflation-growth", a->sensedOptions.moving.inflationGrowthMps,
                       "Sensed: inflation growth with prediction time, m/s (0.3)");
        cmd.add_option("--prediction-horizon", a->sensedOptions.moving.predictionHorizonS,

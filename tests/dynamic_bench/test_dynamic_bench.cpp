@@ -1,6 +1,6 @@
 // `bench dynamic`: the independent re-check against FCL poses of its own, the shape of the
-// tables (every speed x variant, the baseline, "sensed: not yet"), determinism of the outcomes,
-// shards that merge into the unsharded runs, and bad options.
+// tables (every speed x variant, the baseline, the pointer to the sensed flights), determinism of the
+// outcomes, shards that merge into the unsharded runs, and bad options.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,7 +96,7 @@ TEST(DynamicBench, EverySpeedAndVariantHasARowAndTheBaselineRuns) {
   const std::vector<DynamicRow> rows = dynamicRows(runs);
   ASSERT_EQ(rows.size(), 4u);
   const std::string md = dynamicMarkdown(rows, o);
-  EXPECT_NE(md.find("| sensed | sensed (issue 16) | not yet"), std::string::npos) << md;
+  EXPECT_NE(md.find("Sensed motion: flights, `--sensed`"), std::string::npos) << md;
   // Same options, same outcomes.
   const DynamicRuns again = runDynamicBench(o);
   for (std::size_t k = 0; k < runs.scenes.size(); ++k)

@@ -1,8 +1,8 @@
 // `morphplan fly` with sensed moving obstacles (issue 17 item 3) through the real binary: a
 // corridor crossed by a moving cylinder, flown on the full static prior with the depth camera,
-// reaches the goal with no true collision and a `sensed_obstacles` block whose tracks came from the sensor, leaves no ghost
-// wall (no voxel revealed: with the static map fully known, any reveal is a moving return that
-// was inserted as static), writes the same bytes twice, and rejects bad settings with exit 2.
+// reaches the goal with no true collision and a `sensed_obstacles` block whose tracks came from the sensor,
+// leaves no ghost wall (no voxel revealed: with the static map fully known, any reveal is a moving return
+// that was inserted as static), writes the same bytes twice, and rejects bad settings with exit 2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,13 +44,21 @@ dynamic_obstacles:
 }
 
 std::vector<std::string> flyArgs(const std::string& scene, const std::string& out) {
-  return {"fly",      "--scene",      scene,
-          "--pipeline", test::sourcePath("configs/pipelines/shape_adaptive.yaml"),
-          "--controller", "geometric",
-          "--sensor",   test::sourcePath("configs/sensors/depth_camera.yaml"),
-          "--prior",    "full",
-          "--max-time", "30",
-          "--out",      out};
+  return {"fly",
+          "--scene",
+          scene,
+          "--pipeline",
+          test::sourcePath("configs/pipelines/shape_adaptive.yaml"),
+          "--controller",
+          "geometric",
+          "--sensor",
+          test::sourcePath("configs/sensors/depth_camera.yaml"),
+          "--prior",
+          "full",
+          "--max-time",
+          "30",
+          "--out",
+          out};
 }
 
 TEST(SensedFly, CrossingFlightHasNoTrueCollisionNoGhostWallAndIsDeterministic) {

@@ -50,8 +50,10 @@ TEST(SensedObstacles, PredictionCarriesTheTrueVelocityWithinTheFilterUncertainty
   const ConstantVelocityFilter& f = sensed.tracker().tracks().front().filter;
   // The velocity's standard deviation along its worst direction, from the filter's covariance.
   const Eigen::Matrix3d Pv = f.covariance().bottomRightCorner<3, 3>();
-  const double sigmaV = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Pv).eigenvalues().maxCoeff());
-  const std::vector<DynamicObstacle> plan = sensed.forPlanning(f.timeS(), Eigen::Vector3d(0.0, 0.0, 1.0), 0.2, 0.05);
+  const double sigmaV =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Pv).eigenvalues().maxCoeff());
+  const std::vector<DynamicObstacle> plan =
+      sensed.forPlanning(f.timeS(), Eigen::Vector3d(0.0, 0.0, 1.0), 0.2, 0.05);
   ASSERT_EQ(plan.size(), 1u);
   EXPECT_EQ(plan.front().motion.kind, ObstacleMotion::Kind::ConstantVelocity);
   EXPECT_LT((plan.front().motion.velocity - v).norm(), 4.0 * sigmaV) << "sigma_v " << sigmaV;
@@ -109,7 +111,8 @@ TEST(SensedObstacles, APassingObstacleLeavesNoGhostWallInTheKnownMap) {
 
 TEST(SensedObstacles, TheTruthCheckUsesTheTrueShapeAtTheGivenTime) {
   // Crosses x = 2 from y = -3 at 1 m/s: at the body's place (2, 0, 1) at t = 3 s.
-  const DynamicObstacle truth = movingSphere(Eigen::Vector3d(2.0, -3.0, 1.0), Eigen::Vector3d(0.0, 1.0, 0.0), 0.3);
+  const DynamicObstacle truth =
+      movingSphere(Eigen::Vector3d(2.0, -3.0, 1.0), Eigen::Vector3d(0.0, 1.0, 0.0), 0.3);
   SensedObstacleOptions known;
   known.motion = SensedObstacleOptions::Motion::Known;
   SensedObstacles sensed({truth}, body(), known, false);
