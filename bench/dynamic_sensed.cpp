@@ -74,7 +74,8 @@ std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench,
         f.maxFlightTimeS = o.maxFlightTimeS;
         f.controllerType = o.controller;
         f.movingObstacles = o.moving;
-        f.movingObstacles.motion = SensedObstacleOptions::Motion::Sensed;
+        if (f.movingObstacles.motion == SensedObstacleOptions::Motion::Auto)
+          f.movingObstacles.motion = SensedObstacleOptions::Motion::Sensed;
         runs.push_back({seed, speed, pipeline.name, runFlight(scene, robot, pipeline, registry, f)});
         if (bench.progress)
           *bench.progress << "\rsensed flights " << runs.size() << "/" << total
@@ -117,15 +118,16 @@ std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o,
     row.p95Max = std::max(row.p95Max, e.p95M);
     row.errorMax = std::max(row.errorMax, e.maxM);
   }
+  const std::string motion = o.moving.motion == SensedObstacleOptions::Motion::Known ? "fly known" : "sensed";
   std::ostringstream md;
   md << "| pipeline | speed (m/s) | reached | true collisions | time to goal (s) | replan p50 mean / worst "
         "p99 (s) "
         "| prediction error mean / worst p95 / max (m) | wrong |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order) {
     const Row& r = rows[key];
-    md << "| " << key.first << " sensed | " << fixed(key.second, 1) << " | " << r.reached << "/" << r.runs
-       << " | " << r.collisions << " | " << (r.reached ? fixed(r.timeSum / r.reached, 2) : "-") << " | "
-       << fixed(r.latencyP50Sum / r.runs, 4) << " / " << fixed(r.latencyP99Max, 3) << " | "
+    md << "| " << key.first << " " << motion << " | " << fixed(key.second, 1) << " | " << r.reached << "/"
+       << r.runs << " | " << r.collisions << " | " << (r.reached ? fixed(r.timeSum / r.reached, 2) : "-")
+       << " | " << fixed(r.latencyP50Sum / r.runs, 4) << " / " << fixed(r.latencyP99Max, 3) << " | "
        << (r.samples ? fixed(r.errorWeighted / static_cast<double>(r.samples), 3) : "-") << " / "
        << fixed(r.p95Max, 3) << " / " << fixed(r.errorMax, 3) << " | "
        << (r.samples
@@ -133,7 +135,8 @@ std::vector<BenchFile> dynamicSensedOutputs(const DynamicSensedOptions& o,
                : "-")
        << " |\n";
   }
-  md << "\nSensed: `fly --prior full` (the static map) with the " << fs::path(o.sensorPath).stem().string()
+  md << "\n"
+     << motion << ": `fly --prior full` (the static map) with the " << fs::path(o.sensorPath).stem().string()
      << ", controller " << o.controller << ", inflation growth " << o.moving.inflationGrowthMps
      << " m/s, prediction horizon " << o.moving.predictionHorizonS << " s, obstacle speed bound "
      << o.moving.maxObstacleSpeedMps

@@ -27,7 +27,7 @@ struct DynamicArgs {
   std::optional<std::string> cache;
   /** The sensed variant (flights). */
   bool sensed = false, sensedOnly = false;
-  std::string sensor;
+  std::string sensor, flyMotion = "sensed";
   DynamicSensedOptions sensedOptions;
 };
 
@@ -65,6 +65,7 @@ int runDynamicCommand(const DynamicArgs& a) {
   makeOutputDir(a.out);
   if (a.sensed || a.sensedOnly) {
     DynamicSensedOptions s = a.sensedOptions;
+    s.moving.motion = parseObstacleMotion(a.flyMotion, "--fly-motion");
     s.sensorPath =
         a.sensor.empty()
             ? (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml")
@@ -101,6 +102,8 @@ CommandRegistrar reg(
        cmd.add_flag("--sensed", a->sensed,
                     "Also fly every scene with sensed moving obstacles (fly --prior full of the static map)");
        cmd.add_flag("--sensed-only", a->sensedOnly, "Only the sensed flights");
+       cmd.add_option("--fly-motion", a->flyMotion,
+                      "Sensed flights: sensed (default) or known (the true motion, for comparison)");
        cmd.add_option("--sensor", a->sensor,
                       "Sensed: range sensor YAML (default configs/sensors/depth_camera.yaml)");
        cmd.add_option("--max-time", a->sensedOptions.maxFlightTimeS,
