@@ -28,6 +28,7 @@ MincoObjective::MincoObjective(ObjectiveSettings settings, const Minco4::Boundar
   }
   waypoints_.setZero(4, pieces_ - 1);
   durations_.setOnes(pieces_);
+  cull_.assign(static_cast<std::size_t>(pieces_) * (settings_.samplesPerPiece + 1), SafetyCullCache{});
 }
 
 int MincoObjective::dimension() const {
@@ -88,7 +89,8 @@ double exactSorr(const Eigen::MatrixX4d& coeffs, const Eigen::VectorXd& duration
 // weights) added to `cost` (and to `samples` when given); their gradients by the piece's
 // coefficients and duration added to gc and gT.
 void samplePiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>& c, double T, int K,
-                 PenaltyBreakdown* samples, double& cost, Eigen::Matrix<double, 6, 4>& gc, double& gT) {
+                 PenaltyBreakdown* samples, SafetyCullCache* cull, double& cost,
+                 Eigen::Matrix<double, 6, 4>& gc, double& gT) {
   FlatState s, g;
   // Coefficients of sigma and of its first three derivatives (rows: powers of t), so that
   // each sample is a few short Horner chains per column; the basis vectors are only formed
@@ -113,7 +115,7 @@ void samplePiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>
     g.acc.setZero();
     PenaltyBreakdown local;
     bool active = false;
-    const double value = penalty.evaluate(s, g, samples ? &local : nullptr, &active);
+    const double value = penalty.evaluate(s, g, samples ? &local : nullptr, &active, cull + j);
     const double trap = (j == 0 || j == K) ? 0.5 : 1.0;
     const double omega = trap * h;
     if (samples) {
@@ -139,6 +141,29 @@ void samplePiece(const SamplePenalty& penalty, const Eigen::Matrix<double, 6, 4>
   }
 }
 
+// Whether the quintic r (coefficients r[0..5], local time) stays inside [lo, hi] on [0, T], by
+// its Bernstein coefficients on [0, T] (their hull contains the curve): then the range term is
+// zero at every extremum and the root search can be skipped (exact culling). The guard covers
+// the rounding of the basis change.
+bool radiusInsideRange(const double* r, double T, double lo, double hi) {
+  constexpr double kGuard = 1e-12;
+  // a_k = r_k T^k; b_i = sum_{k <= i} C(i, k) / C(5, k) a_k.
+  double a[6];
+  double tk = 1.0;
+  for (int k = 0; k < 6; ++k, tk *= T) a[k] = r[k] * tk;
+  const double b[6] = {
+      a[0],
+      a[0] + a[1] / 5.0,
+      a[0] + 2.0 * a[1] / 5.0 + a[2] / 10.0,
+      a[0] + 3.0 * a[1] / 5.0 + 3.0 * a[2] / 10.0 + a[3] / 10.0,
+      a[0] + 4.0 * a[1] / 5.0 + 6.0 * a[2] / 10.0 + 4.0 * a[3] / 10.0 + a[4] / 5.0,
+      a[0] + a[1] + a[2] + a[3] + a[4] + a[5],
+  };
+  for (double v : b)
+    if (!(v > lo + kGuard && v < hi - kGuard)) return false;
+  return true;
+}
+
 // The radius-range term once more at each interior extremum of the piece's radius (the roots of
 // r', polynomial_extrema.h), weighted like one sample (T / K): samples alone let the quintic
 // bulge past a bound between them. By the envelope theorem dr(t*)/dc = basis(t*) (r'(t*) = 0),
@@ -149,6 +174,7 @@ void radiusExtremaPiece(const SamplePenalty& penalty, const Eigen::Matrix<double
   if (!penalty.radiusFree) return;
   double r[6], dr[5], roots[4];
   for (int k = 0; k < 6; ++k) r[k] = c(k, 3);
+  if (radiusInsideRange(r, T, penalty.rMin, penalty.rMax)) return;
   for (int k = 0; k < 5; ++k) dr[k] = (k + 1) * r[k + 1];
   // The ends are samples already; a rest boundary (r' = 0 there) is a root of r' that bisection
   // puts a rounding error inside or outside: excluding a margin keeps the cost continuous.
@@ -204,7 +230,8 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
   for (int i = 0; i < pieces_; ++i) {
     Eigen::Matrix<double, 6, 4> gc = Eigen::Matrix<double, 6, 4>::Zero();
     double gT = 0.0;
-    samplePiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples, cost, gc, gT);
+    samplePiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples,
+                cull_.data() + static_cast<std::size_t>(i) * (K + 1), cost, gc, gT);
     radiusExtremaPiece(settings_.penalty, coeffs.middleRows<6>(6 * i), durations_(i), K, samples, cost, gc,
                        gT);
     partialCoeffs_.middleRows<6>(6 * i) += gc;

@@ -66,6 +66,12 @@ class MincoObjective {
   PiecewiseTrajectory trajectory(const double* x);
   /** Settings in use. */
   const ObjectiveSettings& settings() const { return settings_; }
+  /** Centre queries of the safety term saved by exact culling so far (SafetyCullCache). */
+  long culledCentreQueries() const {
+    long n = 0;
+    for (const SafetyCullCache& c : cull_) n += c.culled;
+    return n;
+  }
   /** The MINCO instance (parameters of the last evaluation). */
   const Minco4& minco() const { return minco_; }
 
@@ -78,6 +84,8 @@ class MincoObjective {
   Eigen::Matrix4Xd waypoints_, gradWaypoints_;
   Eigen::VectorXd durations_, gradTimes_, partialTimes_;
   Eigen::MatrixX4d partialCoeffs_;
+  /** One SafetyCullCache per sample (piece-major, K + 1 per piece), kept across evaluations. */
+  std::vector<SafetyCullCache> cull_;
 };
 
 }  // namespace morphplan

@@ -5,14 +5,27 @@
 namespace morphplan {
 
 double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a,
-                                 Eigen::Vector3d& dP, double& dR, Eigen::Vector3d& dA,
-                                 bool* queriedBody) const {
+                                 Eigen::Vector3d& dP, double& dR, Eigen::Vector3d& dA, bool* queriedBody,
+                                 SafetyCullCache* cull) const {
   if (queriedBody) *queriedBody = false;
   if (!clearance || weights.safety <= 0.0) return 0.0;
   // One centre query decides: if the whole body's bounding sphere keeps the margin, no point
   // can violate it and the (zero) term needs no body points.
   const DistanceField& field = clearance->field();
+  // Exact culling (SafetyCullCache): the bound from this sample's last query. The guard covers
+  // the rounding of the bound itself.
+  constexpr double kCullGuard = 1e-9;
+  if (cull && cull->valid &&
+      cull->centre - (p - cull->p).lpNorm<1>() - clearance->boundingRadius(r) > margin + kCullGuard) {
+    ++cull->culled;
+    return 0.0;
+  }
   const double centre = field.distance(p);
+  if (cull) {
+    cull->p = p;
+    cull->centre = centre;
+    cull->valid = field.interpolates(p);
+  }
   if (centre - clearance->boundingRadius(r) > margin) return 0.0;
   if (queriedBody) *queriedBody = true;
   const Eigen::Matrix3d R = attitudeFromAcceleration(a, yaw);
@@ -65,8 +78,8 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
   return w * value;
 }
 
-double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown,
-                               bool* active) const {
+double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown, bool* active,
+                               SafetyCullCache* cull) const {
   double slope = 0.0;
   // Whether any gradient was written (a slope is nonzero only where its violation is positive).
   bool any = sampledSorr;
@@ -118,7 +131,7 @@ double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreak
   Eigen::Vector3d dP = Eigen::Vector3d::Zero(), dA = Eigen::Vector3d::Zero();
   double dR = 0.0;
   bool queried = false;
-  safety = safetyTerm(p, r, a, dP, dR, dA, &queried);
+  safety = safetyTerm(p, r, a, dP, dR, dA, &queried, cull);
   if (safety != 0.0) {
     grad.pos.head<3>() += dP;
     if (radiusFree) grad.pos(3) += dR;

@@ -59,6 +59,20 @@ struct FlatState {
   Eigen::Vector4d pos, vel, acc;
 };
 
+/** The last centre query of one sample point, kept across evaluations for exact culling: the
+ *  interpolated field changes by at most |dx|_1 (one per metre along each axis, between the
+ *  outermost voxel centres; collision/shape_clearance.h), so a sample that moved by dp keeps
+ *  D(p) >= centre - |dp|_1 and, while that bound keeps the bounding sphere outside the margin,
+ *  its safety term is exactly zero without a field query. */
+struct SafetyCullCache {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double centre = 0.0;
+  /** Whether p was queried inside the interpolated grid (outside it bounds nothing nearby). */
+  bool valid = false;
+  /** Centre queries this cache has saved. */
+  long culled = 0;
+};
+
 /** Which terms a sample contributed (for the breakdown in benchmarks and debugging). */
 struct PenaltyBreakdown {
   double dynamics = 0.0, radius = 0.0, sorr = 0.0, safety = 0.0, bounds = 0.0;
@@ -98,9 +112,11 @@ class SamplePenalty {
 
   /** Returns P and adds dP/d(state) to `grad`; accumulates the breakdown when given. When
    *  `active` is given it is set to whether any term contributed a value or a gradient (false
-   *  means P = 0 and nothing was added to `grad`). */
+   *  means P = 0 and nothing was added to `grad`). `cull` (optional) is this sample's
+   *  SafetyCullCache: read to skip the centre query when it proves the term zero, updated
+   *  after a query; value and gradient are the same with or without it. */
   double evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown = nullptr,
-                  bool* active = nullptr) const;
+                  bool* active = nullptr, SafetyCullCache* cull = nullptr) const;
 
   /** Only the radius-range term at radius r (zero unless radiusFree); its slope d/dr. */
   double radiusRangeTerm(double r, double& slope) const {
@@ -115,7 +131,8 @@ class SamplePenalty {
 
   /** Only the full-shape safety term (exposed for tests and benchmarks). */
   double safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a, Eigen::Vector3d& dP,
-                    double& dR, Eigen::Vector3d& dA, bool* queriedBody = nullptr) const;
+                    double& dR, Eigen::Vector3d& dA, bool* queriedBody = nullptr,
+                    SafetyCullCache* cull = nullptr) const;
 
  private:
   double bound(double x, double weight, double& slope) const { return bound(x, weight, slope, epsilon); }
