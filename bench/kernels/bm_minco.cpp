@@ -50,16 +50,14 @@ void BM_MincoEnergyGradient(benchmark::State& state) {
   const int M = static_cast<int>(state.range(0));
   MincoCase c(M);
   c.minco.setParameters(c.q, c.T);
-  Eigen::MatrixX4d gc(6 * M, 4);
+  MincoCoefficients gc(6 * M, 4);
   Eigen::VectorXd gt(M), gT;
   Eigen::Matrix4Xd gq;
   const Eigen::Vector4d w = Eigen::Vector4d::Ones();
   for (auto _ : state) {
     gc.setZero();
     gt.setZero();
-    benchmark::DoNotOptimize(c.minco.energy(w));
-    c.minco.addEnergyGradByCoeffs(w, gc);
-    c.minco.addEnergyGradByTimes(w, gt);
+    benchmark::DoNotOptimize(w.dot(c.minco.addEnergyWithGradients(w, gc, gt)));
     c.minco.propagateGradient(gc, gt, gq, gT);
     benchmark::DoNotOptimize(gT.data());
   }

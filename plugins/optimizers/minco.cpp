@@ -10,7 +10,9 @@ void BandedSystem::create(int n, int lower, int upper) {
   n_ = n;
   lower_ = lower;
   upper_ = upper;
-  data_.assign(static_cast<std::size_t>((lower + upper + 1) * n), 0.0);
+  width_ = lower + upper + 1;
+  data_.assign(static_cast<std::size_t>(width_ * n), 0.0);
+  inversePivots_.assign(static_cast<std::size_t>(n), 0.0);
 }
 
 void BandedSystem::reset() {
@@ -21,17 +23,20 @@ void BandedSystem::factorize() {
   for (int k = 0; k < n_; ++k) {
     const int iEnd = std::min(k + lower_, n_ - 1);
     const int jEnd = std::min(k + upper_, n_ - 1);
-    const double pivot = (*this)(k, k);
+    const double inverse = 1.0 / (*this)(k, k);
+    inversePivots_[static_cast<std::size_t>(k)] = inverse;
+    const double* rowK = &data_[static_cast<std::size_t>(index(k, k))];
     for (int i = k + 1; i <= iEnd; ++i) {
       double& lik = (*this)(i, k);
       if (lik == 0.0) continue;
-      lik /= pivot;
-      for (int j = k + 1; j <= jEnd; ++j) (*this)(i, j) -= lik * (*this)(k, j);
+      lik *= inverse;
+      double* rowI = &data_[static_cast<std::size_t>(index(i, k))];
+      for (int j = 1; j <= jEnd - k; ++j) rowI[j] -= lik * rowK[j];
     }
   }
 }
 
-void BandedSystem::solve(Eigen::MatrixX4d& b) const {
+void BandedSystem::solve(MincoCoefficients& b) const {
   for (int j = 0; j < n_; ++j) {
     const int iEnd = std::min(j + lower_, n_ - 1);
     for (int i = j + 1; i <= iEnd; ++i) {
@@ -40,7 +45,7 @@ void BandedSystem::solve(Eigen::MatrixX4d& b) const {
     }
   }
   for (int j = n_ - 1; j >= 0; --j) {
-    b.row(j) /= (*this)(j, j);
+    b.row(j) *= inversePivots_[static_cast<std::size_t>(j)];
     const int iBegin = std::max(0, j - upper_);
     for (int i = iBegin; i < j; ++i) {
       const double u = (*this)(i, j);
@@ -49,10 +54,10 @@ void BandedSystem::solve(Eigen::MatrixX4d& b) const {
   }
 }
 
-void BandedSystem::solveAdjoint(Eigen::MatrixX4d& b) const {
+void BandedSystem::solveAdjoint(MincoCoefficients& b) const {
   // A^T = U^T L^T: forward with U^T, then backward with L^T (unit diagonal).
   for (int j = 0; j < n_; ++j) {
-    b.row(j) /= (*this)(j, j);
+    b.row(j) *= inversePivots_[static_cast<std::size_t>(j)];
     const int iEnd = std::min(j + upper_, n_ - 1);
     for (int i = j + 1; i <= iEnd; ++i) {
       const double u = (*this)(j, i);
@@ -198,7 +203,7 @@ double Minco4::energy(const Eigen::Vector4d& columnWeights) const {
   return columnWeights.dot(energyPerColumn());
 }
 
-void Minco4::addEnergyGradByCoeffs(const Eigen::Vector4d& w, Eigen::MatrixX4d& grad) const {
+void Minco4::addEnergyGradByCoeffs(const Eigen::Vector4d& w, MincoCoefficients& grad) const {
   const Eigen::Array4d wa = w.array();
   for (int i = 0; i < pieces_; ++i) {
     const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
@@ -222,8 +227,31 @@ void Minco4::addEnergyGradByTimes(const Eigen::Vector4d& w, Eigen::VectorXd& gra
   }
 }
 
-void Minco4::propagateGradient(const Eigen::MatrixX4d& partialByCoeffs, const Eigen::VectorXd& partialByTimes,
-                               Eigen::Matrix4Xd& gradByWaypoints, Eigen::VectorXd& gradByTimes) {
+Eigen::Vector4d Minco4::addEnergyWithGradients(const Eigen::Vector4d& w, MincoCoefficients& gradC,
+                                               Eigen::VectorXd& gradT) const {
+  const Eigen::Array4d wa = w.array();
+  Eigen::Array4d e = Eigen::Array4d::Zero();
+  for (int i = 0; i < pieces_; ++i) {
+    const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
+    const Eigen::Array4d c3 = coeffs_.row(6 * i + 3).transpose().array();
+    const Eigen::Array4d c4 = coeffs_.row(6 * i + 4).transpose().array();
+    const Eigen::Array4d c5 = coeffs_.row(6 * i + 5).transpose().array();
+    e += 36.0 * c3 * c3 * t1 + 144.0 * c3 * c4 * t2 + 240.0 * c3 * c5 * t3 + 192.0 * c4 * c4 * t3 +
+         720.0 * c4 * c5 * t4 + 720.0 * c5 * c5 * t5;
+    gradC.row(6 * i + 3) += (wa * (72.0 * c3 * t1 + 144.0 * c4 * t2 + 240.0 * c5 * t3)).matrix().transpose();
+    gradC.row(6 * i + 4) += (wa * (144.0 * c3 * t2 + 384.0 * c4 * t3 + 720.0 * c5 * t4)).matrix().transpose();
+    gradC.row(6 * i + 5) +=
+        (wa * (240.0 * c3 * t3 + 720.0 * c4 * t4 + 1440.0 * c5 * t5)).matrix().transpose();
+    // d/dT of int_0^T ||j||^2 is the jerk energy density at T.
+    const Eigen::Array4d jerk = 6.0 * c3 + 24.0 * t1 * c4 + 60.0 * t2 * c5;
+    gradT(i) += (wa * jerk * jerk).sum();
+  }
+  return e.matrix();
+}
+
+void Minco4::propagateGradient(const MincoCoefficients& partialByCoeffs,
+                               const Eigen::VectorXd& partialByTimes, Eigen::Matrix4Xd& gradByWaypoints,
+                               Eigen::VectorXd& gradByTimes) {
   adjoint_ = partialByCoeffs;
   system_.solveAdjoint(adjoint_);
   gradByWaypoints.resize(4, pieces_ - 1);

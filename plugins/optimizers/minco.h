@@ -9,6 +9,11 @@
 
 namespace morphplan {
 
+/** Coefficient-shaped matrices (rows: pieces x powers, columns x, y, z, r), row-major so that
+ *  the four flat outputs of one row are contiguous: one 256-bit or two 128-bit registers, and
+ *  every row operation of the banded solves touches one cache line. */
+using MincoCoefficients = Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor>;
+
 /** Square banded matrix with in-place LU factorisation (no pivoting: the MINCO system is
  *  ordered so every pivot is a non-zero constant or a power of a positive duration). */
 class BandedSystem {
@@ -23,14 +28,18 @@ class BandedSystem {
   /** LU factorisation in place. */
   void factorize();
   /** Solves A X = B in place (after factorize). */
-  void solve(Eigen::MatrixX4d& b) const;
+  void solve(MincoCoefficients& b) const;
   /** Solves A^T X = B in place (after factorize). */
-  void solveAdjoint(Eigen::MatrixX4d& b) const;
+  void solveAdjoint(MincoCoefficients& b) const;
 
  private:
-  int index(int i, int j) const { return (i - j + upper_) * n_ + j; }
-  int n_ = 0, lower_ = 0, upper_ = 0;
+  // Row-major band: row i holds columns i - lower .. i + upper contiguously, so the
+  // elimination's row updates run over contiguous memory.
+  int index(int i, int j) const { return i * width_ + (j - i + lower_); }
+  int n_ = 0, lower_ = 0, upper_ = 0, width_ = 0;
   std::vector<double> data_;
+  /** 1 / U(k, k) after factorize: one division per pivot, multiplications in the solves. */
+  std::vector<double> inversePivots_;
 };
 
 /** Minimum-jerk piecewise quintic in 4-D with fixed boundary states. Optionally the head jerk
@@ -60,7 +69,7 @@ class Minco4 {
   /** Number of pieces. */
   int pieceCount() const { return pieces_; }
   /** Coefficients: row 6 i + k is the t^k coefficient of piece i; columns x, y, z, r. */
-  const Eigen::MatrixX4d& coefficients() const { return coeffs_; }
+  const MincoCoefficients& coefficients() const { return coeffs_; }
   /** Piece durations. */
   const Eigen::VectorXd& durations() const { return durations_; }
 
@@ -69,13 +78,19 @@ class Minco4 {
   /** Total jerk energy with column weights (e.g. 1 for position and radius). */
   double energy(const Eigen::Vector4d& columnWeights) const;
   /** Adds d energy / d coefficients (explicit, at fixed durations) to gradByCoeffs. */
-  void addEnergyGradByCoeffs(const Eigen::Vector4d& columnWeights, Eigen::MatrixX4d& gradByCoeffs) const;
+  void addEnergyGradByCoeffs(const Eigen::Vector4d& columnWeights, MincoCoefficients& gradByCoeffs) const;
   /** Adds d energy / d T_i (explicit, at fixed coefficients) to gradByTimes. */
   void addEnergyGradByTimes(const Eigen::Vector4d& columnWeights, Eigen::VectorXd& gradByTimes) const;
 
+  /** The three above in one pass over the pieces (the objective's and the kernel's path):
+   *  adds the explicit gradients by coefficients and by durations, returns the per-column
+   *  energy (unweighted, as energyPerColumn). */
+  Eigen::Vector4d addEnergyWithGradients(const Eigen::Vector4d& columnWeights,
+                                         MincoCoefficients& gradByCoeffs, Eigen::VectorXd& gradByTimes) const;
+
   /** Turns partial gradients of any cost K(c, T) into total gradients with respect to the
    *  interior waypoints (4 x (M-1)) and the durations, through the solve A(T) c = b(q). */
-  void propagateGradient(const Eigen::MatrixX4d& partialByCoeffs, const Eigen::VectorXd& partialByTimes,
+  void propagateGradient(const MincoCoefficients& partialByCoeffs, const Eigen::VectorXd& partialByTimes,
                          Eigen::Matrix4Xd& gradByWaypoints, Eigen::VectorXd& gradByTimes);
 
  private:
@@ -88,7 +103,7 @@ class Minco4 {
   BoundaryState head_ = BoundaryState::Zero(), tail_ = BoundaryState::Zero();
   Eigen::VectorXd durations_;
   BandedSystem system_;
-  Eigen::MatrixX4d rhs_, coeffs_, adjoint_;
+  MincoCoefficients rhs_, coeffs_, adjoint_;
 };
 
 }  // namespace morphplan

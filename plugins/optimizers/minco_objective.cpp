@@ -61,8 +61,8 @@ namespace {
 
 // SORR a int ((r - r_ref) / r_ref)^2 dt, exact per piece (r is a quintic); adds its gradients
 // to the coefficient and time partials and returns it.
-double exactSorr(const Eigen::MatrixX4d& coeffs, const Eigen::VectorXd& durations, double a, double ref,
-                 Eigen::MatrixX4d& partialCoeffs, Eigen::VectorXd& partialTimes) {
+double exactSorr(const MincoCoefficients& coeffs, const Eigen::VectorXd& durations, double a, double ref,
+                 MincoCoefficients& partialCoeffs, Eigen::VectorXd& partialTimes) {
   double sorrCost = 0.0;
   for (int i = 0; i < durations.size(); ++i) {
     const double T = durations(i);
@@ -205,12 +205,11 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
 
   const Eigen::Vector4d energyWeights(settings_.positionEnergyWeight, settings_.positionEnergyWeight,
                                       settings_.positionEnergyWeight, settings_.radiusEnergyWeight);
-  const Eigen::Vector4d energyColumns = minco_.energyPerColumn();
-  double cost = energyWeights.dot(energyColumns);
   partialCoeffs_.setZero(6 * pieces_, 4);
   partialTimes_.setZero(pieces_);
-  minco_.addEnergyGradByCoeffs(energyWeights, partialCoeffs_);
-  minco_.addEnergyGradByTimes(energyWeights, partialTimes_);
+  const Eigen::Vector4d energyColumns =
+      minco_.addEnergyWithGradients(energyWeights, partialCoeffs_, partialTimes_);
+  double cost = energyWeights.dot(energyColumns);
 
   const double wT = settings_.timeWeight;
   cost += wT * durations_.sum();
@@ -225,7 +224,7 @@ double MincoObjective::evaluate(const double* x, double* grad, ObjectiveBreakdow
   }
 
   const int K = settings_.samplesPerPiece;
-  const Eigen::MatrixX4d& coeffs = minco_.coefficients();
+  const MincoCoefficients& coeffs = minco_.coefficients();
   PenaltyBreakdown* samples = breakdown ? &breakdown->samples : nullptr;
   for (int i = 0; i < pieces_; ++i) {
     Eigen::Matrix<double, 6, 4> gc = Eigen::Matrix<double, 6, 4>::Zero();

@@ -83,7 +83,7 @@ class MincoObjective {
   Minco4 minco_;
   Eigen::Matrix4Xd waypoints_, gradWaypoints_;
   Eigen::VectorXd durations_, gradTimes_, partialTimes_;
-  Eigen::MatrixX4d partialCoeffs_;
+  MincoCoefficients partialCoeffs_;
   /** One SafetyCullCache per sample (piece-major, K + 1 per piece), kept across evaluations. */
   std::vector<SafetyCullCache> cull_;
 };

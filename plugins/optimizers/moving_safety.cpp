@@ -3,8 +3,8 @@
 namespace morphplan {
 
 double addMovingSafety(const SamplePenalty& penalty, const MovingObstacleSet& moving, double startTimeS,
-                       const Eigen::MatrixX4d& coeffs, const Eigen::VectorXd& durations, int K,
-                       Eigen::MatrixX4d& partialCoeffs, Eigen::VectorXd& partialTimes,
+                       const MincoCoefficients& coeffs, const Eigen::VectorXd& durations, int K,
+                       MincoCoefficients& partialCoeffs, Eigen::VectorXd& partialTimes,
                        PenaltyBreakdown* samples) {
   const double w = penalty.weights.safety;
   if (!(w > 0.0) || moving.empty()) return 0.0;

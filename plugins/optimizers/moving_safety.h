@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "collision/moving_obstacles.h"
+#include "plugins/optimizers/minco.h"
 #include "plugins/optimizers/penalty_terms.h"
 
 namespace morphplan {
@@ -19,8 +20,8 @@ namespace morphplan {
  *  gradients to `partialCoeffs` and `partialTimes`, and its value to `samples->safety` when
  *  given. Zero when the weight is zero. */
 double addMovingSafety(const SamplePenalty& penalty, const MovingObstacleSet& moving, double startTimeS,
-                       const Eigen::MatrixX4d& coeffs, const Eigen::VectorXd& durations, int K,
-                       Eigen::MatrixX4d& partialCoeffs, Eigen::VectorXd& partialTimes,
+                       const MincoCoefficients& coeffs, const Eigen::VectorXd& durations, int K,
+                       MincoCoefficients& partialCoeffs, Eigen::VectorXd& partialTimes,
                        PenaltyBreakdown* samples);
 
 }  // namespace morphplan

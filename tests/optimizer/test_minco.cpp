@@ -55,8 +55,8 @@ TEST(BandedSystem, SolveAndAdjointMatchDenseLu) {
       band(i, j) = v;
       dense(i, j) = v;
     }
-  Eigen::MatrixX4d b = Eigen::MatrixX4d::Random(n, 4);
-  Eigen::MatrixX4d x = b, y = b;
+  MincoCoefficients b = MincoCoefficients::Random(n, 4);
+  MincoCoefficients x = b, y = b;
   band.factorize();
   band.solve(x);
   band.solveAdjoint(y);
@@ -173,7 +173,7 @@ void checkEnergyGradient(std::mt19937& rng, int M, bool fixJerk) {
       return m.energy(w);
     };
     m.setParameters(q, T);
-    Eigen::MatrixX4d gc = Eigen::MatrixX4d::Zero(6 * M, 4);
+    MincoCoefficients gc = MincoCoefficients::Zero(6 * M, 4);
     Eigen::VectorXd gt = Eigen::VectorXd::Zero(M);
     m.addEnergyGradByCoeffs(w, gc);
     m.addEnergyGradByTimes(w, gt);
