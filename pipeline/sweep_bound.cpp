@@ -14,8 +14,9 @@ namespace {
 constexpr double kMinThrust = 0.5;
 constexpr double kMinHeading = 0.05;
 
-// Derivatives 0..5 of the piece at local time s.
-std::array<Eigen::Vector4d, 6> derivatives(const TrajectoryPiece& piece, double s) {
+}  // namespace
+
+std::array<Eigen::Vector4d, 6> pieceDerivatives(const TrajectoryPiece& piece, double s) {
   std::array<Eigen::Vector4d, 6> d;
   const Eigen::Matrix<double, 6, 4>& c = piece.coefficients;
   for (int order = 0; order <= 5; ++order) {
@@ -30,11 +31,13 @@ std::array<Eigen::Vector4d, 6> derivatives(const TrajectoryPiece& piece, double 
   return d;
 }
 
-}  // namespace
-
 double sweptDistanceBound(const TrajectoryPiece& piece, double s0, double tau, double yaw,
                           const SweptBody& body) {
-  const std::array<Eigen::Vector4d, 6> d = derivatives(piece, s0);
+  return sweptDistanceBound(pieceDerivatives(piece, s0), tau, yaw, body);
+}
+
+double sweptDistanceBound(const std::array<Eigen::Vector4d, 6>& d, double tau, double yaw,
+                          const SweptBody& body) {
   double pos[6], rad[6];
   for (int k = 0; k < 6; ++k) {
     pos[k] = d[k].head<3>().norm();

@@ -15,6 +15,8 @@
 // <= |jerk| / |a + g| and |omega_z| <= |omega_xy| |x_C . z_B| / |z_B x x_C|, each factor bounded
 // over the interval from the Taylor bounds of jerk and of a + g. Where the thrust could vanish or
 // turn towards the heading within the interval the bound is infinite (no such interval verifies).
+#include <array>
+
 #include "core/trajectory.h"
 
 namespace morphplan {
@@ -31,6 +33,15 @@ struct SweptBody {
  *  where it is at s0 (attitude from the acceleration at constant `yaw`); +inf where the bound
  *  does not hold (see above). @param tau >= 0. */
 double sweptDistanceBound(const TrajectoryPiece& piece, double s0, double tau, double yaw,
+                          const SweptBody& body);
+
+/** Derivatives 0..5 of `piece` at local time s (the same Horner chains as
+ *  PiecewiseTrajectory::evaluate, so the same bits). */
+std::array<Eigen::Vector4d, 6> pieceDerivatives(const TrajectoryPiece& piece, double s);
+
+/** sweptDistanceBound from the derivatives 0..5 at s0 (pieceDerivatives), for a caller that has
+ *  them already (the verifier's sampler). */
+double sweptDistanceBound(const std::array<Eigen::Vector4d, 6>& derivativesAtS0, double tau, double yaw,
                           const SweptBody& body);
 
 /** Where global time t is for the sweep bound: the piece of the interval that starts at t (at, or

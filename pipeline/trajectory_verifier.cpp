@@ -71,17 +71,21 @@ constexpr double kMinSweepStepS = 1e-6;
 
 // The time of the sample after the one at t with speed `speed`: at most maxStep and maxTravel of
 // travel later and never past the end of t's piece (the sweep bound holds within one piece);
-// `sweep` gets the bound on the body's motion over the step.
+// `sweep` gets the bound on the body's motion over the step. `located` (piece, local time) and
+// `d` are where PiecewiseTrajectory::locate put t and the derivatives there (the sample's):
+// reused unless the interval starts in the next piece (t a rounding error before its start).
 double nextSampleTime(const VerificationInput& in, double t, double speed, const SweptBody& body,
+                      std::size_t locatedPiece, double locatedTime, const std::array<Eigen::Vector4d, 6>& d,
                       double& sweep) {
   const PiecewiseTrajectory& trajectory = in.trajectory;
   const VerificationOptions& options = in.options;
   const PieceTime at = pieceTimeAt(trajectory, t);
   double step = std::min(options.maxStep, options.maxTravel / std::max(speed, 1e-9));
   step = std::min(step, std::max(at.remaining, 0.0));
-  sweep = options.sweepTolerance > 0.0
-              ? sweptDistanceBound(trajectory.pieces()[at.piece], at.local, step, options.yaw, body)
-              : 0.0;
+  const bool same = at.piece == locatedPiece && at.local == locatedTime;
+  sweep = options.sweepTolerance <= 0.0 ? 0.0
+          : same                        ? sweptDistanceBound(d, step, options.yaw, body)
+                 : sweptDistanceBound(trajectory.pieces()[at.piece], at.local, step, options.yaw, body);
   const double next = std::min(trajectory.duration(), t + step);
   // A step lost to rounding would repeat the sample forever.
   return next > t ? next : std::nextafter(t, trajectory.duration() + 1.0);
@@ -133,11 +137,17 @@ DenseSamples sampleUntilFailure(const VerificationInput& in) {
   const SweptBody body = sweptBodyOf(in.problem);
   double t = 0.0;
   while (true) {
+    // One piece lookup and one set of derivatives per sample, shared by the sample checks, the
+    // pose and the sweep bound (the same bits as evaluate(t, order)).
     TrajectorySample x;
     x.t = t;
-    x.s = trajectory.evaluate(t);
-    x.v = trajectory.evaluate(t, 1);
-    x.a = trajectory.evaluate(t, 2);
+    std::size_t piece = 0;
+    double local = 0.0;
+    trajectory.locate(t, piece, local);
+    const std::array<Eigen::Vector4d, 6> d = pieceDerivatives(trajectory.pieces()[piece], local);
+    x.s = d[0];
+    x.v = d[1];
+    x.a = d[2];
     out.failure = failedSampleCheck(in, x);
     if (out.failure) break;
     BodyPose pose;
@@ -151,7 +161,7 @@ DenseSamples sampleUntilFailure(const VerificationInput& in) {
       break;
     }
     double sweep = 0.0;
-    t = nextSampleTime(in, t, x.v.head<3>().norm(), body, sweep);
+    t = nextSampleTime(in, t, x.v.head<3>().norm(), body, piece, local, d, sweep);
     out.sweeps.push_back(sweep);
   }
   return out;

@@ -5,6 +5,17 @@
 #include <stdexcept>
 
 namespace morphplan {
+namespace {
+
+// a . b summed as (a0 b0 + a1 b1) + (a2 b2 + a3 b3): the order Eigen used for the strided rows of
+// the former column-major storage; a packet dot of contiguous rows rounds differently, and the
+// plans' retry decisions follow a rounding change chaotically (same bits as before).
+template <typename A, typename B>
+double dotInPairs(const A& a, const B& b) {
+  return (a(0) * b(0) + a(1) * b(1)) + (a(2) * b(2) + a(3) * b(3));
+}
+
+}  // namespace
 
 void BandedSystem::create(int n, int lower, int upper) {
   n_ = n;
@@ -12,7 +23,6 @@ void BandedSystem::create(int n, int lower, int upper) {
   upper_ = upper;
   width_ = lower + upper + 1;
   data_.assign(static_cast<std::size_t>(width_ * n), 0.0);
-  inversePivots_.assign(static_cast<std::size_t>(n), 0.0);
 }
 
 void BandedSystem::reset() {
@@ -23,13 +33,14 @@ void BandedSystem::factorize() {
   for (int k = 0; k < n_; ++k) {
     const int iEnd = std::min(k + lower_, n_ - 1);
     const int jEnd = std::min(k + upper_, n_ - 1);
-    const double inverse = 1.0 / (*this)(k, k);
-    inversePivots_[static_cast<std::size_t>(k)] = inverse;
+    // Divisions, not multiplications by a reciprocal: the same bits as before the layout change
+    // (a reciprocal pivot moves rounding, and the plans' retry decisions follow it chaotically).
+    const double pivot = (*this)(k, k);
     const double* rowK = &data_[static_cast<std::size_t>(index(k, k))];
     for (int i = k + 1; i <= iEnd; ++i) {
       double& lik = (*this)(i, k);
       if (lik == 0.0) continue;
-      lik *= inverse;
+      lik /= pivot;
       double* rowI = &data_[static_cast<std::size_t>(index(i, k))];
       for (int j = 1; j <= jEnd - k; ++j) rowI[j] -= lik * rowK[j];
     }
@@ -45,7 +56,7 @@ void BandedSystem::solve(MincoCoefficients& b) const {
     }
   }
   for (int j = n_ - 1; j >= 0; --j) {
-    b.row(j) *= inversePivots_[static_cast<std::size_t>(j)];
+    b.row(j) /= (*this)(j, j);
     const int iBegin = std::max(0, j - upper_);
     for (int i = iBegin; i < j; ++i) {
       const double u = (*this)(i, j);
@@ -57,7 +68,7 @@ void BandedSystem::solve(MincoCoefficients& b) const {
 void BandedSystem::solveAdjoint(MincoCoefficients& b) const {
   // A^T = U^T L^T: forward with U^T, then backward with L^T (unit diagonal).
   for (int j = 0; j < n_; ++j) {
-    b.row(j) *= inversePivots_[static_cast<std::size_t>(j)];
+    b.row(j) /= (*this)(j, j);
     const int iEnd = std::min(j + upper_, n_ - 1);
     for (int i = j + 1; i <= iEnd; ++i) {
       const double u = (*this)(j, i);
@@ -271,14 +282,15 @@ void Minco4::propagateGradient(const MincoCoefficients& partialByCoeffs,
       gradByWaypoints.col(i) = adjoint_.row(b + 5).transpose();
       // Rows b+3, b+4 are jerk and snap continuity, or (fixed head jerk, first block) the head
       // jerk, which does not depend on T, and the jerk continuity.
-      const double continuity = i == 0 && headJerkFixed_
-                                    ? adjoint_.row(b + 4).dot(d4)
-                                    : adjoint_.row(b + 3).dot(d4) + adjoint_.row(b + 4).dot(d5);
-      gradByTimes(i) -= continuity + adjoint_.row(b + 5).dot(d1) + adjoint_.row(b + 6).dot(d1) +
-                        adjoint_.row(b + 7).dot(d2) + adjoint_.row(b + 8).dot(d3);
+      const double continuity = i == 0 && headJerkFixed_ ? dotInPairs(adjoint_.row(b + 4), d4)
+                                                         : dotInPairs(adjoint_.row(b + 3), d4) +
+                                                               dotInPairs(adjoint_.row(b + 4), d5);
+      gradByTimes(i) -= continuity + dotInPairs(adjoint_.row(b + 5), d1) +
+                        dotInPairs(adjoint_.row(b + 6), d1) + dotInPairs(adjoint_.row(b + 7), d2) +
+                        dotInPairs(adjoint_.row(b + 8), d3);
     } else {
-      gradByTimes(i) -=
-          adjoint_.row(b + 3).dot(d1) + adjoint_.row(b + 4).dot(d2) + adjoint_.row(b + 5).dot(d3);
+      gradByTimes(i) -= dotInPairs(adjoint_.row(b + 3), d1) + dotInPairs(adjoint_.row(b + 4), d2) +
+                        dotInPairs(adjoint_.row(b + 5), d3);
     }
   }
 }

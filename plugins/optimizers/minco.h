@@ -38,8 +38,6 @@ class BandedSystem {
   int index(int i, int j) const { return i * width_ + (j - i + lower_); }
   int n_ = 0, lower_ = 0, upper_ = 0, width_ = 0;
   std::vector<double> data_;
-  /** 1 / U(k, k) after factorize: one division per pivot, multiplications in the solves. */
-  std::vector<double> inversePivots_;
 };
 
 /** Minimum-jerk piecewise quintic in 4-D with fixed boundary states. Optionally the head jerk
