@@ -45,6 +45,11 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
   Eigen::Vector3d gP = Eigen::Vector3d::Zero(), grad, refX = p, bestX = p;
   Eigen::Matrix3d gRot = Eigen::Matrix3d::Zero();
   double gR = 0.0, value = 0.0, refSlack = -1.0, bestSlack = -1.0;
+  SafetyCullCache::Point* known = nullptr;
+  if (cull) {
+    if (cull->points.size() != samples.size()) cull->points.assign(samples.size(), SafetyCullCache::Point{});
+    known = cull->points.data();
+  }
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const bool onCylinder = i < nCyl;
     const Eigen::Vector3d qB = onCylinder ? samples.cylinderPoint(i, r) : samples.payloadPoints[i - nCyl];
@@ -52,7 +57,19 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
     if ((refSlack > 0.0 && refSlack > (x - refX).lpNorm<1>()) ||
         (bestSlack > 0.0 && bestSlack > (x - bestX).lpNorm<1>()))
       continue;
+    // The point's own bound from an earlier evaluation (SafetyCullCache::points). A skipped
+    // point never becomes a reference above; both skips only drop points that add nothing, and
+    // the violating points are summed in the same order, so the sum is the same bits.
+    if (known && known[i].valid && known[i].distance - (x - known[i].x).lpNorm<1>() > margin + kCullGuard) {
+      ++cull->culled;
+      continue;
+    }
     const double d = field.distance(x, grad);
+    if (known) {
+      known[i].x = x;
+      known[i].distance = d;
+      known[i].valid = field.interpolates(x);
+    }
     if (d < saturated) {
       refX = x;
       refSlack = d - margin;

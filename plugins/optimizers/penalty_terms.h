@@ -3,6 +3,7 @@
 // with its analytic gradient with respect to the flat state [sigma, sigma', sigma''] at one
 // sample. The integration over time (trapezoid weights) lives in the objective.
 #include <Eigen/Core>
+#include <vector>
 
 #include "collision/shape_clearance.h"
 #include "core/scene.h"
@@ -65,8 +66,17 @@ struct FlatState {
  *  D(p) >= centre - |dp|_1 and, while that bound keeps the bounding sphere outside the margin,
  *  its safety term is exactly zero without a field query. */
 struct SafetyCullCache {
+  /** The same for one body point: its last queried position and distance. */
+  struct Point {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    double distance = 0.0;
+    bool valid = false;
+  };
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   double centre = 0.0;
+  /** Per body point (sized on first use): a point whose bound keeps it outside the margin has
+   *  no violation, so it is skipped without a query (it would add nothing). */
+  std::vector<Point> points;
   /** Whether p was queried inside the interpolated grid (outside it bounds nothing nearby). */
   bool valid = false;
   /** Centre queries this cache has saved. */
