@@ -66,7 +66,8 @@ class MincoObjective {
   PiecewiseTrajectory trajectory(const double* x);
   /** Settings in use. */
   const ObjectiveSettings& settings() const { return settings_; }
-  /** Centre queries of the safety term saved by exact culling so far (SafetyCullCache). */
+  /** Field queries of the safety term (centre and body points) saved by exact culling so far
+   *  (SafetyCullCache). */
   long culledCentreQueries() const {
     long n = 0;
     for (const SafetyCullCache& c : cull_) n += c.culled;

@@ -79,7 +79,7 @@ struct SafetyCullCache {
   std::vector<Point> points;
   /** Whether p was queried inside the interpolated grid (outside it bounds nothing nearby). */
   bool valid = false;
-  /** Centre queries this cache has saved. */
+  /** Field queries (centre and body points) this cache has saved. */
   long culled = 0;
 };
 
