@@ -66,6 +66,13 @@ class MincoObjective {
   PiecewiseTrajectory trajectory(const double* x);
   /** Settings in use. */
   const ObjectiveSettings& settings() const { return settings_; }
+  /** Field queries of the safety term (centre and body points) saved by exact culling so far
+   *  (SafetyCullCache). */
+  long culledCentreQueries() const {
+    long n = 0;
+    for (const SafetyCullCache& c : cull_) n += c.culled;
+    return n;
+  }
   /** The MINCO instance (parameters of the last evaluation). */
   const Minco4& minco() const { return minco_; }
 
@@ -77,7 +84,9 @@ class MincoObjective {
   Minco4 minco_;
   Eigen::Matrix4Xd waypoints_, gradWaypoints_;
   Eigen::VectorXd durations_, gradTimes_, partialTimes_;
-  Eigen::MatrixX4d partialCoeffs_;
+  MincoCoefficients partialCoeffs_;
+  /** One SafetyCullCache per sample (piece-major, K + 1 per piece), kept across evaluations. */
+  std::vector<SafetyCullCache> cull_;
 };
 
 }  // namespace morphplan

@@ -5,14 +5,27 @@
 namespace morphplan {
 
 double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen::Vector3d& a,
-                                 Eigen::Vector3d& dP, double& dR, Eigen::Vector3d& dA,
-                                 bool* queriedBody) const {
+                                 Eigen::Vector3d& dP, double& dR, Eigen::Vector3d& dA, bool* queriedBody,
+                                 SafetyCullCache* cull) const {
   if (queriedBody) *queriedBody = false;
   if (!clearance || weights.safety <= 0.0) return 0.0;
   // One centre query decides: if the whole body's bounding sphere keeps the margin, no point
   // can violate it and the (zero) term needs no body points.
   const DistanceField& field = clearance->field();
+  // Exact culling (SafetyCullCache): the bound from this sample's last query. The guard covers
+  // the rounding of the bound itself.
+  constexpr double kCullGuard = 1e-9;
+  if (cull && cull->valid &&
+      cull->centre - (p - cull->p).lpNorm<1>() - clearance->boundingRadius(r) > margin + kCullGuard) {
+    ++cull->culled;
+    return 0.0;
+  }
   const double centre = field.distance(p);
+  if (cull) {
+    cull->p = p;
+    cull->centre = centre;
+    cull->valid = field.interpolates(p);
+  }
   if (centre - clearance->boundingRadius(r) > margin) return 0.0;
   if (queriedBody) *queriedBody = true;
   const Eigen::Matrix3d R = attitudeFromAcceleration(a, yaw);
@@ -32,6 +45,11 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
   Eigen::Vector3d gP = Eigen::Vector3d::Zero(), grad, refX = p, bestX = p;
   Eigen::Matrix3d gRot = Eigen::Matrix3d::Zero();
   double gR = 0.0, value = 0.0, refSlack = -1.0, bestSlack = -1.0;
+  SafetyCullCache::Point* known = nullptr;
+  if (cull) {
+    if (cull->points.size() != samples.size()) cull->points.assign(samples.size(), SafetyCullCache::Point{});
+    known = cull->points.data();
+  }
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const bool onCylinder = i < nCyl;
     const Eigen::Vector3d qB = onCylinder ? samples.cylinderPoint(i, r) : samples.payloadPoints[i - nCyl];
@@ -39,7 +57,19 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
     if ((refSlack > 0.0 && refSlack > (x - refX).lpNorm<1>()) ||
         (bestSlack > 0.0 && bestSlack > (x - bestX).lpNorm<1>()))
       continue;
+    // The point's own bound from an earlier evaluation (SafetyCullCache::points). A skipped
+    // point never becomes a reference above; both skips only drop points that add nothing, and
+    // the violating points are summed in the same order, so the sum is the same bits.
+    if (known && known[i].valid && known[i].distance - (x - known[i].x).lpNorm<1>() > margin + kCullGuard) {
+      ++cull->culled;
+      continue;
+    }
     const double d = field.distance(x, grad);
+    if (known) {
+      known[i].x = x;
+      known[i].distance = d;
+      known[i].valid = field.interpolates(x);
+    }
     if (d < saturated) {
       refX = x;
       refSlack = d - margin;
@@ -65,8 +95,8 @@ double SamplePenalty::safetyTerm(const Eigen::Vector3d& p, double r, const Eigen
   return w * value;
 }
 
-double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown,
-                               bool* active) const {
+double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreakdown* breakdown, bool* active,
+                               SafetyCullCache* cull) const {
   double slope = 0.0;
   // Whether any gradient was written (a slope is nonzero only where its violation is positive).
   bool any = sampledSorr;
@@ -118,7 +148,7 @@ double SamplePenalty::evaluate(const FlatState& s, FlatState& grad, PenaltyBreak
   Eigen::Vector3d dP = Eigen::Vector3d::Zero(), dA = Eigen::Vector3d::Zero();
   double dR = 0.0;
   bool queried = false;
-  safety = safetyTerm(p, r, a, dP, dR, dA, &queried);
+  safety = safetyTerm(p, r, a, dP, dR, dA, &queried, cull);
   if (safety != 0.0) {
     grad.pos.head<3>() += dP;
     if (radiusFree) grad.pos(3) += dR;
