@@ -1,6 +1,7 @@
 #include "pipeline/attempt_repair.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace morphplan {
@@ -21,7 +22,72 @@ bool collisionFree(const PlanningProblem& problem, const PathPin& pin) {
   return !checker->inCollision(pose);
 }
 
+// Cubic Hermite point and radius between waypoints a and b at fraction u of h = b.t - a.t.
+Eigen::Vector4d hermitePoint(const Waypoint& a, const Waypoint& b, double u) {
+  const double h = b.t - a.t, u2 = u * u, u3 = u2 * u;
+  Eigen::Vector4d qa, qb, va, vb;
+  qa << a.p, a.r;
+  qb << b.p, b.r;
+  va << a.v, a.vr;
+  vb << b.v, b.vr;
+  return (2 * u3 - 3 * u2 + 1) * qa + (u3 - 2 * u2 + u) * h * va + (-2 * u3 + 3 * u2) * qb +
+         (u3 - u2) * h * vb;
+}
+
 }  // namespace
+
+std::vector<BodyPose> frontEndPathPoses(const PlanningProblem& problem, const FrontEndResult& frontEnd,
+                                        double stepM) {
+  const auto& w = frontEnd.waypoints;
+  std::vector<BodyPose> poses;
+  if (w.empty()) return poses;
+  bool hermite = std::all_of(w.begin(), w.end(), [](const Waypoint& x) { return x.hasVelocity; });
+  for (std::size_t i = 1; i < w.size(); ++i) hermite = hermite && w[i].t > w[i - 1].t;
+  const double step = std::max(1e-3, stepM);
+  auto add = [&](const Eigen::Vector4d& q) {
+    BodyPose pose;
+    pose.position = q.head<3>();
+    pose.radius = attemptRadius(problem, q(3));
+    poses.push_back(pose);
+  };
+  add((Eigen::Vector4d() << w[0].p, w[0].r).finished());
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const Waypoint &a = w[i - 1], &b = w[i];
+    // A cubic's speed is bounded by the chord plus both end tangents (|q'| <= |dq| + h |v|
+    // terms), so this count keeps every step below stepM.
+    double reach = (b.p - a.p).norm() + std::abs(b.r - a.r);
+    if (hermite) reach += (b.t - a.t) * (a.v.norm() + b.v.norm() + std::abs(a.vr) + std::abs(b.vr));
+    const int n = std::max(1, static_cast<int>(std::ceil(reach / step)));
+    for (int k = 1; k <= n; ++k) {
+      const double u = static_cast<double>(k) / n;
+      Eigen::Vector4d qa, qb;
+      qa << a.p, a.r;
+      qb << b.p, b.r;
+      add(hermite ? hermitePoint(a, b, u) : Eigen::Vector4d((1.0 - u) * qa + u * qb));
+    }
+  }
+  return poses;
+}
+
+std::optional<Eigen::Vector3d> frontEndPathContact(const PlanningProblem& problem, const FrontEndResult& frontEnd,
+                                                   double stepM) {
+  const FclCollisionChecker* checker = problem.collision.checker.get();
+  if (!checker) return std::nullopt;
+  const std::vector<BodyPose> poses = frontEndPathPoses(problem, frontEnd, stepM);
+  const SweepCheckResult r = checker->checkSequence(poses);
+  if (r.collisionFree) return std::nullopt;
+  return poses[r.firstCollision].position;
+}
+
+PlanningProblem withRefinedBodyModel(const PlanningProblem& problem, int capRings) {
+  PlanningProblem p = problem;
+  if (problem.sampling.capRings >= capRings || !problem.collision.field) return p;
+  p.sampling.capRings = capRings;
+  BodyShape shape;
+  if (problem.collision.clearance) shape = problem.collision.clearance->shape();
+  p.collision.clearance = std::make_shared<ShapeClearance>(problem.collision.field, shape, p.sampling);
+  return p;
+}
 
 std::optional<PathPin> pinForCollision(const PlanningProblem& problem, const FrontEndResult& frontEnd,
                                        const VerificationResult& failure) {

@@ -48,6 +48,7 @@ RetryPolicy RetryPolicy::fromParams(const Params& block) {
     throw InputError(block.context() + ".weight_factor", "must be >= 1 (a retry raises the penalty weights)");
   r.widenMarginOnCollision = block.getBool("widen_margin_on_collision", r.widenMarginOnCollision);
   r.pinOnCollision = block.getBool("pin_on_collision", r.pinOnCollision);
+  r.refineCapRings = block.getInt("refine_cap_rings", r.refineCapRings, 0, 8);
   block.finish();
   return r;
 }
@@ -89,6 +90,7 @@ PipelineConfig loadPipeline(const std::string& path) {
   Params body = root.child("body");
   cfg.sampling.nTheta = body.getInt("n_theta", cfg.sampling.nTheta, 3, 720);
   cfg.sampling.nL = body.getInt("n_l", cfg.sampling.nL, 1, 100);
+  cfg.sampling.capRings = body.getInt("cap_rings", cfg.sampling.capRings, 0, 100);
   cfg.sampling.payloadSpacing = body.getPositive("payload_spacing_m", cfg.sampling.payloadSpacing);
   cfg.usePayload = body.getBool("payload", false);
   if (body.has("payload_shape") || body.has("payload_size_m") || body.has("payload_mass_kg") ||

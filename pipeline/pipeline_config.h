@@ -32,6 +32,12 @@ struct RetryPolicy {
    *  path at the contact (attempt_repair.h, TrajectoryOptimizer::withPins); the pins of every
    *  earlier collision are kept. */
   bool pinOnCollision = true;
+  /** [refine_cap_rings] 0..8: when a collision's retry finds the front-end path itself in
+   *  collision with the exact body (the sampled body model missed the obstacle, typically one
+   *  poking into a flat face of the cylinder between the side rings), the front-end and the
+   *  optimizer plan again with this many cap rings on each face (BodySampling::capRings;
+   *  attempt_repair.h). Once per run; 0 turns the refinement off. */
+  int refineCapRings = 2;
 
   /** Reads the `retry:` block (unknown keys are errors naming them). */
   static RetryPolicy fromParams(const Params& block);

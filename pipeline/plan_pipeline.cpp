@@ -73,7 +73,8 @@ nlohmann::json pipelineJson(const PipelineConfig& cfg, const Stages& stages) {
   j["retry"] = {{"max_retries", cfg.retry.maxRetries},
                 {"weight_factor", cfg.retry.weightFactor},
                 {"widen_margin_on_collision", cfg.retry.widenMarginOnCollision},
-                {"pin_on_collision", cfg.retry.pinOnCollision}};
+                {"pin_on_collision", cfg.retry.pinOnCollision},
+                {"refine_cap_rings", cfg.retry.refineCapRings}};
   j["frontend"] = {{"type", stages.frontendType}, {"params", yamlToJson(stages.frontendParams)}};
   j["optimizer"] = {{"type", cfg.optimizer.type}, {"params", yamlToJson(cfg.optimizer.params)}};
   return j;
@@ -174,10 +175,17 @@ PlanningProblem attemptProblem(const PlanningProblem& problem, const PipelineCon
 class AttemptLoop {
  public:
   /** `problem` is what the optimizer plans on, `truth` what the verifier checks against (the
-   *  same but for the ignore-motion baseline). */
+   *  same but for the ignore-motion baseline); `frontEnd` plans again after a model refinement. */
   AttemptLoop(PlanRunResult& run, const PlanningProblem& problem, const PlanningProblem& truth,
-              const PipelineConfig& cfg, const PlanRunOptions& options, Clock::time_point t0, double yaw)
-      : run_(run), problem_(problem), truth_(truth), cfg_(cfg), options_(options), t0_(t0) {
+              const PipelineConfig& cfg, const PlanRunOptions& options, Clock::time_point t0, double yaw,
+              FrontEnd& frontEnd)
+      : run_(run),
+        planning_(problem),
+        truth_(truth),
+        cfg_(cfg),
+        options_(options),
+        t0_(t0),
+        frontEnd_(frontEnd) {
     verification_ = options.verification;
     verification_.yaw = yaw;
   }
@@ -190,22 +198,29 @@ class AttemptLoop {
     for (int attempt = 0; attempt <= retry.maxRetries; ++attempt) {
       const double remaining = cfg_.totalTimeBudgetS - secondsSince(t0_);
       if (attempt > 0 && remaining <= 0.0) break;
+      // k counts the retries on the current model: after a refinement the problem is new, so
+      // its first attempt runs at the base weights again.
+      const int k = attempt - modelStart_;
       // Retry k raises the base weights by factor^k in one step, so its weights equal those the
       // configuration would give with penalty_scale * factor^k.
-      TrajectoryOptimizerPtr raised =
-          attempt > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, attempt)) : nullptr;
-      const bool widen = attempt > 0 && collided && retry.widenMarginOnCollision && problem_.collision.field;
+      TrajectoryOptimizerPtr raised = k > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, k)) : nullptr;
+      const bool widen = k > 0 && collided && retry.widenMarginOnCollision && planning_.collision.field;
       // The repair: pinned to the front-end path at every contact so far (attempt_repair.h), once
       // a contact repeats (within 1 m of an earlier one: the stiffer retry re-converged to it)
       // and always on the last retry; a first retry is the unpinned stiffer one, which keeps
       // the trajectories (and costs) of plans it already repairs.
-      const bool usePins = attempt > 0 && !pins_.empty() && (repeated_ || attempt == retry.maxRetries);
+      const bool usePins = k > 0 && !pins_.empty() && (repeated_ || attempt == retry.maxRetries);
       TrajectoryOptimizerPtr pinned = usePins ? (raised ? *raised : base).withPins(pins_) : nullptr;
       // An optimizer without a stiffer variant would only repeat itself on an unchanged problem.
-      if (attempt > 0 && !raised && !widen && !pinned) break;
+      if (k > 0 && !raised && !widen && !pinned) break;
       TrajectoryOptimizer& optimizer = pinned ? *pinned : raised ? *raised : base;
-      const PlanningProblem attemptP = attemptProblem(problem_, cfg_, attempt, remaining, widen);
+      const PlanningProblem attemptP = attemptProblem(planning_, cfg_, k, remaining, widen);
       const Outcome outcome = runAttempt(optimizer, attemptP);
+      if (outcome == Outcome::Collided && attempt < retry.maxRetries && refineModel()) {
+        collided = false;
+        modelStart_ = attempt + 1;
+        continue;
+      }
       if (outcome == Outcome::Collided && retry.pinOnCollision) {
         for (const Eigen::Vector3d& c : contacts_)
           repeated_ = repeated_ || (c - run_.verification.position).norm() < 1.0;
@@ -224,12 +239,47 @@ class AttemptLoop {
     }
   }
 
+  /** Front-end time spent by a refinement's new search, s (0 without one). */
+  double refinedFrontEndTimeS() const { return refinedFrontEndTime_; }
   /** Optimizer and verification wall times summed over the attempts, s. */
   double optimizerTimeS() const { return optimizerTime_; }
   double verifyTimeS() const { return verifyTime_; }
 
  private:
   enum class Outcome { Verified, OptimizerFailed, TimedOut, Collided, OtherCheckFailed };
+
+  /** The model refinement of the repair (attempt_repair.h): after a collision, when the
+   *  front-end path itself collides with the exact body, the sampled body model missed the
+   *  obstacle, so pins from that path cannot help. Plan again from the front-end on a model with
+   *  cap rings; on success the new front-end result replaces the old one (the pins and contacts
+   *  of the old path are dropped). Once per run; false when not applicable or the search fails. */
+  bool refineModel() {
+    const int caps = cfg_.retry.refineCapRings;
+    if (refined_ || caps <= planning_.sampling.capRings || !planning_.collision.field) return false;
+    const std::optional<Eigen::Vector3d> contact = frontEndPathContact(planning_, run_.record.frontend);
+    if (!contact) return false;
+    refined_ = true;
+    const double remaining = cfg_.totalTimeBudgetS - secondsSince(t0_);
+    if (remaining <= 0.0) return false;
+    PlanningProblem refined = withRefinedBodyModel(planning_, caps);
+    refined.timeBudgetS = std::min(planning_.timeBudgetS, remaining);
+    FrontEndResult fe = frontEnd_.plan(refined);
+    refinedFrontEndTime_ += fe.stats.wallTimeS;
+    if (options_.verbose)
+      std::cerr << "repair: the front-end path collides at (" << contact->x() << ", " << contact->y() << ", "
+                << contact->z() << "): front-end again with " << caps << " cap ring(s): "
+                << toString(fe.status) << ", " << fe.stats.wallTimeS << " s\n";
+    if (!fe.success()) return false;
+    fe.frontend = fe.frontend.empty() ? run_.record.frontend.frontend : fe.frontend;
+    run_.record.frontend = std::move(fe);
+    refinedProblem_ = std::move(refined);
+    refinedProblem_.timeBudgetS = planning_.timeBudgetS;
+    planning_ = refinedProblem_;
+    pins_.clear();
+    contacts_.clear();
+    repeated_ = false;
+    return true;
+  }
 
   Outcome runAttempt(TrajectoryOptimizer& optimizer, const PlanningProblem& optProblem) {
     PlanRecord& rec = run_.record;
@@ -272,7 +322,9 @@ class AttemptLoop {
   }
 
   PlanRunResult& run_;
-  const PlanningProblem& problem_;
+  /** The problem planned on: the given one, or its refined copy after a model refinement. */
+  PlanningProblem planning_;
+  PlanningProblem refinedProblem_;
   const PlanningProblem& truth_;
   const PipelineConfig& cfg_;
   const PlanRunOptions& options_;
@@ -283,7 +335,11 @@ class AttemptLoop {
   /** Contact positions so far, and whether one repeated within 1 m. */
   std::vector<Eigen::Vector3d> contacts_;
   bool repeated_ = false;
-  double optimizerTime_ = 0.0, verifyTime_ = 0.0;
+  /** The model refinement ran (it runs once), and the attempt its model started at. */
+  bool refined_ = false;
+  int modelStart_ = 0;
+  FrontEnd& frontEnd_;
+  double optimizerTime_ = 0.0, verifyTime_ = 0.0, refinedFrontEndTime_ = 0.0;
 };
 
 /** Table I metrics of a verified trajectory into the record. */
@@ -313,8 +369,10 @@ PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConf
     rec.timings = runTimings(problem, rec);
     return run;
   }
-  AttemptLoop attempts(run, planned, problem, cfg, options, t0, metricOptions.yaw);
+  AttemptLoop attempts(run, planned, problem, cfg, options, t0, metricOptions.yaw, *stages.frontEnd);
   attempts.run(*stages.optimizer);
+  if (attempts.refinedFrontEndTimeS() > 0.0)
+    rec.metrics["frontend_time_s"] += attempts.refinedFrontEndTimeS();
   if (rec.status == PlanStatus::Success) recordMetrics(rec, problem, metricOptions, options);
   rec.metrics["optimizer_time_s"] = attempts.optimizerTimeS();
   rec.metrics["verify_time_s"] = attempts.verifyTimeS();
