@@ -108,6 +108,17 @@ TEST(PipelineRetry, ReadsEveryKey) {
   EXPECT_NE(
       errorOf(writeTemp("pinbad.yaml", "retry: {pin_on_collision: 2}\n")).find("retry.pin_on_collision"),
       std::string::npos);
+  EXPECT_EQ(cfg.retry.refineCapRings, 2);
+  EXPECT_EQ(loadPipeline(writeTemp("refine0.yaml", "retry: {refine_cap_rings: 0}\n")).retry.refineCapRings, 0);
+  EXPECT_NE(errorOf(writeTemp("refinebad.yaml", "retry: {refine_cap_rings: 9}\n")).find("retry.refine_cap_rings"),
+            std::string::npos);
+}
+
+TEST(PipelineBody, CapRingsKey) {
+  EXPECT_EQ(loadPipeline(writeTemp("caps0.yaml", "mode: adaptive\n")).sampling.capRings, 0);
+  EXPECT_EQ(loadPipeline(writeTemp("caps1.yaml", "body: {cap_rings: 1}\n")).sampling.capRings, 1);
+  EXPECT_NE(errorOf(writeTemp("capsbad.yaml", "body: {cap_rings: -1}\n")).find("body.cap_rings"),
+            std::string::npos);
 }
 
 TEST(PipelineRetry, BadValuesAndUnknownKeysNameTheKey) {
