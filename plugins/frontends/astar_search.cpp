@@ -140,11 +140,34 @@ void AStarSearch::buildGuide(const Vec4& start) {
     costs.margin = pb_.safetyMargin;
   }
   // Aimed at the start: the guide settles the corridor between the two, and more on demand.
-  guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
-               cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));
-  // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
-  useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
-  if (useGuide_ && cfg_.passages && cfg_.passageAttempts > 0) findPassages(start);
+  auto build = [&] {
+    guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
+                 cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));
+    // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
+    useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
+  };
+  build();
+  if (!useGuide_ || !cfg_.passages || cfg_.passageAttempts <= 0) return;
+  // The guide's repair: a tight stretch of its route that no body passes (a gap its coarse
+  // openness test admits) would make the search flood in front of it; close it and route again,
+  // a few times, keeping the last guide that still reaches the start.
+  std::vector<Eigen::Vector3d> closed;
+  for (int round = 0;; ++round) {
+    std::vector<Eigen::Vector3d> blocked;
+    findPassages(start, round < cfg_.guideRepairs ? &blocked : nullptr);
+    if (blocked.empty()) return;
+    const std::size_t before = closed.size();
+    closed.insert(closed.end(), blocked.begin(), blocked.end());
+    guide_.setClosedBlocks(closed);
+    build();
+    if (!useGuide_) {
+      closed.resize(before);
+      guide_.setClosedBlocks(closed);
+      build();
+      findPassages(start, nullptr);
+      return;
+    }
+  }
 }
 
 bool AStarSearch::stalled(double toGoal) {
@@ -298,7 +321,7 @@ bool AStarSearch::tryPrimitive(int cur, const AStarNode& node, const Vec4& u, do
   return place(existing, child, endClr);
 }
 
-void AStarSearch::findPassages(const Vec4& start) {
+void AStarSearch::findPassages(const Vec4& start, std::vector<Eigen::Vector3d>* blocked) {
   NarrowPassageOptions o;
   o.rLo = rLo_;
   o.rHi = rHi_;
@@ -307,8 +330,9 @@ void AStarSearch::findPassages(const Vec4& start) {
     return checker_.exactStateClearance(p, r);
   };
   const std::vector<NarrowPassage> found =
-      findNarrowPassages(guide_, checker_.exactClearance(), sc, start.head<3>(), goal_.head<3>(), o);
+      findNarrowPassages(guide_, checker_.exactClearance(), sc, start.head<3>(), goal_.head<3>(), o, blocked);
   const double speed = cfg_.passageSpeedFraction * pb_.limits.maxVel;
+  passages_.clear();
   for (const NarrowPassage& p : found) {
     const double len = (p.exit - p.entry).norm();
     if (checker_.segmentFree(p.entry, p.exit, p.radius) && speed > 0.0 && len > 1e-6) passages_.push_back(p);

@@ -95,7 +95,7 @@ class AStarSearch {
 
   // The narrow passages along the guide path whose straight segment is free (it does not
   // depend on the node, so it is checked once here).
-  void findPassages(const Eigen::Vector4d& start);
+  void findPassages(const Eigen::Vector4d& start, std::vector<Eigen::Vector3d>* blocked = nullptr);
 
   // Shots from a popped node to the entries of the passages just ahead of it; each success adds
   // the passage exit as a child. False when the pool is full.

@@ -114,6 +114,10 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
   aimed_ = start && cellOf(*start, target_);
   Eigen::Vector3i g;
   const bool hasGoal = cellOf(goal, g);
+  for (const Eigen::Vector3d& q : closedPoints_) {
+    Eigen::Vector3i c;
+    if (cellOf(q, c) && !(hasGoal && c == g)) blocks_.at(c.x(), c.y(), c.z()).mask = 0;
+  }
   const bool eager =
       strategy_ == GuideStrategy::Eager ||
       (strategy_ == GuideStrategy::Auto && (!aimed_ || !hasGoal || corridorShare(g) >= kEagerShare));

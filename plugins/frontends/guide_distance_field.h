@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <queue>
+#include <utility>
 #include <vector>
 
 #include "collision/distance_field.h"
@@ -59,6 +60,10 @@ class GuideDistanceField {
              const std::optional<Eigen::Vector3d>& start = std::nullopt);
   /** Labelling strategy of the next build() (default Auto; the labels are the same either way). */
   void setStrategy(GuideStrategy strategy) { strategy_ = strategy; }
+  /** Points whose blocks the next build() treats as closed (every cell), the goal's block
+   *  excepted: the guide's repair of a gap that its openness test admits but no body passes
+   *  (narrow_passage.h, `blocked`). Empty by default. */
+  void setClosedBlocks(std::vector<Eigen::Vector3d> points) { closedPoints_ = std::move(points); }
   /** Lower-bound-style distance from p to the goal through open cells: the cell's grid distance
    *  minus one cell diagonal (p and the goal lie anywhere in their cells), at least 0. Negative
    *  (-1) when p's cell is outside the grid or was not reached. With a radius penalty it is a
@@ -126,6 +131,7 @@ class GuideDistanceField {
   double hStep_[3] = {};                              // heuristic per straight, face, space diagonal
   bool valid_ = false, aimed_ = false;
   GuideStrategy strategy_ = GuideStrategy::Auto;
+  std::vector<Eigen::Vector3d> closedPoints_;  // setClosedBlocks
   Eigen::Vector3i target_ = Eigen::Vector3i::Zero();  // the start's block (aimed_)
   mutable GuideBlocks blocks_;
   mutable std::priority_queue<Entry, std::vector<Entry>, Later> queue_;

@@ -31,11 +31,27 @@ FrontEndResult KinodynamicAStar::plan(const PlanningProblem& problem) {
       return res;
     }
   }
-  const std::size_t stage1 = res.stats.expandedNodes;
-  const double left = problem.timeBudgetS - std::chrono::duration<double>(Clock::now() - t0).count();
-  AStarSearch search(config_, problem, true, 0, std::max(0.0, left));
+  std::size_t before = res.stats.expandedNodes;
+  auto left = [&] {
+    return std::max(0.0, problem.timeBudgetS - std::chrono::duration<double>(Clock::now() - t0).count());
+  };
+  // Stage 2 routes with the guide as built. If it stalls (a gap the guide's coarse openness
+  // admits but no body passes makes the search flood in front of it), stage 3 starts again with
+  // the guide repaired: such stretches closed and the route computed again. Searches that do
+  // not stall that long never pay for the repair.
+  const bool repair = config_.guideHeuristic && config_.passages && config_.guideRepairs > 0 &&
+                      config_.guideRepairAfterExpansions > 0;
+  KinodynamicAStarConfig asBuilt = config_;
+  asBuilt.guideRepairs = 0;
+  AStarSearch search(asBuilt, problem, true, repair ? static_cast<std::size_t>(config_.guideRepairAfterExpansions) : 0,
+                     left());
   res = search.run();
-  res.stats.expandedNodes += stage1;
+  if (repair && search.capped()) {
+    before += res.stats.expandedNodes;
+    AStarSearch repaired(config_, problem, true, 0, left());
+    res = repaired.run();
+  }
+  res.stats.expandedNodes += before;
   res.stats.wallTimeS = std::chrono::duration<double>(Clock::now() - t0).count();
   res.frontend = name_;
   return res;

@@ -30,6 +30,9 @@ KinodynamicAStarConfig KinodynamicAStarConfig::fromParams(const Params& params) 
   c.guideAfterExpansions = params.getInt("guide_after_expansions", c.guideAfterExpansions, 0, 50000000);
   c.guideAfterExpansionsFixedSize =
       params.getInt("guide_after_expansions_fixed_size", c.guideAfterExpansionsFixedSize, 0, 50000000);
+  c.guideRepairs = params.getInt("guide_repairs", c.guideRepairs, 0, 100);
+  c.guideRepairAfterExpansions =
+      params.getInt("guide_repair_after_expansions", c.guideRepairAfterExpansions, 0, 50000000);
   c.passages = params.getBool("passages", c.passages);
   c.passageShotDistance = params.getPositive("passage_shot_distance_m", c.passageShotDistance);
   c.passageSpeedFraction = params.getPositive("passage_speed_fraction", c.passageSpeedFraction);

@@ -56,6 +56,14 @@ struct KinodynamicAStarConfig {
    *  the guide only sharpens the heuristic, and dense pillar fields stall a plain search for a
    *  while without needing it. */
   int guideAfterExpansionsFixedSize = 400;
+  /** Rounds of the guide's repair [guide_repairs]: a tight stretch of the guide's route that no
+   *  straight body of radius >= the lower radius traverses (narrow_passage.h, `blocked`) is
+   *  closed in the guide and the route computed again, at most this many times (0: off). */
+  int guideRepairs = 4;
+  /** The repaired guide is used only after the search with the guide as built has expanded this
+   *  many nodes in a row without getting 0.5 m closer to the goal [guide_repair_after_expansions]
+   *  (0: never); the search then starts again with the repaired guide. */
+  int guideRepairAfterExpansions = 500;
   /** Narrow-passage subgoals [passages] (with the guide): stretches of the guide path the
    *  full-size body does not fit (fixed-size modes: where the body fits with less than 5 cm to
    *  spare) become straight centred passages (narrow_passage.h);

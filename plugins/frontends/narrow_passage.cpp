@@ -87,7 +87,7 @@ class PassageFinder {
         endSlack_(fixed_ ? o.fixedSlack : o.freeSlack),
         tight_(o.rHi + o.margin + (fixed_ ? o.fixedSlack : 0.0)) {}
 
-  std::vector<NarrowPassage> run() {
+  std::vector<NarrowPassage> run(std::vector<Eigen::Vector3d>* blocked) {
     std::vector<NarrowPassage> out;
     const std::vector<Eigen::Vector3d> coarse = guide_.descentPath(start_);
     if (coarse.size() < 3) return out;
@@ -110,7 +110,10 @@ class PassageFinder {
       const Eigen::Vector3d travel = (after - before).normalized();
       const Candidate best = bestCandidate(seeds(a, b), axesAround(travel), travel);
       // Not traversable straight, or not narrow for the full-size body after all (the lattice copes).
-      if (!threads(best.radius)) continue;
+      if (!threads(best.radius)) {
+        if (blocked && best.radius < o_.rLo) blocked->push_back(tightest(a, b));
+        continue;
+      }
       const Eigen::Vector3d entry = best.c - best.ends[1] * best.axis,
                             exit = best.c + best.ends[0] * best.axis;
       if ((entry - start_).norm() < 0.3 || (exit - goal_).norm() < 0.3) continue;
@@ -131,6 +134,13 @@ class PassageFinder {
 
  private:
   double dist(int k) const { return dist_[static_cast<std::size_t>(k)]; }
+  // The sample of [a, b] nearest an obstacle.
+  const Eigen::Vector3d& tightest(int a, int b) const {
+    int t = a;
+    for (int j = a + 1; j <= b; ++j)
+      if (dist(j) < dist(t)) t = j;
+    return point(t);
+  }
   const Eigen::Vector3d& point(int k) const { return path_[static_cast<std::size_t>(k)]; }
 
   // The descent polyline resampled every 0.1 m, with the body-centre distance of each sample; a
@@ -301,9 +311,10 @@ std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide,
                                               const ShapeClearance& clearance,
                                               const StateClearanceFn& stateClearance,
                                               const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                              const NarrowPassageOptions& o) {
+                                              const NarrowPassageOptions& o,
+                                              std::vector<Eigen::Vector3d>* blocked) {
   if (!guide.valid() || o.rHi < o.rLo) return {};
-  return PassageFinder(guide, clearance, stateClearance, start, goal, o).run();
+  return PassageFinder(guide, clearance, stateClearance, start, goal, o).run(blocked);
 }
 
 }  // namespace morphplan

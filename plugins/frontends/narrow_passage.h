@@ -52,12 +52,16 @@ using StateClearanceFn = std::function<double(const Eigen::Vector3d&, double)>;
  *  body of radius >= rLo traverses straight, in route order (start to goal). Stretches touching
  *  the start or the goal, and stretches the straight centred line cannot traverse, are skipped.
  *  With a fixed radius (rLo == rHi) the passages are the stretches where that body fits with
- *  less than fixedSlack to spare. */
+ *  less than fixedSlack to spare. `blocked`, when given, receives the tightest sample of each
+ *  stretch that no straight body of radius >= rLo traverses: a gap the guide's coarse openness
+ *  test admitted that the body does not pass, where the search would flood (the caller may close
+ *  it in the guide, GuideDistanceField::setClosedBlocks). */
 std::vector<NarrowPassage> findNarrowPassages(const GuideDistanceField& guide,
                                               const ShapeClearance& clearance,
                                               const StateClearanceFn& stateClearance,
                                               const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                              const NarrowPassageOptions& options);
+                                              const NarrowPassageOptions& options,
+                                              std::vector<Eigen::Vector3d>* blocked = nullptr);
 
 /** Moves p in the plane through p orthogonal to `axis` to (locally) maximise the full-shape
  *  clearance at radius r: projected gradient ascent with step control. Returns the clearance. */
