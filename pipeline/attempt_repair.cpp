@@ -69,8 +69,8 @@ std::vector<BodyPose> frontEndPathPoses(const PlanningProblem& problem, const Fr
   return poses;
 }
 
-std::optional<Eigen::Vector3d> frontEndPathContact(const PlanningProblem& problem, const FrontEndResult& frontEnd,
-                                                   double stepM) {
+std::optional<Eigen::Vector3d> frontEndPathContact(const PlanningProblem& problem,
+                                                   const FrontEndResult& frontEnd, double stepM) {
   const FclCollisionChecker* checker = problem.collision.checker.get();
   if (!checker) return std::nullopt;
   const std::vector<BodyPose> poses = frontEndPathPoses(problem, frontEnd, stepM);

@@ -37,8 +37,8 @@ std::vector<BodyPose> frontEndPathPoses(const PlanningProblem& problem, const Fr
  *  collision; nullopt when the whole path is free. A colliding front-end path means the planners'
  *  sampled body model (problem.collision.clearance) missed an obstacle that the exact body
  *  touches: pins taken from that path cannot repair the contact. */
-std::optional<Eigen::Vector3d> frontEndPathContact(const PlanningProblem& problem, const FrontEndResult& frontEnd,
-                                                   double stepM = 0.02);
+std::optional<Eigen::Vector3d> frontEndPathContact(const PlanningProblem& problem,
+                                                   const FrontEndResult& frontEnd, double stepM = 0.02);
 
 /** `problem` with a denser sampled body model: the same field, checker and shape, with
  *  `capRings` sample rings on each flat face of the cylinder (BodySampling::capRings), so an

@@ -203,7 +203,8 @@ class AttemptLoop {
       const int k = attempt - modelStart_;
       // Retry k raises the base weights by factor^k in one step, so its weights equal those the
       // configuration would give with penalty_scale * factor^k.
-      TrajectoryOptimizerPtr raised = k > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, k)) : nullptr;
+      TrajectoryOptimizerPtr raised =
+          k > 0 ? base.withPenaltiesRaised(std::pow(retry.weightFactor, k)) : nullptr;
       const bool widen = k > 0 && collided && retry.widenMarginOnCollision && planning_.collision.field;
       // The repair: pinned to the front-end path at every contact so far (attempt_repair.h), once
       // a contact repeats (within 1 m of an earlier one: the stiffer retry re-converged to it)
@@ -267,8 +268,8 @@ class AttemptLoop {
     refinedFrontEndTime_ += fe.stats.wallTimeS;
     if (options_.verbose)
       std::cerr << "repair: the front-end path collides at (" << contact->x() << ", " << contact->y() << ", "
-                << contact->z() << "): front-end again with " << caps << " cap ring(s): "
-                << toString(fe.status) << ", " << fe.stats.wallTimeS << " s\n";
+                << contact->z() << "): front-end again with " << caps
+                << " cap ring(s): " << toString(fe.status) << ", " << fe.stats.wallTimeS << " s\n";
     if (!fe.success()) return false;
     fe.frontend = fe.frontend.empty() ? run_.record.frontend.frontend : fe.frontend;
     run_.record.frontend = std::move(fe);

@@ -141,8 +141,8 @@ void AStarSearch::buildGuide(const Vec4& start) {
   }
   // Aimed at the start: the guide settles the corridor between the two, and more on demand.
   auto build = [&] {
-    guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution, rLo_ + pb_.safetyMargin,
-                 cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));
+    guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution,
+                 rLo_ + pb_.safetyMargin, cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));
     // A start the coarse grid cannot connect to the goal leaves the plain OBVP heuristic.
     useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
   };

@@ -131,7 +131,7 @@ class GuideDistanceField {
   double hStep_[3] = {};                              // heuristic per straight, face, space diagonal
   bool valid_ = false, aimed_ = false;
   GuideStrategy strategy_ = GuideStrategy::Auto;
-  std::vector<Eigen::Vector3d> closedPoints_;  // setClosedBlocks
+  std::vector<Eigen::Vector3d> closedPoints_;         // setClosedBlocks
   Eigen::Vector3i target_ = Eigen::Vector3i::Zero();  // the start's block (aimed_)
   mutable GuideBlocks blocks_;
   mutable std::priority_queue<Entry, std::vector<Entry>, Later> queue_;

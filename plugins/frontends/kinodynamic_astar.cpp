@@ -43,8 +43,8 @@ FrontEndResult KinodynamicAStar::plan(const PlanningProblem& problem) {
                       config_.guideRepairAfterExpansions > 0;
   KinodynamicAStarConfig asBuilt = config_;
   asBuilt.guideRepairs = 0;
-  AStarSearch search(asBuilt, problem, true, repair ? static_cast<std::size_t>(config_.guideRepairAfterExpansions) : 0,
-                     left());
+  AStarSearch search(asBuilt, problem, true,
+                     repair ? static_cast<std::size_t>(config_.guideRepairAfterExpansions) : 0, left());
   res = search.run();
   if (repair && search.capped()) {
     before += res.stats.expandedNodes;

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 
-#include "frontend_test_support.h"
 #include "core/scene.h"
+#include "frontend_test_support.h"
 #include "plugins/frontends/guide_distance_field.h"
 #include "plugins/frontends/kinodynamic_astar.h"
 #include "plugins/frontends/narrow_passage.h"
@@ -29,9 +29,10 @@ ScenePtr slotScene() {
   auto wall = [](double y0, double y1, double z0, double z1) {
     return box({4.0, 0.5 * (y0 + y1), 0.5 * (z0 + z1)}, {0.2, y1 - y0, z1 - z0});
   };
-  return sceneFromPrimitives("slot", {wall(-3.0, -0.15, 0.0, 2.0), wall(-0.15, 0.2, 0.0, 0.5),
-                                      wall(-0.15, 0.2, 1.5, 2.0), wall(0.2, 1.8, 0.0, 2.0),
-                                      wall(1.8, 2.6, 0.0, 0.3), wall(1.8, 2.6, 1.8, 2.0), wall(2.6, 3.0, 0.0, 2.0)},
+  return sceneFromPrimitives("slot",
+                             {wall(-3.0, -0.15, 0.0, 2.0), wall(-0.15, 0.2, 0.0, 0.5),
+                              wall(-0.15, 0.2, 1.5, 2.0), wall(0.2, 1.8, 0.0, 2.0), wall(1.8, 2.6, 0.0, 0.3),
+                              wall(1.8, 2.6, 1.8, 2.0), wall(2.6, 3.0, 0.0, 2.0)},
                              b, 0.05);
 }
 
@@ -58,7 +59,8 @@ TEST(GuideRepair, TheSlotIsReportedBlockedAndItsBlockIsClosed) {
   const double before = guide.distance(kStart);
   guide.setClosedBlocks(blocked);
   guide.build(*pb.collision.field, pb.scene->bounds, kGoal, 0.2, kRMin + kMargin, 0.05, {}, kStart);
-  const Eigen::Vector3i b = ((blocked[0] - pb.scene->bounds.min) / guide.resolution()).array().floor().cast<int>();
+  const Eigen::Vector3i b =
+      ((blocked[0] - pb.scene->bounds.min) / guide.resolution()).array().floor().cast<int>();
   EXPECT_EQ(guide.cellMask(b.x(), b.y(), b.z()), 0);
   EXPECT_GE(guide.distance(kStart), before - 1e-9);
   // The goal's block stays open whatever is asked.
@@ -72,8 +74,8 @@ TEST(GuideRepair, TheSlotIsReportedBlockedAndItsBlockIsClosed) {
 // 8,832 expansions. Stalled after 500, it restarts with the door closed in the guide.
 TEST(GuideRepair, Geb079DemoQueryRestartsWithTheRepairedGuide) {
   const ScenePtr scene = loadScene(sourcePath("configs/scenes/geb079_demo.yaml"));
-  const PlanningProblem pb = makeProblem(scene, scene->start->position, scene->goal->position,
-                                         RadiusMode::Adaptive, 60.0);
+  const PlanningProblem pb =
+      makeProblem(scene, scene->start->position, scene->goal->position, RadiusMode::Adaptive, 60.0);
   KinodynamicAStarConfig off;
   off.guideRepairs = 0;
   const FrontEndResult repaired = KinodynamicAStar(KinodynamicAStarConfig{}).plan(pb);

@@ -92,8 +92,8 @@ TEST(BodyModelRepair, RegressionGeb079Pair16VerifiesAfterTheRefinement) {
   const PlanRunResult repaired = runPlanPipeline(p, cfg, registry);
   ASSERT_TRUE(repaired.success()) << repaired.record.message;
   EXPECT_EQ(repaired.record.attempts, 2);
-  const test::RecheckResult recheck =
-      test::recheckTrajectory(p, repaired.record.trajectory, *test::independentChecker(p), repaired.record.yaw);
+  const test::RecheckResult recheck = test::recheckTrajectory(
+      p, repaired.record.trajectory, *test::independentChecker(p), repaired.record.yaw);
   EXPECT_TRUE(recheck.passed) << recheck.failure;
   // The path the plan came from is free for the exact body; the first one was not.
   EXPECT_FALSE(frontEndPathContact(p, repaired.record.frontend).has_value());

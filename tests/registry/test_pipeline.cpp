@@ -109,9 +109,11 @@ TEST(PipelineRetry, ReadsEveryKey) {
       errorOf(writeTemp("pinbad.yaml", "retry: {pin_on_collision: 2}\n")).find("retry.pin_on_collision"),
       std::string::npos);
   EXPECT_EQ(cfg.retry.refineCapRings, 2);
-  EXPECT_EQ(loadPipeline(writeTemp("refine0.yaml", "retry: {refine_cap_rings: 0}\n")).retry.refineCapRings, 0);
-  EXPECT_NE(errorOf(writeTemp("refinebad.yaml", "retry: {refine_cap_rings: 9}\n")).find("retry.refine_cap_rings"),
-            std::string::npos);
+  EXPECT_EQ(loadPipeline(writeTemp("refine0.yaml", "retry: {refine_cap_rings: 0}\n")).retry.refineCapRings,
+            0);
+  EXPECT_NE(
+      errorOf(writeTemp("refinebad.yaml", "retry: {refine_cap_rings: 9}\n")).find("retry.refine_cap_rings"),
+      std::string::npos);
 }
 
 TEST(PipelineBody, CapRingsKey) {
