@@ -147,7 +147,16 @@ void AStarSearch::buildGuide(const Vec4& start) {
     useGuide_ = guide_.distance(start.head<3>()) >= 0.0;
   };
   build();
-  if (!useGuide_ || !cfg_.passages || cfg_.passageAttempts <= 0) return;
+  if (!useGuide_ || !cfg_.passages || cfg_.passageAttempts <= 0) {
+    if (capOnlyIfRepairable_) maxExpansions_ = 0;
+    return;
+  }
+  if (capOnlyIfRepairable_) {
+    std::vector<Eigen::Vector3d> blocked;
+    findPassages(start, &blocked);
+    if (blocked.empty()) maxExpansions_ = 0;
+    return;
+  }
   // The guide's repair: a tight stretch of its route that no body passes (a gap its coarse
   // openness test admits) would make the search flood in front of it; close it and route again,
   // a few times, keeping the last guide that still reaches the start.

@@ -37,6 +37,9 @@ class AStarSearch {
 
   /** True when run() stopped at the expansion cap. */
   bool capped() const { return capped_; }
+  /** Keep the expansion cap only when the guide, once built, has a stretch its repair would close
+   *  (findNarrowPassages' `blocked`); otherwise search on uncapped. Call before run(). */
+  void capOnlyIfRepairable() { capOnlyIfRepairable_ = true; }
 
  private:
   // The result so far with its status, message, expansions and wall time.
@@ -104,7 +107,7 @@ class AStarSearch {
   bool buildGuide_ = false;
   std::size_t maxExpansions_ = 0;
   double budget_ = 1.0;
-  bool capped_ = false;
+  bool capped_ = false, capOnlyIfRepairable_ = false;
   const KinodynamicAStarConfig& cfg_;
   const PlanningProblem& pb_;
   AStarMotionChecker checker_;

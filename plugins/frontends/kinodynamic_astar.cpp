@@ -38,13 +38,16 @@ FrontEndResult KinodynamicAStar::plan(const PlanningProblem& problem) {
   // Stage 2 routes with the guide as built. If it stalls (a gap the guide's coarse openness
   // admits but no body passes makes the search flood in front of it), stage 3 starts again with
   // the guide repaired: such stretches closed and the route computed again. Searches that do
-  // not stall that long never pay for the repair.
-  const bool repair = config_.guideHeuristic && config_.passages && config_.guideRepairs > 0 &&
+  // not stall that long, or whose guide has no such stretch, never pay for the repair.
+  // Adaptive mode only: a held radius meets gaps that are closed for it by design (max_size takes
+  // the open ends), and its searches are left as they were.
+  const bool repair = !fixedSize && config_.guideHeuristic && config_.passages && config_.guideRepairs > 0 &&
                       config_.guideRepairAfterExpansions > 0;
   KinodynamicAStarConfig asBuilt = config_;
   asBuilt.guideRepairs = 0;
   AStarSearch search(asBuilt, problem, true,
                      repair ? static_cast<std::size_t>(config_.guideRepairAfterExpansions) : 0, left());
+  if (repair) search.capOnlyIfRepairable();
   res = search.run();
   if (repair && search.capped()) {
     before += res.stats.expandedNodes;

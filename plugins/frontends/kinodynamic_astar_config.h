@@ -56,9 +56,9 @@ struct KinodynamicAStarConfig {
    *  the guide only sharpens the heuristic, and dense pillar fields stall a plain search for a
    *  while without needing it. */
   int guideAfterExpansionsFixedSize = 400;
-  /** Rounds of the guide's repair [guide_repairs]: a tight stretch of the guide's route that no
-   *  straight body of radius >= the lower radius traverses (narrow_passage.h, `blocked`) is
-   *  closed in the guide and the route computed again, at most this many times (0: off). */
+  /** Rounds of the guide's repair [guide_repairs] (adaptive mode): a tight stretch of the guide's route that
+   * no straight body of radius >= the lower radius traverses (narrow_passage.h, `blocked`) is closed in the
+   * guide and the route computed again, at most this many times (0: off). */
   int guideRepairs = 4;
   /** The repaired guide is used only after the search with the guide as built has expanded this
    *  many nodes in a row without getting 0.5 m closer to the goal [guide_repair_after_expansions]
