@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "collision/tiled_occupancy.h"
@@ -78,7 +79,7 @@ KnownMap::KnownMap(const Bounds& bounds, double resolution, double fieldMaxDista
     if (static_cast<int>(k0[a]) - 32768 != first_[a])
       throw std::logic_error("known map: grid not aligned with the octree keys");
   if (prior) applyPrior(*prior);
-  tree_->enableChangeDetection(true);
+  seen_.assign(state_.size(), 0u);
   buildPlanningTree();
 
   scene_ = std::make_shared<Scene>();
@@ -145,13 +146,17 @@ void KnownMap::buildPlanningTree() {
 // (FCL skips them as free; the field ignores them as not occupied). Carved voxels are not
 // deleted: OcTree::deleteNode leaks, and asserts on, an emptied parent's child array.
 void KnownMap::setPlanning(const Eigen::Vector3i& v, bool occupied) {
-  const octomap::OcTreeKey key(static_cast<octomap::key_type>(first_.x() + v.x() + 32768),
-                               static_cast<octomap::key_type>(first_.y() + v.y() + 32768),
-                               static_cast<octomap::key_type>(first_.z() + v.z() + 32768));
   planning_->setNodeValue(
-      key, occupied ? planning_->getClampingThresMaxLog() : planning_->getClampingThresMinLog(), false);
+      keyOf(v), occupied ? planning_->getClampingThresMaxLog() : planning_->getClampingThresMinLog(), false);
 }
 
+// One scan, the way OcTree::insertPointCloud does it (OctoMap's own ray keys, computeRayKeys;
+// one update per voxel per scan; an endpoint's voxel is occupied and wins over every ray
+// crossing it; a ray longer than the max range is carved up to it and marks nothing), except:
+// only grid voxels are updated, and a voxel the map already knows to be free gets no further
+// miss. The second keeps the update proportional to the newly seen space rather than to the
+// whole frustum (a dense depth image crosses ~10^5 voxels per scan, almost all known free after
+// the first scans), and is on the safe side: a known-free voxel stays one hit from occupied.
 MapUpdateStats KnownMap::insertScan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3d>& hits,
                                     const std::vector<Eigen::Vector3d>& freeEnds, double maxRangeM) {
   if (!origin.allFinite()) throw InputError("scan", "sensor origin must be finite");
@@ -159,35 +164,61 @@ MapUpdateStats KnownMap::insertScan(const Eigen::Vector3d& origin, const std::ve
   const auto t0 = Clock::now();
   MapUpdateStats stats;
   stats.rays = hits.size() + freeEnds.size();
-  octomap::Pointcloud cloud;
-  cloud.reserve(stats.rays);
-  for (const Eigen::Vector3d& p : hits)
-    if (p.allFinite())
-      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-  // insertPointCloud carves a ray longer than maxrange up to maxrange and marks no endpoint:
-  // so a free end is passed one voxel beyond the max range, whatever its own length.
+  if (++stamp_ == 0) {  // wrapped: forget every old stamp
+    std::fill(seen_.begin(), seen_.end(), 0u);
+    stamp_ = 1;
+  }
+  const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                           static_cast<float>(origin.z()));
+  // Rays: (end, whether the end is a return within range). Returns first, so they win.
+  std::vector<octomap::point3d> ends;
+  std::vector<std::size_t> occupiedVoxels, freeVoxels;
+  ends.reserve(stats.rays);
+  for (const Eigen::Vector3d& p : hits) {
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3d d = p - origin;
+    if (d.norm() > maxRangeM) {  // as insertPointCloud: only the space up to max range is free
+      const Eigen::Vector3d e = origin + d * (maxRangeM / d.norm());
+      ends.emplace_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
+      continue;
+    }
+    const octomap::point3d e(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+    ends.push_back(e);
+    octomap::OcTreeKey key;
+    if (!tree_->coordToKeyChecked(e, key)) continue;
+    const std::optional<std::size_t> i = gridIndex(key);
+    if (!i || seen_[*i] == stamp_) continue;
+    seen_[*i] = stamp_;
+    occupiedVoxels.push_back(*i);
+  }
   for (const Eigen::Vector3d& p : freeEnds) {
     const Eigen::Vector3d d = p - origin;
     const double n = d.norm();
     if (!(n > 0.0) || !std::isfinite(n)) continue;
-    const Eigen::Vector3d e = origin + d * ((maxRangeM + resolution_) / n);
-    cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
+    const Eigen::Vector3d e = origin + d * (maxRangeM / n);
+    ends.emplace_back(static_cast<float>(e.x()), static_cast<float>(e.y()), static_cast<float>(e.z()));
   }
-  tree_->insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()), maxRangeM, false,
-                          false);
+  octomap::KeyRay ray;
+  for (const octomap::point3d& e : ends) {
+    if (!tree_->computeRayKeys(o, e, ray)) continue;  // leaves the octree's key range
+    for (const octomap::OcTreeKey& key : ray) {
+      const std::optional<std::size_t> i = gridIndex(key);
+      if (!i || seen_[*i] == stamp_) continue;
+      seen_[*i] = stamp_;
+      if (static_cast<VoxelKnowledge>(state_[*i] & kKnowledgeMask) != VoxelKnowledge::Free)
+        freeVoxels.push_back(*i);
+    }
+  }
 
   Eigen::Vector3i kLo, kHi, pLo, pHi;
   bool anyPlanning = false;
-  for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {
-    const octomap::OcTreeKey& key = it->first;
-    const Eigen::Vector3i v(static_cast<int>(key[0]) - 32768 - first_.x(),
-                            static_cast<int>(key[1]) - 32768 - first_.y(),
-                            static_cast<int>(key[2]) - 32768 - first_.z());
-    if (!inGrid(v)) continue;
-    std::uint8_t& s = state_[index(v.x(), v.y(), v.z())];
-    const VoxelKnowledge now = nodeKnowledge(*tree_, tree_->search(key));
+  const auto apply = [&](std::size_t i, bool hit) {
+    const Eigen::Vector3i v = voxelOf(i);
+    const octomap::OcTreeKey key = keyOf(v);
+    const VoxelKnowledge now = nodeKnowledge(*tree_, tree_->updateNode(key, hit, false));
+    std::uint8_t& s = state_[i];
     const auto before = static_cast<VoxelKnowledge>(s & kKnowledgeMask);
-    if (now == before) continue;
+    if (now == before) return;
     grow(kLo, kHi, stats.changed, v);
     stats.newlyOccupied += now == VoxelKnowledge::Occupied;
     stats.newlyFree += now == VoxelKnowledge::Free;
@@ -195,12 +226,13 @@ MapUpdateStats KnownMap::insertScan(const Eigen::Vector3d& origin, const std::ve
     const bool wasOccupied = planningOccupiedState(s);
     s = static_cast<std::uint8_t>((s & kInside) | code(now));
     const bool isOccupied = planningOccupiedState(s);
-    if (wasOccupied == isOccupied) continue;
+    if (wasOccupied == isOccupied) return;
     setPlanning(v, isOccupied);
     grow(pLo, pHi, anyPlanning, v);
     ++stats.planningFlips;
-  }
-  tree_->resetChangeDetection();
+  };
+  for (const std::size_t i : occupiedVoxels) apply(i, true);
+  for (const std::size_t i : freeVoxels) apply(i, false);
   if (stats.changed) {
     stats.changedMin = centre(kLo) - Eigen::Vector3d::Constant(0.5 * resolution_);
     stats.changedMax = centre(kHi) + Eigen::Vector3d::Constant(0.5 * resolution_);
@@ -252,6 +284,14 @@ bool KnownMap::observedOccupied(const Eigen::Vector3d& p) const {
 
 std::shared_ptr<const octomap::OcTree> KnownMap::octree() const {
   return tree_;
+}
+
+VoxelKnowledge KnownMap::gridKnowledge(const Eigen::Vector3d& p) const {
+  if (!p.allFinite()) return VoxelKnowledge::Unknown;
+  const Eigen::Vector3d v = (p / resolution_).array().floor();
+  if ((v.array().abs() > 1e9).any()) return VoxelKnowledge::Unknown;
+  return voxelKnowledge(static_cast<int>(v.x()) - first_.x(), static_cast<int>(v.y()) - first_.y(),
+                        static_cast<int>(v.z()) - first_.z());
 }
 
 VoxelKnowledge KnownMap::voxelKnowledge(int ix, int iy, int iz) const {

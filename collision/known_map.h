@@ -12,10 +12,10 @@
 // shape clearance and the FCL checker are all built on that one tree, so they agree voxel for
 // voxel.
 //
-// After a scan only what changed is redone: OctoMap's change detection names the voxels whose
-// node was created or changed occupancy; their knowledge is re-read, the pessimistic tree is
-// edited where the planning occupancy flipped, and DistanceField::update recomputes the values
-// within the saturation distance of the box of flipped voxels (bit for bit a full rebuild).
+// After a scan only what changed is redone: the voxels the scan updated (OctoMap's own ray
+// keys, one update per voxel, skipping voxels already known free: see insertScan) are re-read, the
+// pessimistic tree is edited where the planning occupancy flipped, and DistanceField::update recomputes the
+// values within the saturation distance of the box of flipped voxels (bit for bit a full rebuild).
 // fcl::OcTree reads the octomap tree it shares on every query (its AABB is the whole key
 // range, nothing about the content is cached), so the checker needs no rebuild.
 //
@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "collision/body_shape.h"
@@ -83,8 +84,11 @@ class KnownMap {
 
   /** Inserts one scan from sensor `origin`: `hits` are returns (endpoint occupied), `freeEnds`
    *  rays with no return within `maxRangeM` (only the space up to max range is carved, whatever
-   *  their length). Non-finite points are skipped. InputError on a non-finite origin or a
-   *  max range <= 0. Updates every model in place (see the file comment). */
+   *  their length). As OcTree::insertPointCloud (OctoMap's ray keys, one update per voxel per
+   *  scan, endpoints win over crossing rays), but only grid voxels are updated and a voxel
+   *  already known free gets no further miss (so the cost follows the newly seen space, and a
+   *  free voxel stays one hit from occupied). Non-finite points are skipped. InputError on a
+   *  non-finite origin or a max range <= 0. Updates every model in place (see the file comment). */
   MapUpdateStats insertScan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3d>& hits,
                             const std::vector<Eigen::Vector3d>& freeEnds, double maxRangeM);
   /** Knowledge of the voxel holding p in the probabilistic map. */
@@ -104,6 +108,9 @@ class KnownMap {
   bool observedOccupied(const Eigen::Vector3d& p) const;
   /** The probabilistic map itself (for the viewer / logs). */
   std::shared_ptr<const octomap::OcTree> octree() const;
+  /** Knowledge of the grid voxel holding p as kept by the map (an array read, no tree search;
+   *  Unknown outside the grid). Equals knowledge(p) inside the grid. */
+  VoxelKnowledge gridKnowledge(const Eigen::Vector3d& p) const;
   /** Knowledge of grid voxel (ix, iy, iz) as kept by the map (Unknown outside the grid). */
   VoxelKnowledge voxelKnowledge(int ix, int iy, int iz) const;
   /** Whether grid voxel (ix, iy, iz) is occupied in the planning view. */
@@ -117,6 +124,23 @@ class KnownMap {
     return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
   }
   Eigen::Vector3d centre(const Eigen::Vector3i& v) const { return origin_ + resolution_ * v.cast<double>(); }
+  std::optional<std::size_t> gridIndex(const octomap::OcTreeKey& key) const {
+    const Eigen::Vector3i v(static_cast<int>(key[0]) - 32768 - first_.x(),
+                            static_cast<int>(key[1]) - 32768 - first_.y(),
+                            static_cast<int>(key[2]) - 32768 - first_.z());
+    if (!inGrid(v)) return std::nullopt;
+    return index(v.x(), v.y(), v.z());
+  }
+  Eigen::Vector3i voxelOf(std::size_t i) const {
+    const int z = static_cast<int>(i % dims_.z());
+    const std::size_t xy = i / dims_.z();
+    return {static_cast<int>(xy / dims_.y()), static_cast<int>(xy % dims_.y()), z};
+  }
+  octomap::OcTreeKey keyOf(const Eigen::Vector3i& v) const {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(first_.x() + v.x() + 32768),
+                              static_cast<octomap::key_type>(first_.y() + v.y() + 32768),
+                              static_cast<octomap::key_type>(first_.z() + v.z() + 32768));
+  }
   void applyPrior(const octomap::OcTree& prior);
   void buildPlanningTree();
   void setPlanning(const Eigen::Vector3i& v, bool occupied);
@@ -127,6 +151,8 @@ class KnownMap {
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   Eigen::Vector3i first_ = Eigen::Vector3i::Zero();  // octree key of grid voxel 0 minus 2^15
   std::vector<std::uint8_t> state_;                  // per grid voxel: knowledge | inside << 2
+  std::vector<std::uint32_t> seen_;                  // per grid voxel: the last scan that touched it
+  std::uint32_t stamp_ = 0;
   std::size_t insideVoxels_ = 0, knownInside_ = 0;
   std::shared_ptr<octomap::OcTree> tree_, planning_;
   std::shared_ptr<Scene> scene_;

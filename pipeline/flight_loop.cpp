@@ -73,6 +73,7 @@ class FlightRun {
   void event(const std::string& name) { events_ += (events_.empty() ? "" : ";") + name; }
   StitchState stateOf(const Active& a, double t) const;
   std::optional<std::vector<Eigen::Vector3d>> guidePath(const Eigen::Vector3d& from);
+  void dropFrontier(const std::vector<Eigen::Vector3d>& path);
   void finish(FlightSummary& s, double t);
 
   ScenePtr truth_;
@@ -103,6 +104,8 @@ class FlightRun {
   /** The last guide path and the guide's obstacle count it was searched with. */
   std::vector<Eigen::Vector3d> guidePath_;
   std::size_t guideOccupied_ = 0;
+  /** Replans in a row that found no local goal ahead. */
+  int stalls_ = 0;
   std::vector<double> latencies_, mapUpdates_;
   FlightSummary summary_;
 };
@@ -158,6 +161,9 @@ void FlightRun::setUpMap() {
   map_ = std::make_unique<KnownMap>(truth_->bounds, truth_->resolution, pipeline_.fieldMaxDistance, shape,
                                     prior);
   guide_ = std::make_unique<GlobalGuide>(truth_->bounds, truth_->resolution, replanner_->lowerRadius());
+  guide_->setKnowledge(
+      [this](const Eigen::Vector3d& p) { return map_->gridKnowledge(p) == VoxelKnowledge::Free; },
+      options_.guideUnknownCostFactor);
   if (prior) {
     for (auto it = prior->begin_leafs(), end = prior->end_leafs(); it != end; ++it) {
       if (!prior->isNodeOccupied(*it)) continue;
@@ -226,6 +232,27 @@ std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Ve
   return path;
 }
 
+void FlightRun::dropFrontier(const std::vector<Eigen::Vector3d>& path) {
+  stalls_ = 0;
+  const auto knownFree = [&](const Eigen::Vector3d& p) {
+    return map_->gridKnowledge(p) == VoxelKnowledge::Free;
+  };
+  const std::optional<Eigen::Vector3d> frontier = firstNotKnownFree(path, options_.horizonM, knownFree);
+  if (!frontier) return;
+  const double res = truth_->resolution, r = options_.frontierDropRadiusM;
+  const int k = static_cast<int>(std::ceil(r / res));
+  const Eigen::Vector3d c = guide_->voxelCentre(*frontier);
+  std::size_t dropped = 0;
+  for (int dx = -k; dx <= k; ++dx)
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dz = -k; dz <= k; ++dz) {
+        const Eigen::Vector3d p = c + res * Eigen::Vector3d(dx, dy, dz);
+        if (res * Eigen::Vector3d(dx, dy, dz).norm() > r + 1e-9) continue;
+        if (map_->gridKnowledge(p) == VoxelKnowledge::Unknown && guide_->markOccupied(p)) ++dropped;
+      }
+  if (dropped > 0) event("frontier_dropped");
+}
+
 bool FlightRun::scanDue(long k) const {
   return sensor_ && k * options_.simDt >= nextScan_ / sensor_->config().rateHz - 1e-9;
 }
@@ -292,6 +319,8 @@ void FlightRun::replan(long k, double t) {
       why = "no_local_goal";
     else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05)
       why = "no_progress";
+    stalls_ = why.empty() ? 0 : stalls_ + 1;
+    if (stalls_ >= options_.frontierDropAfterReplans) dropFrontier(*path);
   }
   if (why.empty()) {
     ReplanResult result = replanner_->plan(*map_, start, local->position, local->radius,

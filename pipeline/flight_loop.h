@@ -49,6 +49,15 @@ struct FlightOptions {
   /** Goal reached: within this distance of the goal, m, and slower than goalSpeedMps. */
   double goalToleranceM = 0.2;
   double goalSpeedMps = 0.2;
+  /** The guide's cost factor for steps through space not known free (>= 1): it prefers seen
+   *  space to assumed space. */
+  double guideUnknownCostFactor = 3.0;
+  /** After this many replans in a row without a local goal ahead ("no_progress",
+   *  "no_local_goal"), the unknown voxels within frontierDropRadiusM of the first not-known-free
+   *  point on the guide are blocked for the guide: it gives up a way the sensor cannot reveal
+   *  from where the robot stands (e.g. above the top of the field of view) and routes elsewhere. */
+  int frontierDropAfterReplans = 5;
+  double frontierDropRadiusM = 0.3;
   /** Yaw held by the references, rad. */
   double yaw = 0.0;
 };

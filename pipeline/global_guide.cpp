@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 #include <unordered_map>
+#include <utility>
 
 #include "core/errors.h"
 
@@ -26,6 +27,22 @@ GlobalGuide::GlobalGuide(const Bounds& bounds, double resolution, double inflati
       for (int dz = -k; dz <= k; ++dz)
         if (resolution * std::sqrt(double(dx * dx + dy * dy + dz * dz)) <= reach)
           kernel_.emplace_back(dx, dy, dz);
+  // The faces of the bounds block like walls: a body centre nearer than the inflation would
+  // leave them (a collision everywhere in morphplan).
+  for (int x = 0; x < dims_.x(); ++x)
+    for (int y = 0; y < dims_.y(); ++y)
+      for (int z = 0; z < dims_.z(); ++z) {
+        const Eigen::Vector3d c = centre({x, y, z});
+        const double face = std::min((c - bounds.min).minCoeff(), (bounds.max - c).minCoeff());
+        if (face < inflationM) blockCount_[index({x, y, z})] = 1;
+      }
+}
+
+void GlobalGuide::setKnowledge(std::function<bool(const Eigen::Vector3d&)> knownFree,
+                               double unknownCostFactor) {
+  if (!(unknownCostFactor >= 1.0)) throw InputError("guide", "unknown cost factor must be >= 1");
+  knownFree_ = std::move(knownFree);
+  unknownCostFactor_ = unknownCostFactor;
 }
 
 std::int64_t GlobalGuide::index(const Eigen::Vector3i& c) const {
@@ -133,7 +150,8 @@ std::optional<std::vector<Eigen::Vector3d>> GlobalGuide::path(const Eigen::Vecto
           if (dx == 0 && dy == 0 && dz == 0) continue;
           const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
           if (!inside(q) || blockCount_[index(q)] > 0) continue;
-          const double cost = gc + resolution_ * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+          const double step = resolution_ * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+          const double cost = gc + (knownFree_ && !knownFree_(centre(q)) ? unknownCostFactor_ * step : step);
           const std::int64_t qi = index(q);
           auto it = nodes.find(qi);
           if (it != nodes.end() && (it->second.closed || it->second.g <= cost)) continue;
@@ -183,6 +201,25 @@ std::optional<LocalGoal> pickLocalGoal(const std::vector<Eigen::Vector3d>& guide
       if (fits(walkedPoints[j], r))
         return LocalGoal{walkedPoints[j], r, reachedEnd && j + 1 == walkedPoints.size()};
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector3d> firstNotKnownFree(const std::vector<Eigen::Vector3d>& guidePath,
+                                                 double horizonM,
+                                                 const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+                                                 double stepM) {
+  double walked = 0.0;
+  for (std::size_t i = 0; i + 1 < guidePath.size(); ++i) {
+    const Eigen::Vector3d a = guidePath[i], b = guidePath[i + 1];
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / stepM)));
+    for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
+      if (walked + len * k / n > horizonM) return std::nullopt;
+      const Eigen::Vector3d p = a + (b - a) * (double(k) / n);
+      if (!knownFree(p)) return p;
+    }
+    walked += len;
   }
   return std::nullopt;
 }

@@ -18,8 +18,15 @@ namespace morphplan {
 class GlobalGuide {
  public:
   /** A grid over `bounds` at `resolution` (the known map's); cells within `inflationM` of an
-   *  observed-occupied voxel are blocked. */
+   *  observed-occupied voxel, or of a face of the bounds (the body may not leave them), are
+   *  blocked. */
   GlobalGuide(const Bounds& bounds, double resolution, double inflationM);
+
+  /** Makes steps into cells that are not known free cost `unknownCostFactor` times their length
+   *  (>= 1), so that the guide prefers space the sensor has seen over space it merely assumes
+   *  free; `knownFree` is asked for cell centres. Without it (the default) every free cell costs
+   *  its length. */
+  void setKnowledge(std::function<bool(const Eigen::Vector3d&)> knownFree, double unknownCostFactor);
 
   /** Marks the voxel containing `p` observed occupied; returns true when it was not before
    *  (a newly revealed obstacle voxel). Points outside the bounds are ignored. */
@@ -53,6 +60,8 @@ class GlobalGuide {
   std::vector<std::uint16_t> blockCount_;
   std::vector<Eigen::Vector3i> kernel_;
   std::size_t occupiedCount_ = 0;
+  std::function<bool(const Eigen::Vector3d&)> knownFree_;
+  double unknownCostFactor_ = 1.0;
 };
 
 /** A local goal: where the next plan ends, at rest. */
@@ -73,5 +82,12 @@ std::optional<LocalGoal> pickLocalGoal(const std::vector<Eigen::Vector3d>& guide
                                        const std::function<bool(const Eigen::Vector3d&)>& knownFree,
                                        const std::function<bool(const Eigen::Vector3d&, double)>& fits,
                                        double stepM = 0.05, int radiusSteps = 5);
+
+/** The first point on `guidePath` (walked in `stepM` steps from the start, up to `horizonM` of
+ *  arc length) that is not `knownFree`, or nothing. */
+std::optional<Eigen::Vector3d> firstNotKnownFree(const std::vector<Eigen::Vector3d>& guidePath,
+                                                 double horizonM,
+                                                 const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+                                                 double stepM = 0.05);
 
 }  // namespace morphplan

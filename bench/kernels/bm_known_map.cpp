@@ -146,6 +146,8 @@ BENCHMARK(BM_KnownMapInsertScan)
     ->Args({2000, 200})
     ->Args({5000, 200})
     ->Args({2000, 100})
+    ->Args({4240, 200})  // the shipped camera's 80 x 53 rays
+    ->Args({4240, 100})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(150);
 

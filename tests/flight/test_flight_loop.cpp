@@ -117,11 +117,20 @@ TEST(FlightLoop, BlindedSensorForcesTheSafeStopWhichEndsAtRest) {
   EXPECT_GE(f.summary.safeStops, 1);
   EXPECT_NE(f.summary.status, "goal_reached");
   EXPECT_NE(f.summary.status, "collision");
-  // The first stop comes after the blindness (and the stale-map age), and the robot ends at rest.
-  double firstStop = -1.0;
-  for (const FlightLogRow& row : f.log.rows)
-    if (firstStop < 0.0 && row.events.find("safe_stop") != std::string::npos) firstStop = row.t;
-  EXPECT_GT(firstStop, 1.5);
+  // Once the map is older than the stale age (blind from 1.5 s, 0.5 s), every replan fails as
+  // stale (from 2.0 s: the last good scan was at 1.467 s), no plan is committed after 2.1 s (a
+  // replan at t commits at t + 0.1 s), and the robot ends
+  // at rest on a stop.
+  bool stale = false, planAfter = false;
+  for (const FlightLogRow& row : f.log.rows) {
+    if (row.events.find("replan_failed:stale_map") != std::string::npos) {
+      stale = true;
+      EXPECT_GT(row.t, 1.5 - 1.0 / 15.0 + 0.5);  // the last good scan plus the stale age
+    }
+    if (row.t > 2.1 + 1e-9 && row.events.find("commit") != std::string::npos) planAfter = true;
+  }
+  EXPECT_TRUE(stale);
+  EXPECT_FALSE(planAfter);
   ASSERT_FALSE(f.log.rows.empty());
   EXPECT_LT(f.log.rows.back().v.norm(), 0.05);
   for (const CommittedTrajectory& c : f.log.committed)

@@ -98,12 +98,22 @@ TEST(KnownMap, WallScanKnowledge) {
   }
   EXPECT_EQ(stats.newlyOccupied, hitVoxels.size());
   EXPECT_TRUE(stats.changed);
-  // Along every ray, points up to one voxel short of the end are free (unless a hit voxel).
-  std::size_t notFree = 0;
+  // Along every ray, points up to one voxel short of the end are free (unless a hit voxel)
+  // within the map's grid (the voxels from floor(min / res) - 1 to floor(max / res) + 1); beyond
+  // it nothing is inserted.
+  std::size_t notFree = 0, outside = 0, outsideKnown = 0;
+  const auto inGrid = [](const Eigen::Vector3d& p) {
+    return (p.array() > kRoom.min.array() - 0.1).all() && (p.array() < kRoom.max.array() + 0.2).all();
+  };
   const auto checkRay = [&](const Eigen::Vector3d& end, double length) {
     const Eigen::Vector3d d = (end - origin).normalized();
     for (double s = 0.05; s < length - 0.2; s += 0.05) {
       const Eigen::Vector3d p = origin + s * d;
+      if (!inGrid(p)) {
+        ++outside;
+        outsideKnown += map.knowledge(p) != VoxelKnowledge::Unknown;
+        continue;
+      }
       if (hitVoxels.count({static_cast<int>(std::floor(p.x() / 0.1)),
                            static_cast<int>(std::floor(p.y() / 0.1)),
                            static_cast<int>(std::floor(p.z() / 0.1))}))
@@ -114,6 +124,8 @@ TEST(KnownMap, WallScanKnowledge) {
   for (const Eigen::Vector3d& p : scan.hits) checkRay(p, (p - origin).norm());
   for (const Eigen::Vector3d& p : scan.freeEnds) checkRay(p, 4.0);
   EXPECT_EQ(notFree, 0u);
+  EXPECT_GT(outside, 100u);  // the 4 m rays leave the 6 x 4 x 2 m room
+  EXPECT_EQ(outsideKnown, 0u);
   // Behind the wall, behind the sensor and beyond the range: never observed.
   EXPECT_EQ(map.knowledge({3.55, 2.0, 1.0}), VoxelKnowledge::Unknown);
   EXPECT_EQ(map.knowledge({0.45, 2.0, 1.0}), VoxelKnowledge::Unknown);
@@ -161,6 +173,24 @@ TEST(KnownMap, UnknownCountsAsOccupiedInFieldAndFcl) {
 }
 
 // Known fraction: the brute-force count of known voxel centres inside the bounds.
+// A voxel known free gets no further miss from later scans, so one hit makes it occupied again
+// (OctoMap's plain insert would have it at three misses, and one hit would leave it free), and
+// a known-occupied voxel still gets misses (three misses undo one hit, as in FclCheckerFollowsTheScans).
+TEST(KnownMap, KnownFreeVoxelStaysOneHitFromOccupied) {
+  KnownMap map(kRoom, 0.1, 1.0, BodyShape{});
+  const Eigen::Vector3d origin(1.05, 2.05, 1.05), target(3.05, 2.05, 1.05);
+  const std::vector<Eigen::Vector3d> none;
+  for (int i = 0; i < 3; ++i) map.insertScan(origin, none, {origin + 4.0 * Eigen::Vector3d::UnitX()}, 4.0);
+  ASSERT_EQ(map.knowledge(target), VoxelKnowledge::Free);
+  const MapUpdateStats hit = map.insertScan(origin, {target}, none, 4.0);
+  EXPECT_EQ(hit.newlyOccupied, 1u);
+  EXPECT_EQ(map.knowledge(target), VoxelKnowledge::Occupied);
+  EXPECT_EQ(map.knowledge({2.05, 2.05, 1.05}), VoxelKnowledge::Free);  // on the ray, before the return
+  for (int i = 0; i < 3; ++i) map.insertScan(origin, none, {origin + 4.0 * Eigen::Vector3d::UnitX()}, 4.0);
+  EXPECT_EQ(map.knowledge(target), VoxelKnowledge::Free);
+  expectViewsAgree(map, kRoom);
+}
+
 TEST(KnownMap, KnownFractionCountsKnownVoxelsInsideTheBounds) {
   KnownMap map(kRoom, 0.1, 1.0, BodyShape{});
   std::mt19937_64 rng(5);
