@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "collision/known_map.h"
@@ -74,6 +75,9 @@ class FlightRun {
   StitchState stateOf(const Active& a, double t) const;
   std::optional<std::vector<Eigen::Vector3d>> guidePath(const Eigen::Vector3d& from);
   void dropFrontier(const std::vector<Eigen::Vector3d>& path);
+  std::optional<LocalGoal> backOff(const Eigen::Vector3d& from,
+                                   const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+                                   const std::function<bool(const Eigen::Vector3d&, double)>& fits) const;
   void finish(FlightSummary& s, double t);
 
   ScenePtr truth_;
@@ -232,6 +236,29 @@ std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Ve
   return path;
 }
 
+// No point of the guide fits (the robot is too near a wall, or the guide starts in unseen
+// space): the nearest known-free point within 1 m where the body fits at r_min with the
+// stand-off, to back off to (deterministic: lattice order breaks ties).
+std::optional<LocalGoal> FlightRun::backOff(
+    const Eigen::Vector3d& from, const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+    const std::function<bool(const Eigen::Vector3d&, double)>& fits) const {
+  const double step = truth_->resolution;
+  const int k = static_cast<int>(std::lround(1.0 / step));
+  std::optional<LocalGoal> best;
+  double bestD = 0.0;
+  for (int dx = -k; dx <= k; ++dx)
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dz = -k; dz <= k; ++dz) {
+        const Eigen::Vector3d p = from + step * Eigen::Vector3d(dx, dy, dz);
+        const double d = (p - from).norm();
+        if (d < 0.1 || d > 1.0 || (best && d >= bestD) || !knownFree(p)) continue;
+        if (!fits(p, replanner_->lowerRadius())) continue;
+        best = LocalGoal{p, replanner_->lowerRadius(), false};
+        bestD = d;
+      }
+  return best;
+}
+
 void FlightRun::dropFrontier(const std::vector<Eigen::Vector3d>& path) {
   stalls_ = 0;
   const auto knownFree = [&](const Eigen::Vector3d& p) {
@@ -309,17 +336,27 @@ void FlightRun::replan(long k, double t) {
   } else {
     const double margin = pipeline_.safetyMargin;
     auto knownFree = [&](const Eigen::Vector3d& p) { return map_->knowledge(p) == VoxelKnowledge::Free; };
-    auto fits = [&](const Eigen::Vector3d& p, double r) {
-      return map_->clearance()->clearance(p, r) >= margin &&
-             !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
+    auto fitsWith = [&](double m) {
+      return [&, m](const Eigen::Vector3d& p, double r) {
+        return map_->clearance()->clearance(p, r) >= m &&
+               !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
+      };
     };
-    local = pickLocalGoal(*path, options_.horizonM, replanner_->lowerRadius(), replanner_->upperRadius(),
-                          knownFree, fits);
+    // A rest point that keeps a stand-off from what is not known free first: from there the
+    // camera (min range, narrow field of view) sees more than from right in front of a wall.
+    const double lo = replanner_->lowerRadius(), hi = replanner_->upperRadius();
+    local = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree,
+                          fitsWith(margin + options_.localGoalStandoffM));
+    if (!local || (local->position - start.p).norm() < 0.05) {  // no progress with it: the margin alone
+      const auto plain = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree, fitsWith(margin));
+      if (plain) local = plain;
+    }
+    if (!local) local = backOff(start.p, knownFree, fitsWith(margin + options_.localGoalStandoffM));
     if (!local)
       why = "no_local_goal";
     else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05)
       why = "no_progress";
-    stalls_ = why.empty() ? 0 : stalls_ + 1;
+    stalls_ = why == "no_progress" ? stalls_ + 1 : 0;
     if (stalls_ >= options_.frontierDropAfterReplans) dropFrontier(*path);
   }
   if (why.empty()) {

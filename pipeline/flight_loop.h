@@ -52,8 +52,13 @@ struct FlightOptions {
   /** The guide's cost factor for steps through space not known free (>= 1): it prefers seen
    *  space to assumed space. */
   double guideUnknownCostFactor = 3.0;
-  /** After this many replans in a row without a local goal ahead ("no_progress",
-   *  "no_local_goal"), the unknown voxels within frontierDropRadiusM of the first not-known-free
+  /** The local goal is first sought with this much more clearance than the safety margin (a
+   *  rest point from which the camera sees more), then with the margin alone; when no guide
+   *  point fits either way, the nearest known-free point within 1 m that fits with the
+   *  stand-off is taken (the robot backs off), m. */
+  double localGoalStandoffM = 0.25;
+  /** After this many replans in a row without progress ("no_progress": the local goal is where
+   *  the robot rests), the unknown voxels within frontierDropRadiusM of the first not-known-free
    *  point on the guide are blocked for the guide: it gives up a way the sensor cannot reveal
    *  from where the robot stands (e.g. above the top of the field of view) and routes elsewhere. */
   int frontierDropAfterReplans = 5;

@@ -127,7 +127,9 @@ std::optional<std::vector<Eigen::Vector3d>> GlobalGuide::path(const Eigen::Vecto
   nodes[si] = {0.0, -1, false};
   // Weighted A* (the heuristic counts twice): a guide needs a good path, not the shortest, and
   // in a 3-D corridor of walls plain A* floods every cell before each wall.
-  constexpr double kWeight = 2.0;
+  // With unknown steps dearer, the heuristic is scaled alike, or the search floods the unknown
+  // space (the remaining way is mostly unknown).
+  const double kWeight = 2.0 * (knownFree_ ? unknownCostFactor_ : 1.0);
   open.emplace(kWeight * h(*s), si);
   std::size_t expansions = 0;
   bool found = false;

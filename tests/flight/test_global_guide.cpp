@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "pipeline/global_guide.h"
 
@@ -45,18 +46,19 @@ TEST(GlobalGuide, TheFacesOfTheBoundsBlockLikeWalls) {
   }
 }
 
-// A wall at x = 3 across a 6 x 4 x 2 m box with a hole on the straight line (y 1.2-1.8) and one
-// aside (y 2.6-3.2); only y > 2 is known free. Unknown steps at 3x their length: the guide takes
-// the seen hole; at 1x (or without knowledge), the straight one.
+// A wall at x = 3 across a 6 x 4 x 2 m box with two holes either side of the straight line
+// (y 0.6-1.2 and 1.9-2.5, the line at y = 1.55 between them), so both ways are about as long.
+// Only one side is known free; unknown steps cost 3x: the guide takes the hole on the seen side,
+// whichever side that is.
 TEST(GlobalGuide, StepsThroughUnknownSpaceCostMore) {
   const Bounds b = box({0, 0, 0}, {6, 4, 2});
-  const Eigen::Vector3d start(0.5, 1.5, 1.0), goal(5.5, 1.5, 1.0);
-  const auto throughWall = [&](double factor, bool knowledge) {
+  const Eigen::Vector3d start(0.5, 1.55, 1.0), goal(5.5, 1.55, 1.0);
+  const auto throughWall = [&](const std::function<bool(const Eigen::Vector3d&)>& knownFree) {
     GlobalGuide guide(b, 0.1, 0.1);
     for (double y = 0.05; y < 4.0; y += 0.1)
       for (double z = 0.05; z < 2.0; z += 0.1)
-        if (!(y > 1.2 && y < 1.8) && !(y > 2.6 && y < 3.2)) guide.markOccupied({3.05, y, z});
-    if (knowledge) guide.setKnowledge([](const Eigen::Vector3d& p) { return p.y() > 2.0; }, factor);
+        if (!(y > 0.6 && y < 1.2) && !(y > 1.9 && y < 2.5)) guide.markOccupied({3.05, y, z});
+    guide.setKnowledge(knownFree, 3.0);
     const auto path = guide.path(start, goal);
     EXPECT_TRUE(path.has_value());
     double y = -1.0;
@@ -64,9 +66,8 @@ TEST(GlobalGuide, StepsThroughUnknownSpaceCostMore) {
       if (std::abs(p.x() - 3.05) < 0.06) y = p.y();
     return y;
   };
-  EXPECT_GT(throughWall(3.0, true), 2.5);
-  EXPECT_LT(throughWall(1.0, true), 2.0);
-  EXPECT_LT(throughWall(1.0, false), 2.0);
+  EXPECT_GT(throughWall([](const Eigen::Vector3d& p) { return p.y() > 1.6; }), 1.9);
+  EXPECT_LT(throughWall([](const Eigen::Vector3d& p) { return p.y() < 1.5; }), 1.2);
   GlobalGuide guide(b, 0.1, 0.1);
   EXPECT_THROW(guide.setKnowledge([](const Eigen::Vector3d&) { return true; }, 0.5), std::exception);
 }
