@@ -132,7 +132,10 @@ FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& 
   goal_ = truth_->goal->position;
   const double periodS = 1.0 / options_.replanRateHz;
   periodSteps_ = std::max(1L, std::lround(periodS / options_.simDt));
-  replanner_ = std::make_unique<Replanner>(robot_, pipeline_, registry_, periodSteps_ * options_.simDt,
+  PipelineConfig local = pipeline_;
+  if (options_.replanFrontendBudgetS > 0.0)
+    local.frontendTimeBudgetS = std::min(local.frontendTimeBudgetS, options_.replanFrontendBudgetS);
+  replanner_ = std::make_unique<Replanner>(robot_, std::move(local), registry_, periodSteps_ * options_.simDt,
                                            options_.replanDeadlineS);
   startRadius_ = std::clamp(truth_->start->radius.value_or(replanner_->upperRadius()),
                             replanner_->lowerRadius(), replanner_->upperRadius());

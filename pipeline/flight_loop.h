@@ -42,6 +42,11 @@ struct FlightOptions {
   /** Wall-time bound on one plan, s; a later plan counts as no plan. 0 (default): only the
    *  pipeline's budgets apply, which keeps the flight deterministic. */
   double replanDeadlineS = 0.0;
+  /** Front-end budget of one replan, s (the pipeline's own when smaller; 0: the pipeline's).
+   *  A local search that needs longer is of no use at 10 Hz, and a failing one would spend the
+   *  pipeline's whole budget (1 s in the shipped files). Wall time: it binds only when the
+   *  search fails or the machine is slow. */
+  double replanFrontendBudgetS = 0.1;
   /** A scan older than this (sensor blind or failed) stops planning: the robot stops, s. */
   double maxScanAgeS = 0.5;
   /** With no verified plan for this long while at rest, the run ends "stuck", s. */
