@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "collision/known_map.h"
@@ -73,6 +74,10 @@ class FlightRun {
   void event(const std::string& name) { events_ += (events_.empty() ? "" : ";") + name; }
   StitchState stateOf(const Active& a, double t) const;
   std::optional<std::vector<Eigen::Vector3d>> guidePath(const Eigen::Vector3d& from);
+  void dropFrontier(const std::vector<Eigen::Vector3d>& path);
+  std::optional<LocalGoal> backOff(const Eigen::Vector3d& from,
+                                   const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+                                   const std::function<bool(const Eigen::Vector3d&, double)>& fits) const;
   void finish(FlightSummary& s, double t);
 
   ScenePtr truth_;
@@ -105,6 +110,8 @@ class FlightRun {
   /** The last guide path and the guide's obstacle count it was searched with. */
   std::vector<Eigen::Vector3d> guidePath_;
   std::size_t guideOccupied_ = 0;
+  /** Replans in a row that found no local goal ahead. */
+  int stalls_ = 0;
   std::vector<double> latencies_, mapUpdates_;
   FlightSummary summary_;
 };
@@ -127,7 +134,10 @@ FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& 
   goal_ = truth_->goal->position;
   const double periodS = 1.0 / options_.replanRateHz;
   periodSteps_ = std::max(1L, std::lround(periodS / options_.simDt));
-  replanner_ = std::make_unique<Replanner>(robot_, pipeline_, registry_, periodSteps_ * options_.simDt,
+  PipelineConfig local = pipeline_;
+  if (options_.replanFrontendBudgetS > 0.0)
+    local.frontendTimeBudgetS = std::min(local.frontendTimeBudgetS, options_.replanFrontendBudgetS);
+  replanner_ = std::make_unique<Replanner>(robot_, std::move(local), registry_, periodSteps_ * options_.simDt,
                                            options_.replanDeadlineS);
   startRadius_ = std::clamp(truth_->start->radius.value_or(replanner_->upperRadius()),
                             replanner_->lowerRadius(), replanner_->upperRadius());
@@ -166,6 +176,9 @@ void FlightRun::setUpMap() {
   map_ = std::make_unique<KnownMap>(truth_->bounds, truth_->resolution, pipeline_.fieldMaxDistance, shape,
                                     prior);
   guide_ = std::make_unique<GlobalGuide>(truth_->bounds, truth_->resolution, replanner_->lowerRadius());
+  guide_->setKnowledge(
+      [this](const Eigen::Vector3d& p) { return map_->gridKnowledge(p) == VoxelKnowledge::Free; },
+      options_.guideUnknownCostFactor);
   if (prior) {
     for (auto it = prior->begin_leafs(), end = prior->end_leafs(); it != end; ++it) {
       if (!prior->isNodeOccupied(*it)) continue;
@@ -234,6 +247,50 @@ std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Ve
   return path;
 }
 
+// No point of the guide fits (the robot is too near a wall, or the guide starts in unseen
+// space): the nearest known-free point within 1 m where the body fits at r_min with the
+// stand-off, to back off to (deterministic: lattice order breaks ties).
+std::optional<LocalGoal> FlightRun::backOff(
+    const Eigen::Vector3d& from, const std::function<bool(const Eigen::Vector3d&)>& knownFree,
+    const std::function<bool(const Eigen::Vector3d&, double)>& fits) const {
+  const double step = truth_->resolution;
+  const int k = static_cast<int>(std::lround(1.0 / step));
+  std::optional<LocalGoal> best;
+  double bestD = 0.0;
+  for (int dx = -k; dx <= k; ++dx)
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dz = -k; dz <= k; ++dz) {
+        const Eigen::Vector3d p = from + step * Eigen::Vector3d(dx, dy, dz);
+        const double d = (p - from).norm();
+        if (d < 0.1 || d > 1.0 || (best && d >= bestD) || !knownFree(p)) continue;
+        if (!fits(p, replanner_->lowerRadius())) continue;
+        best = LocalGoal{p, replanner_->lowerRadius(), false};
+        bestD = d;
+      }
+  return best;
+}
+
+void FlightRun::dropFrontier(const std::vector<Eigen::Vector3d>& path) {
+  stalls_ = 0;
+  const auto knownFree = [&](const Eigen::Vector3d& p) {
+    return map_->gridKnowledge(p) == VoxelKnowledge::Free;
+  };
+  const std::optional<Eigen::Vector3d> frontier = firstNotKnownFree(path, options_.horizonM, knownFree);
+  if (!frontier) return;
+  const double res = truth_->resolution, r = options_.frontierDropRadiusM;
+  const int k = static_cast<int>(std::ceil(r / res));
+  const Eigen::Vector3d c = guide_->voxelCentre(*frontier);
+  std::size_t dropped = 0;
+  for (int dx = -k; dx <= k; ++dx)
+    for (int dy = -k; dy <= k; ++dy)
+      for (int dz = -k; dz <= k; ++dz) {
+        const Eigen::Vector3d p = c + res * Eigen::Vector3d(dx, dy, dz);
+        if (res * Eigen::Vector3d(dx, dy, dz).norm() > r + 1e-9) continue;
+        if (map_->gridKnowledge(p) == VoxelKnowledge::Unknown && guide_->markOccupied(p)) ++dropped;
+      }
+  if (dropped > 0) event("frontier_dropped");
+}
+
 bool FlightRun::scanDue(long k) const {
   return sensor_ && k * options_.simDt >= nextScan_ / sensor_->config().rateHz - 1e-9;
 }
@@ -296,16 +353,28 @@ void FlightRun::replan(long k, double t) {
   } else {
     const double margin = pipeline_.safetyMargin;
     auto knownFree = [&](const Eigen::Vector3d& p) { return map_->knowledge(p) == VoxelKnowledge::Free; };
-    auto fits = [&](const Eigen::Vector3d& p, double r) {
-      return map_->clearance()->clearance(p, r) >= margin &&
-             !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
+    auto fitsWith = [&](double m) {
+      return [&, m](const Eigen::Vector3d& p, double r) {
+        return map_->clearance()->clearance(p, r) >= m &&
+               !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
+      };
     };
-    local = pickLocalGoal(*path, options_.horizonM, replanner_->lowerRadius(), replanner_->upperRadius(),
-                          knownFree, fits);
+    // A rest point that keeps a stand-off from what is not known free first: from there the
+    // camera (min range, narrow field of view) sees more than from right in front of a wall.
+    const double lo = replanner_->lowerRadius(), hi = replanner_->upperRadius();
+    local = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree,
+                          fitsWith(margin + options_.localGoalStandoffM));
+    if (!local || (local->position - start.p).norm() < 0.05) {  // no progress with it: the margin alone
+      const auto plain = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree, fitsWith(margin));
+      if (plain) local = plain;
+    }
+    if (!local) local = backOff(start.p, knownFree, fitsWith(margin + options_.localGoalStandoffM));
     if (!local)
       why = "no_local_goal";
     else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05)
       why = "no_progress";
+    stalls_ = why == "no_progress" ? stalls_ + 1 : 0;
+    if (stalls_ >= options_.frontierDropAfterReplans) dropFrontier(*path);
   }
   if (why.empty()) {
     if (sensed_)

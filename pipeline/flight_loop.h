@@ -43,6 +43,11 @@ struct FlightOptions {
   /** Wall-time bound on one plan, s; a later plan counts as no plan. 0 (default): only the
    *  pipeline's budgets apply, which keeps the flight deterministic. */
   double replanDeadlineS = 0.0;
+  /** Front-end budget of one replan, s (the pipeline's own when smaller; 0: the pipeline's).
+   *  A local search that needs longer is of no use at 10 Hz, and a failing one would spend the
+   *  pipeline's whole budget (1 s in the shipped files). Wall time: it binds only when the
+   *  search fails or the machine is slow. */
+  double replanFrontendBudgetS = 0.1;
   /** A scan older than this (sensor blind or failed) stops planning: the robot stops, s. */
   double maxScanAgeS = 0.5;
   /** With no verified plan for this long while at rest, the run ends "stuck", s. */
@@ -50,6 +55,20 @@ struct FlightOptions {
   /** Goal reached: within this distance of the goal, m, and slower than goalSpeedMps. */
   double goalToleranceM = 0.2;
   double goalSpeedMps = 0.2;
+  /** The guide's cost factor for steps through space not known free (>= 1): it prefers seen
+   *  space to assumed space. */
+  double guideUnknownCostFactor = 3.0;
+  /** The local goal is first sought with this much more clearance than the safety margin (a
+   *  rest point from which the camera sees more), then with the margin alone; when no guide
+   *  point fits either way, the nearest known-free point within 1 m that fits with the
+   *  stand-off is taken (the robot backs off), m. */
+  double localGoalStandoffM = 0.25;
+  /** After this many replans in a row without progress ("no_progress": the local goal is where
+   *  the robot rests), the unknown voxels within frontierDropRadiusM of the first not-known-free
+   *  point on the guide are blocked for the guide: it gives up a way the sensor cannot reveal
+   *  from where the robot stands (e.g. above the top of the field of view) and routes elsewhere. */
+  int frontierDropAfterReplans = 5;
+  double frontierDropRadiusM = 0.3;
   /** Yaw held by the references, rad. */
   double yaw = 0.0;
   /** Moving obstacles (issue 17): sensed or known motion, prediction inflation. */
