@@ -10,7 +10,7 @@
 // to centroid) by the mean depth of a visible surface behind the plane through the centre: 2/3 r
 // for a sphere seen by parallel rays, pi/4 r for a cylinder (horizontally), half the box's size
 // along the view ray's dominant axis. The bias this leaves is measured in tests/tracking and
-// docs/bench_notes/tracker.md. The obstacle's shape class and size are assumed known per label
+// docs/BENCHMARKS.md (session 6). The obstacle's shape class and size are assumed known per label
 // (from the perception front-end that labels the returns); unlabelled detections get a default.
 #include <Eigen/Core>
 #include <limits>

@@ -2,7 +2,7 @@
 // true narrow_gaps world (40 x 10 x 4 m at 0.1 m, seed 1), and OctoMap's insertPointCloud of that
 // scan (with max range) into a 0.1 m map that already holds the scans of the whole corridor (the
 // steady state of a flight). The camera insert is also swept over ray grids, which is how the
-// shipped grid was chosen (docs/bench_notes/sensor.md).
+// shipped grid was chosen (docs/BENCHMARKS.md, session 6).
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 

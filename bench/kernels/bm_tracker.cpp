@@ -1,7 +1,7 @@
 // Moving-obstacle sensing kernels (issue 17): one scan of the shipped depth camera through the
 // true narrow_gaps world with N analytic moving obstacles in view (N = 0 is the static scan, the
 // paired baseline), and one obstacle-tracker update (+ one prediction) on such a scan with 10
-// obstacles tracked (the steady state of a flight). Figures in docs/bench_notes/tracker.md.
+// obstacles tracked (the steady state of a flight). Figures in docs/BENCHMARKS.md (session 6).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>

@@ -22,7 +22,7 @@ using testing_cli::runCli;
 /** A corridor (9 x 4 x 3 m, start (1, 2, 1.5), goal (8, 2, 1.5)) crossed at x = 4.5 by a
  *  cylinder at a constant 0.7 m/s, written into `dir`; returns its path. The constant-velocity
  *  case is the one the tracker's model holds for (the `crossing` preset's obstacles bounce:
- *  its sensed figures are in docs/bench_notes/dynsense.md). */
+ *  its sensed figures are in docs/BENCHMARKS.md, "Sensed moving obstacles in `fly`"). */
 std::string crossingScene(const std::string& dir) {
   const std::string path = dir + "/cv_crossing.yaml";
   std::ofstream(path) << R"(name: cv_crossing

@@ -14,7 +14,7 @@
 
 namespace morphplan::test {
 
-/** The shipped depth camera (20 x 14 rays, 15 Hz, 2 cm noise, 2 % dropout). */
+/** The shipped depth camera (80 x 53 rays, 15 Hz, 2 cm noise, 2 % dropout). */
 inline RangeSensorConfig shippedCamera() {
   return loadRangeSensorConfig(std::string(MORPHPLAN_SOURCE_DIR) + "/configs/sensors/depth_camera.yaml");
 }
