@@ -127,9 +127,13 @@ export async function flyCase({ morphplan, view, work, repo, fixtures }) {
         const want = Number(await last.getAttribute('data-t'));
         assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - want) < 1e-9);
         assert.ok(Math.abs(want - events[events.length - 1].t) < 1e-9);
+        // One mark per event time; the last one is drawn on top of any neighbour it overlaps, so
+        // a pointer reaches it (regression: an `unsafe` and its stop at one time hid each other).
+        const marks = p.locator('#event-marks .mark');
+        assert.equal(await marks.count(), new Set(events.map((x) => x.t)).size);
         await at(0);
-        await p.locator('#event-marks .mark').first().click();
-        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - events[0].t) < 1e-9);
+        await marks.last().click();
+        assert.ok(Math.abs((await p.evaluate(() => window.morphplanViewer.time())) - events[events.length - 1].t) < 1e-9);
       });
       await t.test('the fly.json summary is shown', async () => {
         const cell = (key) => p.locator(`#fly-summary tr[data-key="${key}"] td`).textContent();

@@ -79,11 +79,21 @@ export function buildFlySummary(el, fly) {
 export function buildEvents(el, fly, duration, onPick) {
   const notable = fly.events.filter((e) => isNotable(e.name));
   const marks = el('div', { class: 'event-marks', id: 'event-marks' });
+  // One mark per event time: events of one step (e.g. `unsafe` and the stop it causes) would
+  // otherwise stack on one spot, and the top one would hide the others from the pointer.
+  const groups = [];
   for (const e of notable) {
-    const f = duration > 0 ? Math.min(1, Math.max(0, e.t / duration)) : 0;
-    const mark = el('span', { class: `mark ${eventClass(e.name)}`, title: `${e.t.toFixed(3)} s ${e.name}`,
+    const g = groups[groups.length - 1];
+    if (g && g.t === e.t) g.names.push(e.name);
+    else groups.push({ t: e.t, names: [e.name] });
+  }
+  const severity = (c) => ['collision', 'goal', 'stop', 'failed', 'other'].indexOf(c);
+  for (const g of groups) {
+    const f = duration > 0 ? Math.min(1, Math.max(0, g.t / duration)) : 0;
+    const cls = g.names.map(eventClass).reduce((a, b) => (severity(b) < severity(a) ? b : a));
+    const mark = el('span', { class: `mark ${cls}`, 'data-t': String(g.t), title: `${g.t.toFixed(3)} s ${g.names.join(', ')}`,
       style: `left: calc(8px + (100% - 16px) * ${f})` });
-    mark.addEventListener('click', () => onPick(e.t));
+    mark.addEventListener('click', () => onPick(g.t));
     marks.appendChild(mark);
   }
   const counts = {};
