@@ -1,7 +1,6 @@
 // `morphplan plan` exit codes and outputs (docs/CONTRACT.md): 0 success, 1 no verified solution
 // (JSON still written), 2 bad input (one error line, no output file).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,49 +8,19 @@
 #include <sstream>
 #include <string>
 
-#include "tests/factory/cli.h"
-#include "tests/factory/files.h"
+#include "tests/plan_cli/plan_cli_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kCli = MORPHPLAN_CLI_PATH;
 const std::string kPipelines = std::string(MORPHPLAN_SOURCE_DIR) + "/configs/pipelines/";
 
 using morphplan::test::CliRun;
-
-fs::path workDir() {
-  static fs::path dir = [] {
-    // Per process: ctest runs these tests in parallel processes that would share stderr.txt.
-    fs::path d = fs::path(MORPHPLAN_BINARY_DIR) / ("test_plan_cli_work_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-CliRun run(const std::string& args) {
-  return morphplan::test::runCli(kCli, args);
-}
-
-// grasp_transport.yaml with budgets no loaded machine reaches (tests/factory/files.h): these
-// tests check outputs, not the clock (regression: a loaded machine timed the plan out).
-std::string unhurriedGraspPipeline() {
-  static const std::string path = morphplan::test::writeUnhurriedPipeline(
-      "grasp_transport.yaml", (workDir() / "grasp_transport_unhurried.yaml").string());
-  return path;
-}
-
-std::string graspScene() {
-  static std::string path = [] {
-    const CliRun r =
-        run("scene generate --preset grasp_transport --seed 1 --out '" + workDir().string() + "'");
-    EXPECT_EQ(r.code, 0) << r.err;
-    return (workDir() / "grasp_transport.yaml").string();
-  }();
-  return path;
-}
+using morphplan::test::plan_cli::graspScene;
+using morphplan::test::plan_cli::run;
+using morphplan::test::plan_cli::unhurriedGraspPipeline;
+using morphplan::test::plan_cli::workDir;
 
 nlohmann::json readJson(const fs::path& p) {
   std::ifstream in(p);

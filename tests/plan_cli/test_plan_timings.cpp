@@ -1,7 +1,6 @@
 // `plan --timings` and what the plan JSON records of the run: the wall time per stage and the
 // start and goal used (docs/CONTRACT.md, "Plan JSON").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/factory/cli.h"
-#include "tests/factory/files.h"
+#include "tests/plan_cli/plan_cli_files.h"
 
 namespace {
 
@@ -22,37 +20,10 @@ const std::vector<std::string> kStages = {"read",     "octree",    "field",     
                                           "frontend", "optimizer", "verification", "write",    "total"};
 
 using morphplan::test::CliRun;
-
-fs::path workDir() {
-  static fs::path dir = [] {
-    fs::path d = fs::path(MORPHPLAN_BINARY_DIR) / ("test_plan_timings_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-CliRun run(const std::string& args) {
-  return morphplan::test::runCli(MORPHPLAN_CLI_PATH, args);
-}
-
-// grasp_transport.yaml with budgets no loaded machine reaches (tests/factory/files.h): these
-// tests check outputs, not the clock (regression: a loaded machine timed the plan out).
-std::string unhurriedGraspPipeline() {
-  static const std::string path = morphplan::test::writeUnhurriedPipeline(
-      "grasp_transport.yaml", (workDir() / "grasp_transport_unhurried.yaml").string());
-  return path;
-}
-
-std::string graspScene() {
-  static std::string path = [] {
-    const CliRun r =
-        run("scene generate --preset grasp_transport --seed 1 --out '" + workDir().string() + "'");
-    EXPECT_EQ(r.code, 0) << r.err;
-    return (workDir() / "grasp_transport.yaml").string();
-  }();
-  return path;
-}
+using morphplan::test::plan_cli::graspScene;
+using morphplan::test::plan_cli::run;
+using morphplan::test::plan_cli::unhurriedGraspPipeline;
+using morphplan::test::plan_cli::workDir;
 
 std::vector<double> vec3(const std::string& text) {
   std::vector<double> v;
