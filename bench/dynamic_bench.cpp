@@ -20,15 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string pipelinePath(const std::string& item) {
-  std::error_code ec;
-  if (fs::is_regular_file(item, ec)) return item;
-  const fs::path shipped = fs::path(defaultPipelineDir()) / (item + ".yaml");
-  if (fs::is_regular_file(shipped, ec)) return shipped.string();
-  throw InputError("--pipelines",
-                   "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
-}
-
 void checkOptions(const DynamicBenchOptions& o) {
   if (o.runs < 1) throw InputError("--runs", "must be at least 1");
   if (o.speeds.empty()) throw InputError("--speeds", "needs at least one speed");
@@ -110,7 +101,7 @@ DynamicRuns runDynamicBench(const DynamicBenchOptions& o) {
   std::vector<Variant> variants;
   PluginRegistry registry = makeBuiltinRegistry();
   for (const std::string& item : items) {
-    Variant v{"", loadPipeline(pipelinePath(item)), false};
+    Variant v{"", loadPipeline(pipelineItemPath(item)), false};
     v.name = v.config.name.empty() ? fs::path(item).stem().string() : v.config.name;
     loadPipelinePlugins(v.config, registry);
     variants.push_back(std::move(v));

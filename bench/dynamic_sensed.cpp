@@ -17,15 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string pipelineFile(const std::string& item) {
-  std::error_code ec;
-  if (fs::is_regular_file(item, ec)) return item;
-  const fs::path shipped = fs::path(defaultPipelineDir()) / (item + ".yaml");
-  if (fs::is_regular_file(shipped, ec)) return shipped.string();
-  throw InputError("--pipelines",
-                   "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
-}
-
 /** Per pipeline and speed: what the table shows. Prediction errors are pooled as
  *  sample-weighted means of the flights' means and the worst p95 / max. */
 struct Row {
@@ -52,7 +43,7 @@ std::vector<DynamicSensedRun> runDynamicSensed(const DynamicBenchOptions& bench,
   PluginRegistry registry = makeBuiltinRegistry();
   std::vector<PipelineConfig> pipelines;
   for (const std::string& item : items) {
-    pipelines.push_back(loadPipeline(pipelineFile(item)));
+    pipelines.push_back(loadPipeline(pipelineItemPath(item)));
     if (pipelines.back().name.empty()) pipelines.back().name = fs::path(item).stem().string();
     loadPipelinePlugins(pipelines.back(), registry);
   }

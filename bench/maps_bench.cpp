@@ -61,16 +61,6 @@ bool recheckTrajectory(const FclCollisionChecker& checker, const PiecewiseTrajec
   return !trajectory.empty();
 }
 
-/** A --pipelines item: an existing file, or the name of a shipped pipeline. */
-std::string pipelinePath(const std::string& item) {
-  std::error_code ec;
-  if (fs::is_regular_file(item, ec)) return item;
-  const fs::path shipped = fs::path(defaultPipelineDir()) / (item + ".yaml");
-  if (fs::is_regular_file(shipped, ec)) return shipped.string();
-  throw InputError("--pipelines",
-                   "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
-}
-
 void checkOptions(const MapsBenchOptions& o) {
   if (o.pairs < 1) throw InputError("--pairs", "must be at least 1");
   if (!std::isfinite(o.minDistanceM) || o.minDistanceM < 0.0)
@@ -94,7 +84,7 @@ struct PreparedPipeline {
 
 PreparedPipeline preparePipeline(const std::string& item, const ScenePtr& scene, const RobotModelPtr& robot,
                                  const MapsBenchOptions& options, const MapsBenchPair& anyPair) {
-  PreparedPipeline p{loadPipeline(pipelinePath(item)), makeBuiltinRegistry(), {}};
+  PreparedPipeline p{loadPipeline(pipelineItemPath(item)), makeBuiltinRegistry(), {}};
   loadPipelinePlugins(p.config, p.registry);
   QueryOverrides overrides;
   overrides.start = anyPair.start;
@@ -175,7 +165,7 @@ MapsBenchResult runMapsBench(const MapsBenchOptions& options, std::ostream& prog
   const RobotModelPtr robot = RobotModel::loadDefault();
   std::vector<std::string> items = options.pipelines;
   if (items.empty()) items = {"shape_adaptive", "max_size", "min_size"};
-  for (const std::string& item : items) pipelinePath(item);  // every name checked before any work
+  for (const std::string& item : items) pipelineItemPath(item);  // every name checked before any work
 
   // The first pipeline's field serves the sampling and the connectivity check: both depend on the
   // map alone (at that pipeline's field settings), not on the radius mode.

@@ -74,6 +74,15 @@ std::string defaultPipelineDir() {
 #endif
 }
 
+std::string pipelineItemPath(const std::string& item) {
+  std::error_code ec;
+  if (fs::is_regular_file(item, ec)) return item;
+  const fs::path shipped = fs::path(defaultPipelineDir()) / (item + ".yaml");
+  if (fs::is_regular_file(shipped, ec)) return shipped.string();
+  throw InputError("--pipelines",
+                   "'" + item + "' is neither a pipeline file nor a pipeline of " + defaultPipelineDir());
+}
+
 std::string table1Markdown(const std::vector<Table1Row>& rows, const Table1Options& options) {
   std::ostringstream md;
   md.setf(std::ios::fixed);

@@ -81,6 +81,10 @@ std::vector<BenchFile> mergeTable1(const std::vector<ShardFile>& shards);
 /** configs/pipelines of the source tree when present, else of the install tree. */
 std::string defaultPipelineDir();
 
+/** A `--pipelines` item as a file: the item itself when it is a file, else the shipped
+ *  pipeline of that name in defaultPipelineDir(); InputError naming `--pipelines` otherwise. */
+std::string pipelineItemPath(const std::string& item);
+
 /** The markdown table of the rows. */
 std::string table1Markdown(const std::vector<Table1Row>& rows, const Table1Options& options);
 

@@ -28,4 +28,17 @@ PlanningProblem makeProblem(const ScenePtr& scene, const PipelineConfig& pipelin
   return makePlanningProblem(scene, testRobot(), pipeline, o);
 }
 
+FrontEndResult straightFrontEndPath(int lastIndex) {
+  FrontEndResult fe;
+  fe.status = PlanStatus::Success;
+  for (int i = 0; i <= lastIndex; ++i) {
+    Waypoint w;
+    w.t = i;
+    w.p = Eigen::Vector3d(0.5 + 0.5 * i, 0.0, 1.0);
+    w.r = 0.2;
+    fe.waypoints.push_back(w);
+  }
+  return fe;
+}
+
 }  // namespace morphplan::test

@@ -28,18 +28,9 @@ ScenePtr postScene() {
   return test::sceneFromPrimitives("post", {test::box({2.0, 0.0, 0.49}, {0.1, 0.1, 0.98})}, b, 0.02);
 }
 
-/** A straight front-end path at z = 1 over the post, radius 0.2. */
+/** A straight front-end path at z = 1 over the post (tests/factory). */
 FrontEndResult pathOverThePost() {
-  FrontEndResult fe;
-  fe.status = PlanStatus::Success;
-  for (int i = 0; i <= 6; ++i) {
-    Waypoint w;
-    w.t = i;
-    w.p = Eigen::Vector3d(0.5 + 0.5 * i, 0.0, 1.0);
-    w.r = 0.2;
-    fe.waypoints.push_back(w);
-  }
-  return fe;
+  return test::straightFrontEndPath(6);
 }
 
 TEST(BodyModelRepair, ContactInsideAFlatFaceIsFoundOnTheFrontEndPathAndSeenWithCapRings) {

@@ -21,16 +21,7 @@ namespace {
 
 /** 0.5 m/s along y = 0, z = 1 from x = 0.5 to x = 5.5, a waypoint every 0.5 m, radius 0.2. */
 FrontEndResult straightPath() {
-  FrontEndResult fe;
-  fe.status = PlanStatus::Success;
-  for (int i = 0; i <= 10; ++i) {
-    Waypoint w;
-    w.t = i;
-    w.p = Eigen::Vector3d(0.5 + 0.5 * i, 0.0, 1.0);
-    w.r = 0.2;
-    fe.waypoints.push_back(w);
-  }
-  return fe;
+  return test::straightFrontEndPath(10);
 }
 
 TEST(PinnedWarmStart, PinsBecomeWaypointsAtTheFrontEndTimeOfTheirPlace) {
