@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "collision/known_map.h"
 #include "core/errors.h"
@@ -249,25 +250,27 @@ std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Ve
 
 // No point of the guide fits (the robot is too near a wall, or the guide starts in unseen
 // space): the nearest known-free point within 1 m where the body fits at r_min with the
-// stand-off, to back off to (deterministic: lattice order breaks ties).
+// stand-off, to back off to. Candidates are tried nearest first, so the costly fit test runs
+// only until the answer (deterministic: lattice order breaks ties, the sort is stable).
 std::optional<LocalGoal> FlightRun::backOff(
     const Eigen::Vector3d& from, const std::function<bool(const Eigen::Vector3d&)>& knownFree,
     const std::function<bool(const Eigen::Vector3d&, double)>& fits) const {
   const double step = truth_->resolution;
   const int k = static_cast<int>(std::lround(1.0 / step));
-  std::optional<LocalGoal> best;
-  double bestD = 0.0;
+  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
   for (int dx = -k; dx <= k; ++dx)
     for (int dy = -k; dy <= k; ++dy)
       for (int dz = -k; dz <= k; ++dz) {
         const Eigen::Vector3d p = from + step * Eigen::Vector3d(dx, dy, dz);
         const double d = (p - from).norm();
-        if (d < 0.1 || d > 1.0 || (best && d >= bestD) || !knownFree(p)) continue;
-        if (!fits(p, replanner_->lowerRadius())) continue;
-        best = LocalGoal{p, replanner_->lowerRadius(), false};
-        bestD = d;
+        if (d >= 0.1 && d <= 1.0) candidates.emplace_back(d, p);
       }
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, p] : candidates)
+    if (knownFree(p) && fits(p, replanner_->lowerRadius()))
+      return LocalGoal{p, replanner_->lowerRadius(), false};
+  return std::nullopt;
 }
 
 void FlightRun::dropFrontier(const std::vector<Eigen::Vector3d>& path) {
