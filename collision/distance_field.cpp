@@ -22,6 +22,7 @@
 #include "collision/field_cache.h"
 #include "collision/tiled_occupancy.h"
 #include "core/errors.h"
+#include "core/hash64.h"
 
 namespace morphplan {
 
@@ -146,17 +147,35 @@ DistanceField::DistanceField(const octomap::OcTree& octree, const Bounds& bounds
                                            " MiB, over the limit of " + mebibytes(limit) +
                                            " MiB; use a coarser resolution or smaller bounds");
 
-  z.occupancy = std::make_unique<TiledOccupancy>(octree, origin_, dims_, resolution_, shift_);
-  occupiedCount_ = z.occupancy->occupiedCount();
   table_ = std::make_unique<std::atomic<const float*>[]>(tileTotal_);
   for (std::size_t t = 0; t < tileTotal_; ++t) table_[t].store(nullptr, std::memory_order_relaxed);
   z.owned.resize(tileTotal_);
   z.far = std::make_unique<float[]>(z.tileFloats);
   std::fill(z.far.get(), z.far.get() + z.tileFloats, static_cast<float>(maxDistance_));
 
-  if (!options.cacheDir.empty()) openCache(options.cacheDir);
+  // With a content digest the cache is looked up first: a file holding every tile leaves
+  // nothing to rasterise. Otherwise the key is the rasterised occupancy's digest.
+  const bool cache = !options.cacheDir.empty();
+  if (cache && options.contentDigest != 0) {
+    const std::uint64_t gridKey[6] = {options.contentDigest,
+                                      static_cast<std::uint64_t>(dims_.x()),
+                                      static_cast<std::uint64_t>(dims_.y()),
+                                      static_cast<std::uint64_t>(dims_.z()),
+                                      static_cast<std::uint64_t>(shift_),
+                                      1};  // 1: keyed by content digest
+    const double tree[2] = {octree.getResolution(), octree.getOccupancyThres()};
+    openCache(options.cacheDir, hash64(tree, sizeof(tree), hash64(gridKey, sizeof(gridKey))));
+  }
+  if (z.ready < tileTotal_ || z.updatable) {
+    z.occupancy = std::make_unique<TiledOccupancy>(octree, origin_, dims_, resolution_, shift_);
+    occupiedCount_ = z.occupancy->occupiedCount();
+    if (cache && options.contentDigest == 0) openCache(options.cacheDir, z.occupancy->digest());
+  } else {
+    occupiedCount_ = static_cast<std::size_t>(z.cached->occupiedVoxels);
+  }
   if (whole && z.ready < tileTotal_) computeWhole();
   if (z.ready == tileTotal_ && !z.updatable) z.occupancy.reset();  // nothing left to compute
+  z.cacheShape.occupiedVoxels = occupiedCount_;
   z.seconds += secondsSince(t0);
 }
 
@@ -175,15 +194,15 @@ DistanceField::~DistanceField() {
   }
 }
 
-void DistanceField::openCache(const std::string& dir) {
+void DistanceField::openCache(const std::string& dir, std::uint64_t contentKey) {
   Lazy& z = *lazy_;
-  // The key covers everything the values depend on: occupancy, grid placement, parameters.
-  std::uint64_t key = z.occupancy->digest();
+  // The key covers everything the values depend on: the occupancy (`contentKey`), grid
+  // placement, parameters.
   const double params[5] = {resolution_, origin_.x(), origin_.y(), origin_.z(), maxDistance_};
-  key = fnv1a64(params, sizeof(params), key);
+  std::uint64_t key = hash64(params, sizeof(params), contentKey);
   const std::int64_t more[3] = {static_cast<std::int64_t>(z.method), 1 << shift_,
                                 static_cast<std::int64_t>(kFieldCacheFormatVersion)};
-  key = fnv1a64(more, sizeof(more), key);
+  key = hash64(more, sizeof(more), key);
   z.cacheShape = {key, z.tileFloats, tileTotal_};
   z.cachePath = fieldCachePath(dir, key);
   z.cached = readFieldCache(z.cachePath, z.cacheShape);
@@ -343,7 +362,11 @@ std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene
                                                               const DistanceFieldOptions& options) {
   if (!scene.octree)
     throw InputError(scene.sourcePath.empty() ? "scene" : scene.sourcePath, "scene has no octree");
-  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, options);
+  if (options.contentDigest != 0 || scene.mapDigest == 0 || scene.mapDigestTree != scene.octree.get())
+    return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, options);
+  DistanceFieldOptions keyed = options;  // the octree is still the map file's: key by its bytes
+  keyed.contentDigest = scene.mapDigest;
+  return std::make_shared<const DistanceField>(*scene.octree, scene.bounds, scene.resolution, keyed);
 }
 
 std::shared_ptr<const DistanceField> DistanceField::fromScene(const Scene& scene, double maxDistance,

@@ -71,6 +71,11 @@ struct DistanceFieldOptions {
   std::size_t memoryLimitBytes = 0;
   /** Cache folder (collision/field_cache.h); empty: no cache. */
   std::string cacheDir;
+  /** A digest standing for the octree's whole content (Scene::mapDigest: XXH64 of the map file
+   *  it was read from, unchanged since), or 0. Non-zero: the cache key uses it (with the grid,
+   *  the tree's resolution and occupancy threshold) instead of a digest of the rasterised
+   *  occupancy, so a cache file holding every tile spares rasterising the map at all. */
+  std::uint64_t contentDigest = 0;
   /** Allow DistanceField::update (keeps the occupancy for good; separable only, no cache). */
   bool updatable = false;
 };
@@ -176,7 +181,7 @@ class DistanceField {
     return tile + ((ix & mask_) * strideX_ + (iy & mask_) * strideY_ + (iz & mask_));
   }
   const float* computeTile(std::size_t t) const;
-  void openCache(const std::string& dir);
+  void openCache(const std::string& dir, std::uint64_t contentKey);
   void computeWhole();
   void publish(std::size_t t) const;
   void storeUpdated(int x, int y, int z, float value);

@@ -1,6 +1,10 @@
-// Cache files: magic, version, key, tile shape, records (index + kind, values), checksum.
+// Cache files: magic, version, key, tile shape, occupied count, records (index + kind,
+// values), checksum.
 #include "collision/field_cache.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,14 +15,14 @@
 #include <fstream>
 #include <iostream>
 
-#include "collision/tiled_occupancy.h"
 #include "core/errors.h"
+#include "core/hash64.h"
 
 namespace morphplan {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'P', 'F', 'I', 'E', 'L', 'D', '\0'};
-constexpr std::size_t kHeaderWords = 5;  // magic, version, key, tileFloats, tileCount
+constexpr std::size_t kHeaderWords = 6;  // magic, version, key, tileFloats, tileCount, occupied
 constexpr std::uint64_t kDataKind = 1ull << 32;
 
 // Values of one tile padded to whole 8-byte words.
@@ -41,27 +45,35 @@ std::string fieldCachePath(const std::string& dir, std::uint64_t key) {
 std::optional<CachedTiles> readFieldCache(const std::string& path, const FieldCacheShape& shape) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0) {
+    if (fd >= 0) ::close(fd);
     warnRebuild(path, "cannot be read");
     return std::nullopt;
   }
-  const auto size = static_cast<std::size_t>(in.tellg());
+  const auto size = static_cast<std::size_t>(st.st_size);
   if (size % 8 != 0 || size < 8 * (kHeaderWords + 1)) {
+    ::close(fd);
     warnRebuild(path, "truncated (" + std::to_string(size) + " bytes)");
     return std::nullopt;
   }
-  CachedTiles out;
-  out.bytes = size;
-  out.buffer.reset(new std::uint64_t[size / 8]);  // no zeroing: every byte is read over
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(out.buffer.get()), static_cast<std::streamsize>(size))) {
+  // Mapped read-only, every page at once (MAP_POPULATE: one call instead of a fault per page);
+  // the tiles point into the page cache, nothing is copied.
+  void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  ::close(fd);  // the mapping keeps the file
+  if (p == MAP_FAILED) {
     warnRebuild(path, "cannot be read");
     return std::nullopt;
   }
-  const std::uint64_t* w = out.buffer.get();
+  const std::shared_ptr<const void> mapping(p,
+                                            [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+  CachedTiles out;
+  out.bytes = size;
+  out.mapping = mapping;
+  const auto* w = static_cast<const std::uint64_t*>(mapping.get());
   const std::size_t words = size / 8;
-  if (fnv1a64(w, size - 8) != w[words - 1]) {
+  if (hash64(w, size - 8) != w[words - 1]) {
     warnRebuild(path, "checksum mismatch (truncated or corrupt)");
     return std::nullopt;
   }
@@ -73,6 +85,7 @@ std::optional<CachedTiles> readFieldCache(const std::string& path, const FieldCa
     warnRebuild(path, "stale (made for another field)");
     return std::nullopt;
   }
+  out.occupiedVoxels = w[5];
   const std::size_t dataWords = tileWords(shape.tileFloats);
   for (std::size_t i = kHeaderWords; i < words - 1;) {
     const std::uint64_t record = w[i++];
@@ -98,27 +111,33 @@ bool writeFieldCache(const std::string& path, const FieldCacheShape& shape,
   const std::filesystem::path file(path);
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
-  const std::size_t dataWords = tileWords(shape.tileFloats);
-  std::size_t words = kHeaderWords + 1;
-  for (const CachedTile& t : tiles) words += 1 + (t.values ? dataWords : 0);
-  std::vector<std::uint64_t> buf(words, 0);
-  std::memcpy(buf.data(), kMagic, 8);
-  buf[1] = kFieldCacheFormatVersion;
-  buf[2] = shape.key;
-  buf[3] = shape.tileFloats;
-  buf[4] = shape.tileCount;
-  std::size_t i = kHeaderWords;
-  for (const CachedTile& t : tiles) {
-    buf[i++] = t.index | (t.values ? kDataKind : 0);
-    if (!t.values) continue;
-    std::memcpy(buf.data() + i, t.values, shape.tileFloats * sizeof(float));
-    i += dataWords;
-  }
-  buf[words - 1] = fnv1a64(buf.data(), 8 * (words - 1));
+  // Streamed from the tiles (no copy of the file in memory), the checksum alongside.
+  const std::size_t valueBytes = shape.tileFloats * sizeof(float),
+                    padBytes = 8 * tileWords(shape.tileFloats) - valueBytes;
+  std::uint64_t header[kHeaderWords] = {
+      0, kFieldCacheFormatVersion, shape.key, shape.tileFloats, shape.tileCount, shape.occupiedVoxels};
+  std::memcpy(header, kMagic, 8);
+  const std::uint64_t pad = 0;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (out) out.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(8 * words));
+    Hash64Stream sum;
+    const auto put = [&](const void* data, std::size_t bytes) {
+      sum.update(data, bytes);
+      out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+    };
+    if (out) put(header, sizeof(header));
+    for (const CachedTile& t : tiles) {
+      if (!out) break;
+      const std::uint64_t record = t.index | (t.values ? kDataKind : 0);
+      put(&record, 8);
+      if (!t.values) continue;
+      put(t.values, valueBytes);
+      put(&pad, padBytes);
+    }
+    const std::uint64_t checksum = sum.digest();
+    if (out) out.write(reinterpret_cast<const char*>(&checksum), 8);
+    if (out) out.close();
     if (!out) {
       std::cerr << "warning: cache " << file.parent_path().string() << ": cannot write " << tmp << " ("
                 << std::strerror(errno) << "); field not cached\n";

@@ -1,11 +1,13 @@
 #pragma once
 // Content-addressed cache of distance-field tiles: one file per field, named by a 64-bit key
-// (digest of the rasterised occupancy, the grid, the field parameters and the format
-// version), holding the tiles some run computed. A file is trusted only when its size, magic,
-// version, key, tile shape and checksum agree; otherwise it is ignored with a one-line warning
-// and rebuilt. Files are written atomically (temporary file + rename), so concurrent runs
-// never see a half-written file; a run writes every tile it holds, the ones it read included,
-// so tiles accumulate over runs.
+// (XXH64 of the map's content -- the map file's bytes when the octree is that file, else the
+// rasterised occupancy -- with the grid, the field parameters and the format version), holding
+// the tiles some run computed. A file is trusted only when its size, magic, version, key, tile
+// shape and checksum (XXH64 of every other byte) agree; otherwise it is ignored with a one-line
+// warning and rebuilt. Files are written atomically (temporary file + rename), so concurrent
+// runs never see a half-written file, and read by mapping them (no copy: the tiles point into
+// the page cache; a file is never changed in place, only replaced, so a mapping stays valid).
+// A run writes every tile it holds, the ones it read included, so tiles accumulate over runs.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,7 +17,7 @@
 namespace morphplan {
 
 /** Version of the cache file layout (and of the field values it stores); part of every key. */
-inline constexpr std::uint64_t kFieldCacheFormatVersion = 1;
+inline constexpr std::uint64_t kFieldCacheFormatVersion = 2;
 
 /** Environment variable naming the cache folder when no --cache option is given. */
 inline constexpr const char* kFieldCacheEnvVar = "MORPHPLAN_CACHE_DIR";
@@ -28,12 +30,14 @@ struct CachedTile {
   const float* values = nullptr;
 };
 
-/** Tiles read from a cache file; `values` point into `buffer`. */
+/** Tiles read from a cache file; `values` point into `mapping`. */
 struct CachedTiles {
-  /** The file's bytes. */
-  std::unique_ptr<std::uint64_t[]> buffer;
-  /** Bytes in buffer. */
+  /** The file's bytes, mapped read-only (unmapped when the last owner goes). */
+  std::shared_ptr<const void> mapping;
+  /** Bytes mapped. */
   std::size_t bytes = 0;
+  /** Occupied voxels of the field the file was written for. */
+  std::uint64_t occupiedVoxels = 0;
   /** The tiles. */
   std::vector<CachedTile> tiles;
 };
@@ -46,6 +50,8 @@ struct FieldCacheShape {
   std::uint64_t tileFloats = 0;
   /** Tiles in the grid. */
   std::uint64_t tileCount = 0;
+  /** Occupied voxels (written to the file; not compared when reading). */
+  std::uint64_t occupiedVoxels = 0;
 };
 
 /** Path of the cache file of `key` in `dir`. */

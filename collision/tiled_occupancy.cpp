@@ -5,26 +5,9 @@
 #include <cmath>
 #include <cstring>
 
-namespace morphplan {
+#include "core/hash64.h"
 
-std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h) {
-  // Four interleaved lanes over 8-byte words keep the multiply chain from limiting the
-  // speed (a cache file is checksummed on every warm start); the tail goes byte by byte.
-  constexpr std::uint64_t kPrime = 1099511628211ull;
-  const auto* p = static_cast<const unsigned char*>(data);
-  std::uint64_t lane[4] = {h, h ^ 1, h ^ 2, h ^ 3};
-  std::size_t i = 0;
-  for (; i + 32 <= bytes; i += 32)
-    for (int l = 0; l < 4; ++l) {
-      std::uint64_t w;
-      std::memcpy(&w, p + i + 8 * l, 8);
-      lane[l] = (lane[l] ^ w) * kPrime;
-    }
-  std::uint64_t out = h;
-  for (int l = 0; l < 4; ++l) out = (out ^ lane[l]) * kPrime;
-  for (; i < bytes; ++i) out = (out ^ p[i]) * kPrime;
-  return out;
-}
+namespace morphplan {
 
 TiledOccupancy::TiledOccupancy(const octomap::OcTree& octree, const Eigen::Vector3d& origin,
                                const Eigen::Vector3i& dims, double resolution, int shift)
@@ -127,14 +110,14 @@ void TiledOccupancy::extract(const VoxelBox& box, std::uint8_t* out) const {
 }
 
 std::uint64_t TiledOccupancy::digest() const {
-  std::uint64_t h = fnv1a64(dims_.data(), sizeof(int) * 3);
-  h = fnv1a64(&shift_, sizeof(shift_), h);
+  std::uint64_t h = hash64(dims_.data(), sizeof(int) * 3);
+  h = hash64(&shift_, sizeof(shift_), h);
   const std::size_t n = static_cast<std::size_t>(edge_) * edge_ * edge_;
   for (std::size_t t = 0; t < data_.size(); ++t) {
     if (!data_[t]) continue;
     const std::uint64_t index = t;
-    h = fnv1a64(&index, sizeof(index), h);
-    h = fnv1a64(data_[t].get(), n, h);
+    h = hash64(&index, sizeof(index), h);
+    h = hash64(data_[t].get(), n, h);
   }
   return h;
 }

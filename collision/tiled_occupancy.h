@@ -32,7 +32,7 @@ class TiledOccupancy {
   bool mayBeOccupied(const VoxelBox& box) const;
   /** Copies the bytes of `box` (inside the grid) to `out`, z fastest. */
   void extract(const VoxelBox& box, std::uint8_t* out) const;
-  /** 64-bit digest of the content (grid shape and every occupied voxel). */
+  /** 64-bit digest (XXH64) of the content (grid shape and every occupied voxel). */
   std::uint64_t digest() const;
   /** Bytes held. */
   std::size_t allocatedBytes() const;
@@ -50,8 +50,5 @@ class TiledOccupancy {
   std::size_t occupied_ = 0;
   std::vector<std::unique_ptr<std::uint8_t[]>> data_;  // per tile, edge^3 bytes or null
 };
-
-/** 64-bit FNV-1a over bytes, continuing from `h` (cache keys and checksums). */
-std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h = 14695981039346656037ull);
 
 }  // namespace morphplan

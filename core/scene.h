@@ -2,6 +2,7 @@
 // A planning scene: an occupancy map (loaded OctoMap, or primitives rasterised into one),
 // the bounds planners may use, and a start and goal. Loaded from YAML or a raw .bt/.ot.
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,6 +81,13 @@ struct Scene {
   double resolution = 0.1;
   /** Occupancy map. Never null after loading. */
   std::shared_ptr<octomap::OcTree> octree;
+  /** XXH64 of the bytes of the map file `octree` was read from, valid while mapDigestTree ==
+   *  octree.get() (a scene whose octree is replaced drops it by itself); 0: none (rasterised
+   *  primitives). It keys the distance-field cache without rasterising the map, so code that
+   *  edits `octree` in place must reset it to 0. */
+  std::uint64_t mapDigest = 0;
+  /** The tree mapDigest describes. */
+  const octomap::OcTree* mapDigestTree = nullptr;
   /** Primitives the octree was rasterised from (empty for loaded maps). */
   std::vector<Primitive> primitives;
   /** Start and goal, when the scene defines them. */
@@ -123,8 +131,10 @@ std::string shortestDecimal(double x);
  *  the file instead of a crash, a hang or a silently partial map. */
 std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path);
 /** readOctreeFile that also adds its wall time to `times`: reading and checking the bytes to
- *  readS, decoding the nodes into the tree to octreeS. */
-std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times);
+ *  readS, decoding the nodes into the tree to octreeS; and, given `bytesDigest`, stores there
+ *  the XXH64 of the file's bytes (Scene::mapDigest). */
+std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times,
+                                                std::uint64_t* bytesDigest = nullptr);
 
 /** True when the voxel centre `p` lies inside the primitive (for walls: the slab minus its gaps). */
 bool primitiveContains(const Primitive& primitive, const Eigen::Vector3d& p);

@@ -180,7 +180,8 @@ void loadMapFile(const Params& map, const std::string& path, std::optional<doubl
   if (!hasExtension(file, ".bt") && !hasExtension(file, ".ot"))
     throw InputError(map.context() + ".file", "expected a .bt or .ot OctoMap file, got '" + file + "'");
   try {
-    scene.octree = readOctreeFile(scene.mapPath, scene.loadTimes);
+    scene.octree = readOctreeFile(scene.mapPath, scene.loadTimes, &scene.mapDigest);
+    scene.mapDigestTree = scene.octree.get();
     requireNotEmpty(scene, scene.mapPath);
   } catch (const InputError& e) {
     throw InputError(map.context() + ".file", e.what());  // names the scene and the map file
@@ -278,7 +279,8 @@ std::shared_ptr<Scene> loadAnyScene(const std::string& path) {
     scene->sourcePath = path;
     scene->mapPath = path;
     scene->name = fs::path(path).stem().string();
-    scene->octree = readOctreeFile(path, scene->loadTimes);
+    scene->octree = readOctreeFile(path, scene->loadTimes, &scene->mapDigest);
+    scene->mapDigestTree = scene->octree.get();
     scene->resolution = scene->octree->getResolution();
     requireNotEmpty(*scene, path);
     scene->bounds = treeBox(*scene->octree);

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/hash64.h"
 #include "core/scene.h"
 
 namespace morphplan {
@@ -173,7 +174,8 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
   return readOctreeFile(path, ignored);
 }
 
-std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times) {
+std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLoadTimes& times,
+                                                std::uint64_t* bytesDigest) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::string bytes = readAll(path);
@@ -212,6 +214,7 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, SceneLo
       tree->readBinaryData(stream);
   }
   if (tree->size() != h.size) throw InputError(path, "corrupt OctoMap file (node count mismatch)");
+  if (bytesDigest) *bytesDigest = hash64(bytes.data(), bytes.size());
   times.readS += std::chrono::duration<double>(t1 - t0).count();
   times.octreeS += std::chrono::duration<double>(Clock::now() - t1).count();
   return tree;

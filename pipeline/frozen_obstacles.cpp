@@ -57,6 +57,7 @@ ScenePtr freezeDynamicObstacles(const ScenePtr& scene, double timeS) {
   frozen->octree = tree;
   // The map is no longer the file's: the distance field cache must not mistake it for it.
   frozen->mapPath.clear();
+  frozen->mapDigest = 0;
   frozen->primitives.insert(frozen->primitives.end(), shapes.begin(), shapes.end());
   frozen->name = scene->name + "_frozen";
   return frozen;

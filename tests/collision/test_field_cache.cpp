@@ -165,6 +165,57 @@ TEST(FieldCache, CorruptByteIsRebuiltWithAWarning) {
       "checksum mismatch (truncated or corrupt)");
 }
 
+// A scene read from a map file is keyed by the file's bytes (no occupancy digest): other
+// bytes, other file; a warm start reads every tile and gives the same field, occupied count
+// included.
+TEST(FieldCache, MapFileScenesAreKeyedByTheFileBytes) {
+  const std::string dir = freshDir("mapfile"), maps = test::scratchDir("field_cache_mapfile_maps");
+  const std::string a = maps + "/a.bt", b = maps + "/b.bt";
+  ASSERT_TRUE(wallWorld(1.5).writeBinaryConst(a));
+  ASSERT_TRUE(wallWorld(2.0).writeBinaryConst(b));
+  const ScenePtr sa = loadScene(a), sb = loadScene(b);
+  ASSERT_NE(sa->mapDigest, 0u);
+  ASSERT_NE(sa->mapDigest, sb->mapDigest);
+  DistanceFieldOptions o = cached(dir, false);
+  { const auto coldA = DistanceField::fromScene(*sa, o); }  // written when it goes
+  ASSERT_EQ(cacheFiles(dir).size(), 1u);
+  testing::internal::CaptureStderr();
+  const auto warmA = DistanceField::fromScene(*sa, o);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(warmA->tilesReady(), warmA->tileCount());
+  DistanceFieldOptions plain = o;
+  plain.cacheDir.clear();
+  const auto refA = DistanceField::fromScene(*sa, plain);
+  EXPECT_EQ(warmA->occupiedVoxelCount(), refA->occupiedVoxelCount());
+  expectSameVoxels(*refA, *warmA);
+  { const auto coldB = DistanceField::fromScene(*sb, o); }
+  EXPECT_EQ(cacheFiles(dir).size(), 2u);
+  const auto warmB = DistanceField::fromScene(*sb, o);
+  expectSameVoxels(*DistanceField::fromScene(*sb, plain), *warmB);
+}
+
+// A scene whose octree was replaced after loading (frozen obstacles, edits) no longer stands for
+// its file: its field is keyed by its own occupancy, never read from the file's cache entry.
+TEST(FieldCache, AnOctreeReplacedAfterLoadingIsNotMistakenForItsFile) {
+  const std::string dir = freshDir("replaced"), maps = test::scratchDir("field_cache_replaced_maps");
+  const std::string a = maps + "/a.bt";
+  ASSERT_TRUE(wallWorld(1.5).writeBinaryConst(a));
+  const ScenePtr loaded = loadScene(a);
+  const DistanceFieldOptions o = cached(dir, false);
+  { const auto cold = DistanceField::fromScene(*loaded, o); }
+  Scene edited = *loaded;  // the digest comes along with the copy
+  edited.octree = std::make_shared<octomap::OcTree>(*loaded->octree);
+  addBox(*edited.octree, {0.5, 0.5, 0.2}, {1.0, 1.0, 1.5});
+  DistanceFieldOptions plain = o;
+  plain.cacheDir.clear();
+  {
+    const auto field = DistanceField::fromScene(edited, o);
+    expectSameVoxels(*DistanceField::fromScene(edited, plain), *field);
+    EXPECT_GT(field->occupiedVoxelCount(), DistanceField::fromScene(*loaded, plain)->occupiedVoxelCount());
+  }
+  EXPECT_EQ(cacheFiles(dir).size(), 2u);  // its own file, written when the field went
+}
+
 TEST(FieldCache, UnwritableFolderIsAWarningNotAnError) {
   if (::geteuid() == 0) GTEST_SKIP() << "root writes anywhere";
   const std::string dir = freshDir("readonly");

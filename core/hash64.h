@@ -1,0 +1,30 @@
+#pragma once
+// XXH64 (the xxHash 64-bit algorithm, bit for bit: tests check it against `xxhsum -H1`): the
+// content keys and checksums of caches. Several GB/s, so hashing a map file or a cache file is
+// bounded by reading it, and its 64-bit output disperses well (unlike FNV over words), so two
+// different inputs share a key with probability about 2^-64 per pair.
+#include <cstddef>
+#include <cstdint>
+
+namespace morphplan {
+
+/** XXH64 of `bytes` bytes at `data` with `seed`; chain calls by passing the previous result. */
+std::uint64_t hash64(const void* data, std::size_t bytes, std::uint64_t seed = 0);
+
+/** XXH64 of bytes given in pieces: the same value as hash64 over their concatenation (a file
+ *  written piece by piece is checksummed without assembling it in memory). */
+class Hash64Stream {
+ public:
+  explicit Hash64Stream(std::uint64_t seed = 0);
+  /** Appends `bytes` bytes. */
+  void update(const void* data, std::size_t bytes);
+  /** Hash of everything appended so far. */
+  std::uint64_t digest() const;
+
+ private:
+  std::uint64_t seed_, v_[4];
+  unsigned char buf_[32];
+  std::size_t buffered_ = 0, total_ = 0;
+};
+
+}  // namespace morphplan
