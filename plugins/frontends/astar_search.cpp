@@ -140,6 +140,8 @@ void AStarSearch::buildGuide(const Vec4& start) {
     costs.margin = pb_.safetyMargin;
   }
   // Aimed at the start: the guide settles the corridor between the two, and more on demand.
+  // The problem's field is fixed for the search, so the repair's rebuilds keep the openness.
+  guide_.setKeepOpenness(true);
   auto build = [&] {
     guide_.build(*pb_.collision.field, bounds_, goal_.head<3>(), cfg_.guideResolution,
                  rLo_ + pb_.safetyMargin, cfg_.guideTolerance, costs, Eigen::Vector3d(start.head<3>()));

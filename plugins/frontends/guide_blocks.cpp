@@ -42,7 +42,26 @@ double cellEstimate(const DistanceField& field, const Eigen::Vector3d& c, double
 
 void GuideBlocks::reset(const DistanceField& field, const Eigen::Vector3d& origin,
                         const Eigen::Vector3i& cells, double cellRes, double threshold,
-                        const GuideCostModel& costs) {
+                        const GuideCostModel& costs, bool keep) {
+  const bool same = keep && field_ == &field && origin_ == origin && cells_ == cells && cellRes_ == cellRes &&
+                    threshold_ == threshold && costs_.penaltyWeight == costs.penaltyWeight &&
+                    costs_.rLo == costs.rLo && costs_.rHi == costs.rHi && costs_.rMax == costs.rMax &&
+                    costs_.margin == costs.margin && !tiles_.empty();
+  if (same) {
+    // Undo the edits newest first (a block edited twice gets its first saved state back), then
+    // clear every label: the blocks are as if opened afresh.
+    for (auto it = edits_.rbegin(); it != edits_.rend(); ++it) *it->first = it->second;
+    edits_.clear();
+    for (const auto& t : tiles_) {
+      if (!t) continue;
+      for (GuideBlock& b : t->blocks) {
+        b.dist = std::numeric_limits<float>::infinity();
+        b.flags &= GuideBlock::kOpened;
+      }
+    }
+    return;
+  }
+  edits_.clear();
   field_ = &field;
   origin_ = origin;
   cells_ = cells;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "collision/distance_field.h"
@@ -46,11 +47,21 @@ struct GuideBlock {
 /** Blocks of 2 x 2 x 2 cells over a box, computed on first touch (see the file comment). */
 class GuideBlocks {
  public:
-  /** Forgets every block and sets the grid up: `cells` cells of `cellRes` per axis from `origin`
-   *  (blocks: half as many, rounded up); a cell is open when its clearance estimate is >=
-   *  threshold; step factors from `costs`. The field must outlive the blocks. */
+  /** Sets the grid up: `cells` cells of `cellRes` per axis from `origin` (blocks: half as many,
+   *  rounded up); a cell is open when its clearance estimate is >= threshold; step factors from
+   *  `costs`. The field must outlive the blocks. Every block is forgotten, except with `keep`
+   *  and the same field and arguments as the last reset: then the openness already computed is
+   *  kept (a guide rebuilt for its repair does not open every block again) and only the search
+   *  labels and the edits are undone; `keep` promises the field has not changed since. */
   void reset(const DistanceField& field, const Eigen::Vector3d& origin, const Eigen::Vector3i& cells,
-             double cellRes, double threshold, const GuideCostModel& costs);
+             double cellRes, double threshold, const GuideCostModel& costs, bool keep = false);
+  /** Block (ix, iy, iz) as at(), for a change of its openness (mask, factor) that the next
+   *  reset undoes. */
+  GuideBlock& edit(int ix, int iy, int iz) {
+    GuideBlock& b = at(ix, iy, iz);
+    edits_.push_back({&b, b});
+    return b;
+  }
   /** Block (ix, iy, iz), its openness computed if it was not yet; the caller keeps it inside
    *  dimensions(). The reference stays valid until the next reset(). */
   GuideBlock& at(int ix, int iy, int iz) {
@@ -92,6 +103,7 @@ class GuideBlocks {
   double cellRes_ = 0.2, threshold_ = 0.0, cellReach_ = 0.0;
   GuideCostModel costs_;
   std::vector<std::unique_ptr<Tile>> tiles_;
+  std::vector<std::pair<GuideBlock*, GuideBlock>> edits_;  // edited blocks as opened, oldest first
   std::size_t tilesAllocated_ = 0, opened_ = 0, openCells_ = 0;
 };
 

@@ -104,7 +104,7 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
     blocks *= (cells[k] + 1) / 2;
   }
   if (blocks > kMaxBlocks) throw InputError("guide_resolution_m", "guide grid over 8 G cells");
-  blocks_.reset(field, origin_, cells, cellRes, minClearance - tolerance, costs);
+  blocks_.reset(field, origin_, cells, cellRes, minClearance - tolerance, costs, keepOpenness_);
   for (int k = 0; k < 26; ++k) step_[k] = static_cast<float>(res_ * offsets().d[k].cast<double>().norm());
   for (int k = 0; k < 3; ++k) hStep_[k] = kHeuristicScale * res_ * std::sqrt(k + 1.0);
   queue_ = {};
@@ -116,14 +116,14 @@ void GuideDistanceField::build(const DistanceField& field, const Bounds& bounds,
   const bool hasGoal = cellOf(goal, g);
   for (const Eigen::Vector3d& q : closedPoints_) {
     Eigen::Vector3i c;
-    if (cellOf(q, c) && !(hasGoal && c == g)) blocks_.at(c.x(), c.y(), c.z()).mask = 0;
+    if (cellOf(q, c) && !(hasGoal && c == g)) blocks_.edit(c.x(), c.y(), c.z()).mask = 0;
   }
   const bool eager =
       strategy_ == GuideStrategy::Eager ||
       (strategy_ == GuideStrategy::Auto && (!aimed_ || !hasGoal || corridorShare(g) >= kEagerShare));
   if (eager) aimed_ = false;
   if (hasGoal) {
-    GuideBlock& b = blocks_.at(g.x(), g.y(), g.z());
+    GuideBlock& b = blocks_.edit(g.x(), g.y(), g.z());
     if (b.mask == 0) {  // the goal is feasible even if its cells are not
       b.mask = 0xFF;
       b.factor = 1.0f;

@@ -64,6 +64,10 @@ class GuideDistanceField {
    *  excepted: the guide's repair of a gap that its openness test admits but no body passes
    *  (narrow_passage.h, `blocked`). Empty by default. */
   void setClosedBlocks(std::vector<Eigen::Vector3d> points) { closedPoints_ = std::move(points); }
+  /** Whether the next build() may keep the block openness of the last one when its field and
+   *  parameters are the same (GuideBlocks::reset): the caller promises the field has not changed
+   *  since. The labels are the same either way. */
+  void setKeepOpenness(bool keep) { keepOpenness_ = keep; }
   /** Lower-bound-style distance from p to the goal through open cells: the cell's grid distance
    *  minus one cell diagonal (p and the goal lie anywhere in their cells), at least 0. Negative
    *  (-1) when p's cell is outside the grid or was not reached. With a radius penalty it is a
@@ -132,6 +136,7 @@ class GuideDistanceField {
   bool valid_ = false, aimed_ = false;
   GuideStrategy strategy_ = GuideStrategy::Auto;
   std::vector<Eigen::Vector3d> closedPoints_;         // setClosedBlocks
+  bool keepOpenness_ = false;                         // setKeepOpenness
   Eigen::Vector3i target_ = Eigen::Vector3i::Zero();  // the start's block (aimed_)
   mutable GuideBlocks blocks_;
   mutable std::priority_queue<Entry, std::vector<Entry>, Later> queue_;
