@@ -33,3 +33,7 @@ _morphplan_imported(ompl "${OMPL_INCLUDE_DIRS}" "${OMPL_LIBRARIES};Boost::serial
 find_library(MORPHPLAN_LBFGS_LIB lbfgs REQUIRED)
 find_path(MORPHPLAN_LBFGS_INC lbfgs.h REQUIRED)
 _morphplan_imported(lbfgs "${MORPHPLAN_LBFGS_INC}" "${MORPHPLAN_LBFGS_LIB}")
+# xxHash (libxxhash-dev): the content keys and checksums of the caches.
+find_library(MORPHPLAN_XXHASH_LIB xxhash REQUIRED)
+find_path(MORPHPLAN_XXHASH_INC xxhash.h REQUIRED)
+_morphplan_imported(xxhash "${MORPHPLAN_XXHASH_INC}" "${MORPHPLAN_XXHASH_LIB}")

@@ -1,10 +1,13 @@
 #pragma once
-// XXH64 (the xxHash 64-bit algorithm, bit for bit: tests check it against `xxhsum -H1`): the
-// content keys and checksums of caches. Several GB/s, so hashing a map file or a cache file is
-// bounded by reading it, and its 64-bit output disperses well (unlike FNV over words), so two
-// different inputs share a key with probability about 2^-64 per pair.
+// XXH64 from Debian's libxxhash: the content keys and checksums of caches. Several GB/s, so
+// hashing a map file or a cache file is bounded by reading it, and its 64-bit output disperses
+// well (unlike FNV over words), so two different inputs share a key with probability about
+// 2^-64 per pair.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+
+struct XXH64_state_s;
 
 namespace morphplan {
 
@@ -16,15 +19,19 @@ std::uint64_t hash64(const void* data, std::size_t bytes, std::uint64_t seed = 0
 class Hash64Stream {
  public:
   explicit Hash64Stream(std::uint64_t seed = 0);
+  ~Hash64Stream();
+  Hash64Stream(const Hash64Stream&) = delete;
+  Hash64Stream& operator=(const Hash64Stream&) = delete;
   /** Appends `bytes` bytes. */
   void update(const void* data, std::size_t bytes);
   /** Hash of everything appended so far. */
   std::uint64_t digest() const;
 
  private:
-  std::uint64_t seed_, v_[4];
-  unsigned char buf_[32];
-  std::size_t buffered_ = 0, total_ = 0;
+  struct StateDeleter {
+    void operator()(XXH64_state_s* s) const;
+  };
+  std::unique_ptr<XXH64_state_s, StateDeleter> state_;
 };
 
 }  // namespace morphplan

@@ -12,7 +12,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libompl-dev libfcl-dev libccd-dev libeigen3-dev liboctomap-dev libdynamicedt3d-dev
   liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liblbfgs-dev
-  libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev ccache
+  libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev ccache libxxhash-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang libclang-rt-14-dev clang-format
   parallel slurm-wlm munge ompl-demos python3-matplotlib sqlite3

@@ -1,4 +1,4 @@
-// hash64 is XXH64 bit for bit (vectors from `xxhsum -H1`, xxHash 0.8), and the streamed form
+// hash64 (libxxhash) is XXH64 bit for bit (vectors from `xxhsum -H1`, xxHash 0.8), and the streamed form
 // equals the one-shot form however the bytes are split.
 #include <gtest/gtest.h>
 
