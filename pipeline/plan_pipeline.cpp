@@ -1,5 +1,6 @@
 #include "pipeline/plan_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -211,11 +212,18 @@ class AttemptLoop {
       // and always on the last retry; a first retry is the unpinned stiffer one, which keeps
       // the trajectories (and costs) of plans it already repairs.
       const bool usePins = k > 0 && !pins_.empty() && (repeated_ || attempt == retry.maxRetries);
-      TrajectoryOptimizerPtr pinned = usePins ? (raised ? *raised : base).withPins(pins_) : nullptr;
+      // The pins are the repair: they change the problem at the contacts, so the pinned attempt
+      // runs at the base weights and the margin widened by one step at most. Raised weights and
+      // a margin widened everywhere by k steps on top of them squeezed the radius out of its
+      // range in every narrow gap (Table I seed 5304, adaptive: last retry at 100x weights and a
+      // 12 cm wider margin, radius [0.068, 0.215] m for a [0.131, 0.211] m range); without the
+      // one step, a pinned max-size trajectory grazed another obstacle (seed 5645).
+      TrajectoryOptimizerPtr pinned = usePins ? base.withPins(pins_) : nullptr;
       // An optimizer without a stiffer variant would only repeat itself on an unchanged problem.
       if (k > 0 && !raised && !widen && !pinned) break;
       TrajectoryOptimizer& optimizer = pinned ? *pinned : raised ? *raised : base;
-      const PlanningProblem attemptP = attemptProblem(planning_, cfg_, k, remaining, widen);
+      const PlanningProblem attemptP =
+          attemptProblem(planning_, cfg_, pinned ? std::min(k, 1) : k, remaining, widen);
       const Outcome outcome = runAttempt(optimizer, attemptP);
       if (outcome == Outcome::Collided && attempt < retry.maxRetries && refineModel()) {
         collided = false;

@@ -151,8 +151,12 @@ MincoObjective makeObjective(const PlanningProblem& problem, const ShapeAdaptive
   settings.startTimeS = problem.startTimeS;
   if (problem.scene) {
     pen.bounds = problem.scene->bounds;
-    // Leaving the bounds counts as a collision for the exact checker: keep the body inside.
-    pen.boundsMargin = pen.clearance ? pen.clearance->boundingRadius(hi) : hi;
+    // Leaving the bounds counts as a collision for the exact checker, so the bounds are an
+    // obstacle: the body keeps the safety margin from them too (widened with it on a retry).
+    // With the bounding sphere alone as the target, the soft penalty let a tilted body sit on
+    // the bounds' face, inside the verifier's sweep tolerance (max_size on Table I seeds 5027,
+    // 5264, 5311, 5793, 5946: every retry re-converged there).
+    pen.boundsMargin = (pen.clearance ? pen.clearance->boundingRadius(hi) : hi) + problem.safetyMargin;
   }
   MincoObjective objective(settings, head, tail, pieces, headJerk);
   x0 = objective.pack(ws.waypoints, ws.durations);
