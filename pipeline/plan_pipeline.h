@@ -50,7 +50,8 @@ struct PlanRunResult {
  *  front-end budget): build both plugins, refuse a front-end that does not handle the scene's
  *  moving obstacles (PlanStatus::DynamicUnsupported, FrontEnd::handlesMovingObstacles), front-end, optimizer
  * and verification attempts under the pipeline's RetryPolicy (retry k asks the optimizer for a copy with its
- * penalties raised by weight_factor^k), then the metrics with the optimizer's objective weights. */
+ * penalties raised by weight_factor^k; a pinned retry, attempt_repair.h, runs at the base weights), then the
+ * metrics with the optimizer's objective weights. */
 PlanRunResult runPlanPipeline(const PlanningProblem& problem, const PipelineConfig& pipeline,
                               const PluginRegistry& registry, const PlanRunOptions& options = {});
 

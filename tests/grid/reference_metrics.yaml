@@ -763,19 +763,19 @@ combinations:
     expect: success
     attempts: 2
     metrics:
-      duration_s: 18.847359280393768
-      energy_kj: 7.453314688753388
+      duration_s: 19.080925885401363
+      energy_kj: 7.546624447953177
       frontend_cost: 22.65310846506025
       frontend_expanded_nodes: 3788
       frontend_path_length_m: 19.65068688641353
-      max_acc: 0.8163136330960028
-      max_speed: 1.46746232022704
-      min_clearance_m: 0.1001977585541461
-      pce: 3.9676822802315588
-      rce: 0.021589823844200072
-      sorr: 0.5173256014663965
-      time_cost: 18.847359280393768
-      total_cost: 23.353956985935923
+      max_acc: 0.7931563872157278
+      max_speed: 1.451816333609378
+      min_clearance_m: 0.09954596969370473
+      pce: 4.031687167874312
+      rce: 0.01491024259483324
+      sorr: 0.5411334552569826
+      time_cost: 19.080925885401363
+      total_cost: 23.668656751127493
   ompl_lazyprmstar/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -972,19 +972,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 14.275099624755214
-      energy_kj: 5.759279504068558
+      duration_s: 14.254478764878126
+      energy_kj: 5.751062840506202
       frontend_cost: 30.369108508646473
       frontend_expanded_nodes: 20207
       frontend_path_length_m: 17.302863972826966
-      max_acc: 0.8345816480977192
-      max_speed: 1.9998911752632895
-      min_clearance_m: 0.03165825362682524
-      pce: 3.1593093887286527
+      max_acc: 0.8434425748690341
+      max_speed: 1.9991351053337951
+      min_clearance_m: 0.03272547024353909
+      pce: 3.1926935683582176
       rce: 0
-      sorr: 1.6169746278755195
-      time_cost: 14.275099624755214
-      total_cost: 19.051383641359386
+      sorr: 1.6146388538279224
+      time_cost: 14.254478764878126
+      total_cost: 19.061811187064265
   ompl_prmstar/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
@@ -1111,19 +1111,19 @@ combinations:
     expect: success
     attempts: 2
     metrics:
-      duration_s: 18.678202767892873
-      energy_kj: 7.425279555834153
+      duration_s: 18.872609080446704
+      energy_kj: 7.499054007880949
       frontend_cost: 38.056127544471295
       frontend_expanded_nodes: 2179
       frontend_path_length_m: 19.845669815171174
-      max_acc: 0.8220973055243184
-      max_speed: 1.7349786648023575
-      min_clearance_m: 0.10220101979398177
-      pce: 4.078082192278948
-      rce: 0.025673593723462854
-      sorr: 0.9495191713797692
-      time_cost: 18.678202767892873
-      total_cost: 23.731477725275052
+      max_acc: 0.8335770224949555
+      max_speed: 1.7544682623150705
+      min_clearance_m: 0.09983659017953941
+      pce: 4.051011398708697
+      rce: 0.018904285305555886
+      sorr: 0.9231760649431293
+      time_cost: 18.872609080446704
+      total_cost: 23.865700829404087
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/fixed:
     expect: success
     attempts: 1
@@ -1145,19 +1145,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.820680216102755
-      energy_kj: 7.003954363505565
+      duration_s: 17.810479859889075
+      energy_kj: 7.0000027543027725
       frontend_cost: 20.131374542709906
       frontend_expanded_nodes: 2940
       frontend_path_length_m: 20.131374542709906
-      max_acc: 0.8284684866684342
-      max_speed: 1.547029378744948
-      min_clearance_m: 0.04180925636272845
-      pce: 3.5537920558453826
+      max_acc: 0.8353589626265957
+      max_speed: 1.5492403733401094
+      min_clearance_m: 0.042608395360266546
+      pce: 3.5664817569140097
       rce: 0
       sorr: 0
-      time_cost: 17.820680216102755
-      total_cost: 21.374472271948136
+      time_cost: 17.810479859889075
+      total_cost: 21.376961616803083
   ompl_rrtconnect/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
@@ -1213,19 +1213,19 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 9.057264630940683
-      energy_kj: 3.558757378542108
+      duration_s: 9.053979424982654
+      energy_kj: 3.5574849694199084
       frontend_cost: 8.195504682192396
       frontend_expanded_nodes: 302
       frontend_path_length_m: 8.195504682192393
-      max_acc: 0.7033518270870773
-      max_speed: 1.4898239179743797
-      min_clearance_m: 0.03518431645279199
-      pce: 1.809340258462769
+      max_acc: 0.7048271661023878
+      max_speed: 1.4924157341373447
+      min_clearance_m: 0.03524202073858088
+      pce: 1.813063789203143
       rce: 0
       sorr: 0
-      time_cost: 9.057264630940683
-      total_cost: 10.866604889403451
+      time_cost: 9.053979424982654
+      total_cost: 10.867043214185797
   ompl_rrtconnect/minco_shape_adaptive/pillars/min_size:
     expect: success
     attempts: 1
@@ -1406,21 +1406,21 @@ combinations:
     attempts: 0
   ompl_sst/minco_shape_adaptive/grasp_transport/fixed:
     expect: success
-    attempts: 2
+    attempts: 1
     metrics:
-      duration_s: 22.622528073931925
-      energy_kj: 10.839947601118332
+      duration_s: 10.516806358504711
+      energy_kj: 5.040177725697284
       frontend_cost: 276.88650565346876
       frontend_expanded_nodes: 100005
       frontend_path_length_m: 13.994610483353862
-      max_acc: 0.5876462734228919
-      max_speed: 0.781361900660635
-      min_clearance_m: 0.03073688266501914
-      pce: 2.6650273197408403
+      max_acc: 0.6031905842215853
+      max_speed: 1.0001425671393371
+      min_clearance_m: 0.014642034290864542
+      pce: 2.044643882223709
       rce: 0
-      sorr: 5.6722733292001
-      time_cost: 22.622528073931925
-      total_cost: 30.959828722872864
+      sorr: 2.6369378356278657
+      time_cost: 10.516806358504711
+      total_cost: 15.198388076356286
   ompl_sst/minco_shape_adaptive/grasp_transport/max_size:
     expect: no_path
     reason: "infeasible: the wall at x = 4 closes the whole cross-section except a cross-shaped opening sized for the grasp radius (bar 2 x 0.15 + 0.08 = 0.38 m wide); the ring at r_max = 0.211 m is 0.422 m wide, so no front-end can find a path"
@@ -1452,53 +1452,53 @@ combinations:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 20.02470440609602
-      energy_kj: 8.073014384051941
+      duration_s: 20.26892287121691
+      energy_kj: 8.172006128936104
       frontend_cost: 501.9171246913752
       frontend_expanded_nodes: 100000
       frontend_path_length_m: 38.63101553887076
-      max_acc: 0.6877984274655232
-      max_speed: 1.3029447909822607
-      min_clearance_m: 0.04438281771354653
-      pce: 4.3820128205923465
+      max_acc: 0.7081374603319434
+      max_speed: 1.2971518928033021
+      min_clearance_m: 0.038723227783324196
+      pce: 4.685432599757106
       rce: 0
-      sorr: 2.2682460933027557
-      time_cost: 20.02470440609602
-      total_cost: 26.67496331999112
+      sorr: 2.2959093021169945
+      time_cost: 20.26892287121691
+      total_cost: 27.250264773091008
   ompl_sst/minco_shape_adaptive/narrow_gaps/max_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 19.900834023372102
-      energy_kj: 7.819717303236013
+      duration_s: 19.845679513198448
+      energy_kj: 7.79817311558743
       frontend_cost: 446.5825753702512
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 34.05906343370158
-      max_acc: 0.8393374329112187
-      max_speed: 1.6477370361813575
-      min_clearance_m: 0.038538736671768825
-      pce: 3.941574196716195
+      max_acc: 0.8506733044918156
+      max_speed: 1.6387825179185964
+      min_clearance_m: 0.03675490154553186
+      pce: 3.991585801087697
       rce: 0
       sorr: 0
-      time_cost: 19.900834023372102
-      total_cost: 23.8424082200883
+      time_cost: 19.845679513198448
+      total_cost: 23.837265314286146
   ompl_sst/minco_shape_adaptive/narrow_gaps/min_size:
     expect: success
     attempts: 1
     metrics:
-      duration_s: 17.744052034086767
-      energy_kj: 7.668359736613111
+      duration_s: 17.76510454210303
+      energy_kj: 7.677488683348696
       frontend_cost: 364.91495758330524
       frontend_expanded_nodes: 100001
       frontend_path_length_m: 29.256125958927818
-      max_acc: 0.7703627888028319
-      max_speed: 1.3676995894935478
-      min_clearance_m: 0.0440780111249137
-      pce: 5.069545662740916
+      max_acc: 0.7746180852325134
+      max_speed: 1.3942854154523863
+      min_clearance_m: 0.04388061756627578
+      pce: 5.045455953605491
       rce: 0
-      sorr: 7.6522494789973
-      time_cost: 17.744052034086767
-      total_cost: 30.465847175824983
+      sorr: 7.661328523805512
+      time_cost: 17.76510454210303
+      total_cost: 30.47188901951403
   ompl_sst/minco_shape_adaptive/pillars/adaptive:
     expect: success
     attempts: 1
