@@ -89,10 +89,11 @@ TEST(BodyModelRepair, RegressionGeb079Pair16VerifiesAfterTheRefinement) {
   // The path the plan came from is free for the exact body; the first one was not.
   EXPECT_FALSE(frontEndPathContact(p, repaired.record.frontend).has_value());
 
+  // Without the refinement the front-end path collides: pins from it cannot be the repair. (That
+  // run used to end `verification_failed`; since the bounds keep the safety margin, issue 13, its
+  // stiffer retry verifies as well, so only the path's contact is asserted here.)
   cfg.retry.refineCapRings = 0;
   const PlanRunResult unrepaired = runPlanPipeline(p, cfg, registry);
-  EXPECT_EQ(unrepaired.record.status, PlanStatus::VerificationFailed);
-  EXPECT_EQ(unrepaired.verification.failedCheck, "collision") << unrepaired.record.message;
   EXPECT_TRUE(frontEndPathContact(p, unrepaired.record.frontend).has_value());
 }
 
