@@ -15,6 +15,9 @@ double dotInPairs(const A& a, const B& b) {
   return (a(0) * b(0) + a(1) * b(1)) + (a(2) * b(2) + a(3) * b(3));
 }
 
+/** The MINCO system's band (upper and lower): six coefficients per piece. */
+constexpr int kMincoBand = 6;
+
 }  // namespace
 
 void BandedSystem::create(int n, int lower, int upper) {
@@ -23,26 +26,64 @@ void BandedSystem::create(int n, int lower, int upper) {
   upper_ = upper;
   width_ = lower + upper + 1;
   data_.assign(static_cast<std::size_t>(width_ * n), 0.0);
+  first_.clear();
+  last_.clear();
 }
 
 void BandedSystem::reset() {
   std::fill(data_.begin(), data_.end(), 0.0);
 }
 
+void BandedSystem::analyze() {
+  // Symbolic elimination on the envelope: row i's entries after the factorisation lie in
+  // columns first_[i] .. last_[i] (every fill-in stays inside, as in any profile LU).
+  first_.assign(static_cast<std::size_t>(n_), 0);
+  last_.assign(static_cast<std::size_t>(n_), 0);
+  for (int i = 0; i < n_; ++i) {
+    int lo = i, hi = i;
+    for (int j = std::max(0, i - lower_); j <= std::min(n_ - 1, i + upper_); ++j)
+      if ((*this)(i, j) != 0.0) {
+        lo = std::min(lo, j);
+        hi = std::max(hi, j);
+      }
+    first_[i] = lo;
+    last_[i] = hi;
+  }
+  for (int k = 0; k < n_; ++k)
+    for (int i = k + 1; i <= std::min(k + lower_, n_ - 1); ++i)
+      if (first_[i] <= k) last_[i] = std::max(last_[i], last_[k]);
+}
+
 void BandedSystem::factorize() {
+  factorizeAndForward(nullptr);
+}
+
+void BandedSystem::factorizeAndForward(MincoCoefficients* b) {
+  if (first_.empty()) analyze();
+  // The same operations per entry in the same order as the dense-band elimination (each entry
+  // gets its updates for k ascending); the envelope only skips updates by exact zeros, so the
+  // bits are those of the full-band loop. Divisions, not multiplications by a reciprocal: a
+  // reciprocal pivot moves rounding, and the plans' retry decisions follow it chaotically.
   for (int k = 0; k < n_; ++k) {
     const int iEnd = std::min(k + lower_, n_ - 1);
-    const int jEnd = std::min(k + upper_, n_ - 1);
-    // Divisions, not multiplications by a reciprocal: the same bits as before the layout change
-    // (a reciprocal pivot moves rounding, and the plans' retry decisions follow it chaotically).
+    const int len = last_[k] - k;
     const double pivot = (*this)(k, k);
     const double* rowK = &data_[static_cast<std::size_t>(index(k, k))];
     for (int i = k + 1; i <= iEnd; ++i) {
+      if (first_[i] > k) continue;
       double& lik = (*this)(i, k);
       if (lik == 0.0) continue;
       lik /= pivot;
       double* rowI = &data_[static_cast<std::size_t>(index(i, k))];
-      for (int j = 1; j <= jEnd - k; ++j) rowI[j] -= lik * rowK[j];
+      if (upper_ == kMincoBand) {
+        // Fixed length (the band's): unrolled into packed operations. Past the envelope rowK
+        // holds zeros, so the extra updates leave every entry's value as it was.
+        for (int j = 1; j <= kMincoBand; ++j) rowI[j] -= lik * rowK[j];
+      } else {
+        for (int j = 1; j <= len; ++j) rowI[j] -= lik * rowK[j];
+      }
+      // Forward substitution of the right-hand side fused in: row k of b is final here.
+      if (b != nullptr) b->row(i) -= lik * b->row(k);
     }
   }
 }
@@ -51,36 +92,48 @@ void BandedSystem::solve(MincoCoefficients& b) const {
   for (int j = 0; j < n_; ++j) {
     const int iEnd = std::min(j + lower_, n_ - 1);
     for (int i = j + 1; i <= iEnd; ++i) {
+      if (first_[i] > j) continue;
       const double l = (*this)(i, j);
       if (l != 0.0) b.row(i) -= l * b.row(j);
     }
   }
-  for (int j = n_ - 1; j >= 0; --j) {
-    b.row(j) /= (*this)(j, j);
-    const int iBegin = std::max(0, j - upper_);
-    for (int i = iBegin; i < j; ++i) {
-      const double u = (*this)(i, j);
-      if (u != 0.0) b.row(i) -= u * b.row(j);
+  backSubstitute(b);
+}
+
+void BandedSystem::backSubstitute(MincoCoefficients& b) const {
+  // Row by row with the sum kept in registers; entry i still receives its updates for j
+  // descending, as in the column-by-column loop, so the bits are the same.
+  for (int i = n_ - 1; i >= 0; --i) {
+    const double* rowU = &data_[static_cast<std::size_t>(index(i, i))];
+    Eigen::RowVector4d x = b.row(i);
+    for (int j = last_[i]; j > i; --j) {
+      const double u = rowU[j - i];
+      if (u != 0.0) x -= u * b.row(j);
     }
+    b.row(i) = x / rowU[0];
   }
 }
 
 void BandedSystem::solveAdjoint(MincoCoefficients& b) const {
-  // A^T = U^T L^T: forward with U^T, then backward with L^T (unit diagonal).
-  for (int j = 0; j < n_; ++j) {
-    b.row(j) /= (*this)(j, j);
-    const int iEnd = std::min(j + upper_, n_ - 1);
-    for (int i = j + 1; i <= iEnd; ++i) {
+  // A^T = U^T L^T: forward with U^T, then backward with L^T (unit diagonal). Row by row as in
+  // backSubstitute; each entry's updates come in the order of the column-by-column loops.
+  for (int i = 0; i < n_; ++i) {
+    Eigen::RowVector4d x = b.row(i);
+    for (int j = std::max(0, i - upper_); j < i; ++j) {
+      if (last_[j] < i) continue;
       const double u = (*this)(j, i);
-      if (u != 0.0) b.row(i) -= u * b.row(j);
+      if (u != 0.0) x -= u * b.row(j);
     }
+    b.row(i) = x / (*this)(i, i);
   }
-  for (int j = n_ - 1; j >= 0; --j) {
-    const int iBegin = std::max(0, j - lower_);
-    for (int i = iBegin; i < j; ++i) {
+  for (int i = n_ - 1; i >= 0; --i) {
+    Eigen::RowVector4d x = b.row(i);
+    for (int j = std::min(i + lower_, n_ - 1); j > i; --j) {
+      if (first_[j] > i) continue;
       const double l = (*this)(j, i);
-      if (l != 0.0) b.row(i) -= l * b.row(j);
+      if (l != 0.0) x -= l * b.row(j);
     }
+    b.row(i) = x;
   }
 }
 
@@ -89,13 +142,22 @@ void Minco4::setConditions(const BoundaryState& head, const BoundaryState& tail,
   pieces_ = pieces;
   head_ = head;
   tail_ = tail;
-  system_.create(6 * pieces, 6, 6);
-  rhs_.setZero(6 * pieces, 4);
+  system_.create(6 * pieces, kMincoBand, kMincoBand);
   coeffs_.setZero(6 * pieces, 4);
   adjoint_.setZero(6 * pieces, 4);
   durations_.setOnes(pieces);
   headJerkFixed_ = false;
   headJerk_.setZero();
+  analyzeSystem();
+}
+
+void Minco4::analyzeSystem() {
+  // Unit durations make every entry of the pattern non-zero, so the envelope is the
+  // structure's (no numeric cancellation can hide an entry).
+  durations_.setOnes(pieces_);
+  system_.reset();
+  fillSystem();
+  system_.analyze();
 }
 
 void Minco4::setConditions(const BoundaryState& head, const Eigen::RowVector4d& headJerk,
@@ -104,6 +166,7 @@ void Minco4::setConditions(const BoundaryState& head, const Eigen::RowVector4d& 
   setConditions(head, tail, pieces);
   headJerkFixed_ = true;
   headJerk_ = headJerk;
+  analyzeSystem();
 }
 
 void Minco4::fillJerkSnapRows(int i, double t1, double t2) {
@@ -114,7 +177,6 @@ void Minco4::fillJerkSnapRows(int i, double t1, double t2) {
     // continuity at this joint. The first block's pivots are then 6, 24 T_0, -1.5 T_0^5, -1, -1,
     // -2 (by hand; test_minco.cpp checks the solve against a dense one).
     A(3, 3) = 6.0;
-    rhs_.row(3) = headJerk_;
     A(4, 3) = 6.0;
     A(4, 4) = 24.0 * t1;
     A(4, 5) = 60.0 * t2;
@@ -135,12 +197,22 @@ void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::Vecto
   assert(waypoints.cols() == pieces_ - 1 && durations.size() == pieces_);
   durations_ = durations;
   system_.reset();
-  rhs_.setZero();
+  fillSystem();
+  // The right-hand side is solved in place in coeffs_.
+  coeffs_.setZero();
+  coeffs_.topRows<3>() = head_;
+  if (headJerkFixed_) coeffs_.row(3) = headJerk_;
+  for (int i = 0; i < pieces_ - 1; ++i) coeffs_.row(6 * i + 5) = waypoints.col(i).transpose();
+  coeffs_.bottomRows<3>() = tail_;
+  system_.factorizeAndForward(&coeffs_);
+  system_.backSubstitute(coeffs_);
+}
+
+void Minco4::fillSystem() {
   BandedSystem& A = system_;
   A(0, 0) = 1.0;
   A(1, 1) = 1.0;
   A(2, 2) = 2.0;
-  rhs_.topRows<3>() = head_;
   for (int i = 0; i < pieces_ - 1; ++i) {
     const double t1 = durations_(i), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
     const int b = 6 * i;
@@ -171,7 +243,6 @@ void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::Vecto
     A(b + 8, b + 4) = 12.0 * t2;
     A(b + 8, b + 5) = 20.0 * t3;
     A(b + 8, b + 8) = -2.0;
-    rhs_.row(b + 5) = waypoints.col(i).transpose();
   }
   const int last = pieces_ - 1, b = 6 * last;
   const double t1 = durations_(last), t2 = t1 * t1, t3 = t2 * t1, t4 = t2 * t2, t5 = t4 * t1;
@@ -190,10 +261,6 @@ void Minco4::setParameters(const Eigen::Matrix4Xd& waypoints, const Eigen::Vecto
   A(b + 5, b + 3) = 6.0 * t1;
   A(b + 5, b + 4) = 12.0 * t2;
   A(b + 5, b + 5) = 20.0 * t3;
-  rhs_.bottomRows<3>() = tail_;
-  system_.factorize();
-  coeffs_ = rhs_;
-  system_.solve(coeffs_);
 }
 
 Eigen::Vector4d Minco4::energyPerColumn() const {

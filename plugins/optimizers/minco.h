@@ -25,8 +25,17 @@ class BandedSystem {
   /** Entry (i, j); |i - j| must lie within the band. */
   double& operator()(int i, int j) { return data_[index(i, j)]; }
   double operator()(int i, int j) const { return data_[index(i, j)]; }
+  /** Fixes the sparsity envelope from the current non-zero entries (per row the first and the
+   *  last column after fill-in); factorize() calls it if nothing was analysed since create().
+   *  Entries written later must lie inside this envelope. */
+  void analyze();
   /** LU factorisation in place. */
   void factorize();
+  /** LU factorisation in place with the forward substitution L y = B of one right-hand side
+   *  done in the same pass; backSubstitute then finishes the solve. */
+  void factorizeAndForward(MincoCoefficients* b);
+  /** Solves U X = Y in place (after factorizeAndForward). */
+  void backSubstitute(MincoCoefficients& b) const;
   /** Solves A X = B in place (after factorize). */
   void solve(MincoCoefficients& b) const;
   /** Solves A^T X = B in place (after factorize). */
@@ -38,6 +47,7 @@ class BandedSystem {
   int index(int i, int j) const { return i * width_ + (j - i + lower_); }
   int n_ = 0, lower_ = 0, upper_ = 0, width_ = 0;
   std::vector<double> data_;
+  std::vector<int> first_, last_;  // envelope per row (analyze)
 };
 
 /** Minimum-jerk piecewise quintic in 4-D with fixed boundary states. Optionally the head jerk
@@ -95,13 +105,17 @@ class Minco4 {
   /** Rows 6 i + 3, 6 i + 4: jerk and snap continuity at joint i, or for i = 0 with a fixed
    *  head jerk the head jerk and the jerk continuity. */
   void fillJerkSnapRows(int i, double t1, double t2);
+  /** Writes the system matrix for durations_ (into a zeroed band). */
+  void fillSystem();
+  /** Fixes the band's envelope for the current piece count and head conditions. */
+  void analyzeSystem();
   int pieces_ = 0;
   bool headJerkFixed_ = false;
   Eigen::RowVector4d headJerk_ = Eigen::RowVector4d::Zero();
   BoundaryState head_ = BoundaryState::Zero(), tail_ = BoundaryState::Zero();
   Eigen::VectorXd durations_;
   BandedSystem system_;
-  MincoCoefficients rhs_, coeffs_, adjoint_;
+  MincoCoefficients coeffs_, adjoint_;
 };
 
 }  // namespace morphplan
