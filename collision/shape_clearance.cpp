@@ -66,6 +66,20 @@ double ShapeClearance::clearance(const Eigen::Vector3d& p, double r) const {
   if (bound > skipMargin_) return bound;
   const LevelBound levels = levelBoundAt(p, r);
   if (levels.value > skipMargin_) return levels.value;
+  return sampledMinimum(p, r, -std::numeric_limits<double>::infinity());
+}
+
+bool ShapeClearance::clearAbove(const Eigen::Vector3d& p, double r, double threshold) const {
+  // Both bounds hold for every sample point (file comment), so one at or above the threshold
+  // decides "clear" as the exact minimum would; in the exact loop the first point below it
+  // decides "not clear". The same answer as clearance(p, r) >= threshold for any threshold at
+  // or below skipMargin(), with fewer field queries.
+  if (lowerBound(p, r) >= threshold) return true;
+  if (levelBoundAt(p, r).value >= threshold) return true;
+  return sampledMinimum(p, r, threshold) >= threshold;
+}
+
+double ShapeClearance::sampledMinimum(const Eigen::Vector3d& p, double r, double stopBelow) const {
   // The interpolated field changes by at most the L1 distance between two points (each axis's
   // slope is a blend of neighbouring voxel differences, at most one voxel per voxel), so a point
   // within (d_ref - best) in L1 of a queried point at d_ref cannot lower the minimum: skipping it
@@ -91,8 +105,10 @@ double ShapeClearance::clearance(const Eigen::Vector3d& p, double r) const {
     }
   };
   const std::size_t nCyl = samples_.ringDirections.size();
-  for (std::size_t i = 0; i < nCyl; ++i) visit(p + r * samples_.ringDirections[i] + samples_.axialOffsets[i]);
-  for (const auto& q : samples_.payloadPoints) visit(p + q);
+  for (std::size_t i = 0; i < nCyl && !(best < stopBelow); ++i)
+    visit(p + r * samples_.ringDirections[i] + samples_.axialOffsets[i]);
+  for (std::size_t j = 0; j < samples_.payloadPoints.size() && !(best < stopBelow); ++j)
+    visit(p + samples_.payloadPoints[j]);
   return best;
 }
 

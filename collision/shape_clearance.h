@@ -57,6 +57,9 @@ class ShapeClearance {
 
   /** Clearance of the upright body at p with radius r. */
   double clearance(const Eigen::Vector3d& p, double r) const;
+  /** Whether clearance(p, r) >= threshold, for threshold <= skipMargin() (the same answer),
+   *  stopping at the first sample point below it. */
+  bool clearAbove(const Eigen::Vector3d& p, double r, double threshold) const;
   /** Clearance at attitude R, with gradients. */
   ClearanceResult evaluate(const Eigen::Vector3d& p, double r, const Eigen::Matrix3d& R) const;
   /** Every sample point's signed distance minus `margin`, summed through `penalty` — lets the
@@ -105,6 +108,9 @@ class ShapeClearance {
     double dRadius = 0.0;
   };
   LevelBound levelBoundAt(const Eigen::Vector3d& p, double r) const;
+  /** Minimum over the upright body's sample points, exact unless it falls below stopBelow
+   *  (then some value below stopBelow). */
+  double sampledMinimum(const Eigen::Vector3d& p, double r, double stopBelow) const;
 };
 
 /** Shared ownership. */

@@ -35,6 +35,11 @@ double AStarMotionChecker::stateClearance(const Vec4& s) const {
   return sweep_.clearance(s.head<3>(), s[3]);
 }
 
+bool AStarMotionChecker::stateFree(const Vec4& s) const {
+  return extent_.inside(bounds_, s.head<3>(), s[3]) &&
+         sweep_.clearAbove(s.head<3>(), s[3], problem_.safetyMargin);
+}
+
 double AStarMotionChecker::exactStateClearance(const Eigen::Vector3d& p, double r) const {
   if (!extent_.inside(bounds_, p, r)) return -1e9;
   return exact_.clearance(p, r);

@@ -18,6 +18,8 @@ class AStarMotionChecker {
   AStarMotionChecker(const PlanningProblem& problem, int checkNum);
   /** Clearance of the state s = (x, y, z, r), m; -1e9 when the body leaves the bounds. */
   double stateClearance(const Eigen::Vector4d& s) const;
+  /** Whether stateClearance(s) >= the safety margin (the same answer, fewer field queries). */
+  bool stateFree(const Eigen::Vector4d& s) const;
   /** The same with the problem's exact clearance (no skip margin: passage centring), m. */
   double exactStateClearance(const Eigen::Vector3d& p, double r) const;
   /** True when the primitive x(t) = p0 + v0 t + u t^2 / 2, t in [0, tau], ending with velocity

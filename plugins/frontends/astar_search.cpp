@@ -311,7 +311,7 @@ bool AStarSearch::tryPrimitive(int cur, const AStarNode& node, const Vec4& u, do
   double endClr = -1.0;
   if (cfg_.lazyCollision) {
     // Lazy: only the end state now (one clearance evaluation); the sweep on expansion.
-    if (!(checker_.stateClearance(p1) >= pb_.safetyMargin)) return true;
+    if (!checker_.stateFree(p1)) return true;
   } else if (!checker_.primitiveFree(node.p, node.v, u, tau, v1, clearanceOf(cur), endClr)) {
     return true;
   }

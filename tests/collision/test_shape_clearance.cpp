@@ -258,5 +258,37 @@ TEST_F(ShapeClearanceTest, EarlyExitIsALowerBoundAndExactNearObstacles) {
   EXPECT_GT(evaluated, 200);
 }
 
+// clearAbove() answers "clearance >= threshold" with the bounds and an early stop; its answer
+// must be the plain minimum's over every sample point, for thresholds at and below the skip
+// margin, near walls, inside obstacles and at the grid's edge, with and without payload.
+TEST_F(ShapeClearanceTest, ClearAboveAgreesWithThePlainMinimum) {
+  std::mt19937 rng(33);
+  std::uniform_real_distribution<double> ux(-0.3, 4.3), uz(-0.3, 2.3), ur(0.131, 0.211);
+  for (const bool payload : {false, true}) {
+    BodyShape shape;
+    if (payload) shape.payload = Payload{};
+    ShapeClearance c(field_, shape);
+    c.setSkipMargin(0.1);  // the A*'s sweeps: margin + 0.05
+    const BodySamples& s = c.samples();
+    int clear = 0, blocked = 0;
+    for (int k = 0; k < 4000; ++k) {
+      const Eigen::Vector3d p(ux(rng), ux(rng), uz(rng));
+      const double r = ur(rng);
+      double manual = kInf;
+      for (std::size_t i = 0; i < s.ringDirections.size(); ++i)
+        manual = std::min(manual, c.field().distance(p + s.cylinderPoint(i, r)));
+      for (const Eigen::Vector3d& q : s.payloadPoints) manual = std::min(manual, c.field().distance(p + q));
+      for (const double threshold : {0.1, 0.05, 0.0}) {
+        ASSERT_EQ(c.clearAbove(p, r, threshold), manual >= threshold)
+            << "payload " << payload << " at " << p.transpose() << " r " << r << " threshold " << threshold;
+        ASSERT_EQ(c.clearAbove(p, r, threshold), c.clearance(p, r) >= threshold);
+      }
+      (manual >= 0.05 ? clear : blocked) += 1;
+    }
+    EXPECT_GT(clear, 400);
+    EXPECT_GT(blocked, 400);
+  }
+}
+
 }  // namespace
 }  // namespace morphplan
