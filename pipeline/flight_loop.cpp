@@ -26,6 +26,7 @@ struct Active {
   double t0 = 0.0;
   std::string kind;     // "hold", "plan", "safe_stop"
   SafeStopResult stop;  // plans only: the stop branching off one period after t0
+  YawProfile yaw;       // the heading along it (same clock): planned at its commit
 };
 
 /** A one-piece trajectory resting at p with radius r (the hover before the first plan). */
@@ -71,6 +72,7 @@ class FlightRun {
   void replan(long k, double t);
   void commitFailure(long kc, double tc, const Active& base, const StitchState& start);
   void commit(long k);
+  void rescan(double t);
   void logRow(double t, const ControllerInput& in);
   void event(const std::string& name) { events_ += (events_.empty() ? "" : ";") + name; }
   StitchState stateOf(const Active& a, double t) const;
@@ -113,6 +115,10 @@ class FlightRun {
   std::size_t guideOccupied_ = 0;
   /** Replans in a row that found no local goal ahead. */
   int stalls_ = 0;
+  /** The heading schedule is on (see FlightOptions::lookWhereYouGo); what to look at when slow
+   *  (the first point of the guide not known free, else the local goal), from the last replan. */
+  bool heading_ = false;
+  std::optional<Eigen::Vector3d> lookAt_;
   std::vector<double> latencies_, mapUpdates_;
   FlightSummary summary_;
 };
@@ -209,16 +215,23 @@ void FlightRun::setUpSimulator() {
   Eigen::Vector4d w;
   w << mp.mass * kGravity, Eigen::Vector3d::Zero();
   sim_->reset(s0, startRadius_, H.inverse() * w);
-  active_ = Active{restAt(start_, startRadius_), 0.0, "hold", {}};
+  active_ = Active{restAt(start_, startRadius_), 0.0, "hold", {}, YawProfile(options_.yaw)};
   const Params params = options_.controllerParams && options_.controllerParams.IsMap()
                             ? Params(options_.controllerParams, "--controller " + options_.controllerType)
                             : Params("--controller " + options_.controllerType);
   controller_ = registry_.makeController(options_.controllerType, params);
   controller_->reset(robot_, sim_->controllerPayload(), active_.trajectory);
+  // A controller that cannot follow a heading flies at yaw 0: then the loop holds 0 as well.
+  const bool follows = controller_->setYawProfile(active_.yaw);
+  if (!follows) options_.yaw = 0.0, active_.yaw = YawProfile(0.0);
+  std::optional<Payload> payload;
+  if (pipeline_.usePayload) payload = pipeline_.payload ? pipeline_.payload : Payload{};
+  heading_ = options_.lookWhereYouGo && follows && yawSymmetricBody(payload);
   const double period = controller_->period();
   if (!(period > 0.0)) throw InputError("--controller", "non-positive control period");
   substeps_ = std::max(1L, std::lround(period / options_.simDt));
   if (log_) log_->committed.push_back({commitCount_++, 0.0, active_.kind, active_.trajectory, 0.0});
+  if (log_) log_->headings.push_back({0.0, 0.0, active_.yaw});
 }
 
 StitchState FlightRun::stateOf(const Active& a, double t) const {
@@ -332,7 +345,7 @@ bool FlightRun::remainingUnsafe(const Active& a, double t) const {
     const Eigen::Vector4d s = a.trajectory.evaluate(u, 0);
     pose.position = s.head<3>();
     pose.radius = s(3);
-    pose.rotation = attitudeFromAcceleration(a.trajectory.evaluate(u, 2).head<3>(), options_.yaw);
+    pose.rotation = attitudeFromAcceleration(a.trajectory.evaluate(u, 2).head<3>(), a.yaw.at(u).yaw);
     poses.push_back(pose);
   }
   return !map_->checker()->checkSequence(poses).collisionFree;
@@ -372,6 +385,8 @@ void FlightRun::replan(long k, double t) {
       if (plain) local = plain;
     }
     if (!local) local = backOff(start.p, knownFree, fitsWith(margin + options_.localGoalStandoffM));
+    lookAt_ = firstNotKnownFree(*path, options_.horizonM, knownFree);
+    if (!lookAt_ && local) lookAt_ = local->position;
     if (!local)
       why = "no_local_goal";
     else if ((local->position - start.p).norm() < 0.05 && start.v.norm() < 0.05)
@@ -386,7 +401,8 @@ void FlightRun::replan(long k, double t) {
                                            options_.seed + static_cast<std::uint64_t>(summary_.replans));
     latencies_.push_back(result.latencyS);
     if (result.success) {
-      pending_ = Active{std::move(result.trajectory), tc, "plan", std::move(result.safeStop)};
+      pending_ = Active{std::move(result.trajectory), tc, "plan", std::move(result.safeStop),
+                        YawProfile(options_.yaw)};
       pendingStep_ = kc;
       lastSuccessT_ = t;
       return;
@@ -398,13 +414,27 @@ void FlightRun::replan(long k, double t) {
   commitFailure(kc, tc, base, start);
 }
 
+// Stopping or at rest without a new plan: the position reference stays, the heading turns
+// anew toward what the guide needs seen (or scans), so the camera reveals more from where the
+// robot waits instead of staring at the patch that stalled it.
+void FlightRun::rescan(double t) {
+  if (!heading_) return;
+  const double u = t - active_.t0;
+  active_.yaw = planHeading(active_.trajectory, active_.yaw.at(u), u, lookAt_, options_.heading);
+  controller_->setYawProfile(active_.yaw);
+  if (log_) log_->headings.push_back({t, active_.t0, active_.yaw});
+}
+
 void FlightRun::commitFailure(long kc, double tc, const Active& base, const StitchState& start) {
-  if (base.kind != "plan") return;  // already stopping or at rest: keep following it
+  if (base.kind != "plan") {  // already stopping or at rest: keep following it
+    rescan(kc * options_.simDt - periodSteps_ * options_.simDt);
+    return;
+  }
   SafeStopResult stop;
   double t0 = tc;
   // The stop prepared with the plan, when it branches off right here and is still safe.
   if (base.stop.verified && std::abs(base.t0 + periodSteps_ * options_.simDt - tc) < 1e-9 &&
-      !remainingUnsafe(Active{base.stop.trajectory, tc, "safe_stop", {}}, tc)) {
+      !remainingUnsafe(Active{base.stop.trajectory, tc, "safe_stop", {}, YawProfile(options_.yaw)}, tc)) {
     stop = base.stop;
   } else {
     stop = replanner_->stopFrom(*map_, start);
@@ -417,7 +447,7 @@ void FlightRun::commitFailure(long kc, double tc, const Active& base, const Stit
     kc = std::lround(t0 / options_.simDt);
     if (kc * options_.simDt <= tc - periodSteps_ * options_.simDt) return;  // its branch point has passed
   }
-  pending_ = Active{stop.trajectory, t0, "safe_stop", {}};
+  pending_ = Active{stop.trajectory, t0, "safe_stop", {}, YawProfile(options_.yaw)};
   pendingStep_ = kc;
 }
 
@@ -425,7 +455,10 @@ void FlightRun::commit(long k) {
   const double t = k * options_.simDt;
   const double jump = stitchDiscontinuity(active_.trajectory, t - active_.t0, pending_->trajectory);
   summary_.maxStitchDiscontinuity = std::max(summary_.maxStitchDiscontinuity, jump);
+  const YawState yaw = active_.yaw.at(t - active_.t0);
   active_ = std::move(*pending_);
+  active_.yaw = heading_ ? planHeading(active_.trajectory, yaw, 0.0, lookAt_, options_.heading)
+                         : YawProfile(options_.yaw);
   pending_.reset();
   pendingStep_ = -1;
   if (active_.kind == "safe_stop") {
@@ -436,6 +469,8 @@ void FlightRun::commit(long k) {
   }
   if (!controller_->replaceReference(active_.trajectory))
     controller_->reset(robot_, sim_->controllerPayload(), active_.trajectory);
+  controller_->setYawProfile(active_.yaw);
+  if (log_) log_->headings.push_back({t, active_.t0, active_.yaw});
   if (log_) log_->committed.push_back({commitCount_++, active_.t0, active_.kind, active_.trajectory, jump});
 }
 
@@ -458,6 +493,7 @@ void FlightRun::logRow(double t, const ControllerInput& in) {
   row.vRef = u <= active_.trajectory.duration() ? Eigen::Vector3d(active_.trajectory.evaluate(u, 1).head<3>())
                                                 : Eigen::Vector3d::Zero();
   row.rRef = ref(3);
+  row.yawRef = active_.yaw.at(u).yaw;
   row.events = std::move(events_);
   events_.clear();
   log_->rows.push_back(std::move(row));

@@ -12,6 +12,7 @@
 #include "core/robot_model.h"
 #include "core/scene.h"
 #include "pipeline/fly_log.h"
+#include "pipeline/heading.h"
 #include "pipeline/pipeline_config.h"
 #include "pipeline/sensed_obstacles.h"
 #include "pipeline/truth_monitor.h"
@@ -69,8 +70,14 @@ struct FlightOptions {
    *  from where the robot stands (e.g. above the top of the field of view) and routes elsewhere. */
   int frontierDropAfterReplans = 5;
   double frontierDropRadiusM = 0.3;
-  /** Yaw held by the references, rad. */
+  /** Yaw at take-off (and held throughout without the heading schedule), rad. */
   double yaw = 0.0;
+  /** The heading schedule ("look where you go", pipeline/heading.h): the yaw of every commit
+   *  turns toward where the robot goes, or scans when slow with nothing to look at. Used only
+   *  for a yaw-symmetric body (yawSymmetricBody) and a controller that follows a heading;
+   *  otherwise the yaw stays `yaw`. */
+  bool lookWhereYouGo = true;
+  HeadingOptions heading;
   /** Moving obstacles (issue 17): sensed or known motion, prediction inflation. */
   SensedObstacleOptions movingObstacles;
 };

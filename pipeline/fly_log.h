@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/trajectory.h"
+#include "core/yaw_profile.h"
 
 namespace morphplan {
 
@@ -24,6 +25,8 @@ struct FlightLogRow {
   double r = 0.0;
   Eigen::Vector3d pRef = Eigen::Vector3d::Zero(), vRef = Eigen::Vector3d::Zero();
   double rRef = 0.0;
+  /** Reference yaw, rad (in memory only: not a log.csv column). */
+  double yawRef = 0.0;
   /** Events since the previous row, ';'-separated (replan, commit, replan_failed, unsafe,
    *  safe_stop, collision, goal_reached, ...); empty when none. */
   std::string events;
@@ -43,6 +46,13 @@ struct CommittedTrajectory {
   double discontinuity = 0.0;
 };
 
+/** A new heading reference (at a commit, or a rescan at rest); in memory only. */
+struct HeadingChange {
+  /** Simulated time of the switch, s, and where the profile's clock (its trajectory's) starts. */
+  double timeS = 0.0, clockOffsetS = 0.0;
+  YawProfile yaw;
+};
+
 /** The voxels one scan revealed as occupied. */
 struct MapReveal {
   double timeS = 0.0;
@@ -54,6 +64,7 @@ struct FlightLog {
   std::vector<FlightLogRow> rows;
   std::vector<CommittedTrajectory> committed;
   std::vector<MapReveal> reveals;
+  std::vector<HeadingChange> headings;
 };
 
 /** log.csv: t, p, v, q (w, x, y, z), r, reference p, v, r, events. */

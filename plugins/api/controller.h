@@ -10,6 +10,7 @@
 #include "core/robot_model.h"
 #include "core/trajectory.h"
 #include "core/vehicle_state.h"
+#include "core/yaw_profile.h"
 
 namespace morphplan {
 
@@ -29,6 +30,13 @@ class Controller {
    *  when the controller cannot; the caller then calls reset(). */
   virtual bool replaceReference(const PiecewiseTrajectory& reference) {
     (void)reference;
+    return false;
+  }
+  /** Sets the heading along the present reference (on its clock) until the next reset() or
+   *  replaceReference(), which go back to yaw 0. Returns false when the controller cannot
+   *  follow a heading; the caller must then fly at yaw 0. */
+  virtual bool setYawProfile(const YawProfile& yaw) {
+    (void)yaw;
     return false;
   }
   /** Estimated external force, N (zero for controllers without an estimator). */

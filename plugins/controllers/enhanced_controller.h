@@ -41,6 +41,10 @@ class EnhancedController : public Controller {
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   /** Swaps the reference, keeping the filters, the force estimate and the NMPC warm start. */
   bool replaceReference(const PiecewiseTrajectory& reference) override;
+  bool setYawProfile(const YawProfile& yaw) override {
+    core_.setYawProfile(yaw);
+    return true;
+  }
   double period() const override { return 1.0 / settings_.nmpc.rateHz; }
   Eigen::Vector3d externalForceEstimate() const override { return force_; }
   /** Last INDI torque command, N m. */

@@ -9,12 +9,17 @@ namespace morphplan {
 FlatReference::FlatReference(PiecewiseTrajectory trajectory, double yaw)
     : trajectory_(std::move(trajectory)), yaw_(yaw) {}
 
+FlatReference::FlatReference(PiecewiseTrajectory trajectory, YawProfile yaw)
+    : trajectory_(std::move(trajectory)), yaw_(std::move(yaw)) {}
+
 Eigen::Vector3d FlatReference::rates(double t) const {
-  if (t > trajectory_.duration()) return Eigen::Vector3d::Zero();
-  t = std::clamp(t, 0.0, trajectory_.duration());
-  const Eigen::Vector3d a = trajectory_.evaluate(t, 2).head<3>();
-  const Eigen::Vector3d j = trajectory_.evaluate(t, 3).head<3>();
-  return bodyRatesFromJerk(a, j, yaw_, 0.0);
+  const YawState y = yaw_.at(t);
+  if (t > trajectory_.duration())
+    return bodyRatesFromJerk(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), y.yaw, y.rate);
+  const double tc = std::clamp(t, 0.0, trajectory_.duration());
+  const Eigen::Vector3d a = trajectory_.evaluate(tc, 2).head<3>();
+  const Eigen::Vector3d j = trajectory_.evaluate(tc, 3).head<3>();
+  return bodyRatesFromJerk(a, j, y.yaw, y.rate);
 }
 
 ReferencePoint FlatReference::at(double t) const {
@@ -35,14 +40,14 @@ ReferencePoint FlatReference::at(double t) const {
     ref.a = s2.head<3>();
     ref.jerk = s3.head<3>();
   }
-  ref.R = attitudeFromAcceleration(ref.a, yaw_);
+  const YawState y = yaw_.at(t);
+  ref.R = attitudeFromAcceleration(ref.a, y.yaw);
   ref.q = Eigen::Quaterniond(ref.R).normalized();
-  if (!after) {
-    ref.omega = bodyRatesFromJerk(ref.a, ref.jerk, yaw_, 0.0);
-    const double h = 1e-3;
-    const double lo = std::max(0.0, tc - h), hi = std::min(T, tc + h);
-    if (hi > lo) ref.omegaDot = (rates(hi) - rates(lo)) / (hi - lo);
-  }
+  // After the end the position rests but the heading may still turn (a scan from rest).
+  ref.omega = bodyRatesFromJerk(ref.a, ref.jerk, y.yaw, y.rate);
+  const double h = 1e-3;
+  const double lo = after ? t - h : std::max(0.0, tc - h), hi = after ? t + h : std::min(T, tc + h);
+  if (hi > lo) ref.omegaDot = (rates(hi) - rates(lo)) / (hi - lo);
   return ref;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/trajectory.h"
+#include "core/yaw_profile.h"
 
 namespace morphplan {
 
@@ -26,6 +27,9 @@ class FlatReference {
  public:
   FlatReference() = default;
   explicit FlatReference(PiecewiseTrajectory trajectory, double yaw = 0.0);
+  /** The heading along the trajectory (same clock); it may go on turning after the end, where
+   *  the position holds (a scan from rest). */
+  FlatReference(PiecewiseTrajectory trajectory, YawProfile yaw);
   /** The reference at time t. */
   ReferencePoint at(double t) const;
   /** Trajectory duration, s. */
@@ -37,7 +41,7 @@ class FlatReference {
  private:
   Eigen::Vector3d rates(double t) const;
   PiecewiseTrajectory trajectory_;
-  double yaw_ = 0.0;
+  YawProfile yaw_;
 };
 
 }  // namespace morphplan

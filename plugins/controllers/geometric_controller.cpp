@@ -49,6 +49,11 @@ bool GeometricController::replaceReference(const PiecewiseTrajectory& reference)
   return true;
 }
 
+bool GeometricController::setYawProfile(const YawProfile& yaw) {
+  reference_ = FlatReference(reference_.trajectory(), yaw);
+  return true;
+}
+
 Eigen::Vector4d GeometricController::computeThrusts(const ControllerInput& input) {
   if (!robot_) throw InputError("geometric", "computeThrusts before reset");
   const double r = robot_->clampRadius(input.radius);

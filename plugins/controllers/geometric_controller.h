@@ -32,6 +32,7 @@ class GeometricController : public Controller {
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   /** Swaps the reference; nothing else to keep. */
   bool replaceReference(const PiecewiseTrajectory& reference) override;
+  bool setYawProfile(const YawProfile& yaw) override;
   double period() const override { return 1.0 / settings_.rateHz; }
 
  private:

@@ -51,6 +51,8 @@ class NmpcCore {
              const PiecewiseTrajectory& reference);
   /** Replaces the reference only (keeps the warm start). */
   void replaceReference(const PiecewiseTrajectory& reference) { reference_ = FlatReference(reference); }
+  /** The heading along the present reference (keeps the warm start). */
+  void setYawProfile(const YawProfile& yaw) { reference_ = FlatReference(reference_.trajectory(), yaw); }
   /** Model of the robot at radius r (mass properties with the known payload, H_k, input bounds). */
   ControllerPlant plantAt(double r) const;
   /** One NMPC step from the measured state; `modelForce` is a known external force (world) held
@@ -82,6 +84,10 @@ class NmpcController : public Controller {
   Eigen::Vector4d computeThrusts(const ControllerInput& input) override;
   /** Swaps the reference, keeping the warm start (the new reference is stitched onto the old). */
   bool replaceReference(const PiecewiseTrajectory& reference) override;
+  bool setYawProfile(const YawProfile& yaw) override {
+    core_.setYawProfile(yaw);
+    return true;
+  }
   double period() const override { return 1.0 / core_.settings().rateHz; }
   const NmpcCore& core() const { return core_; }
 
