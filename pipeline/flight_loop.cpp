@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "core/errors.h"
 #include "core/flatness.h"
 #include "pipeline/global_guide.h"
+#include "pipeline/local_goal_choice.h"
 #include "pipeline/replanner.h"
 #include "pipeline/stitching.h"
 #include "sim/quadrotor_simulator.h"
@@ -78,9 +78,6 @@ class FlightRun {
   StitchState stateOf(const Active& a, double t) const;
   std::optional<std::vector<Eigen::Vector3d>> guidePath(const Eigen::Vector3d& from);
   void dropFrontier(const std::vector<Eigen::Vector3d>& path);
-  std::optional<LocalGoal> backOff(const Eigen::Vector3d& from,
-                                   const std::function<bool(const Eigen::Vector3d&)>& knownFree,
-                                   const std::function<bool(const Eigen::Vector3d&, double)>& fits) const;
   void finish(FlightSummary& s, double t);
 
   ScenePtr truth_;
@@ -261,31 +258,6 @@ std::optional<std::vector<Eigen::Vector3d>> FlightRun::guidePath(const Eigen::Ve
   return path;
 }
 
-// No point of the guide fits (the robot is too near a wall, or the guide starts in unseen
-// space): the nearest known-free point within 1 m where the body fits at r_min with the
-// stand-off, to back off to. Candidates are tried nearest first, so the costly fit test runs
-// only until the answer (deterministic: lattice order breaks ties, the sort is stable).
-std::optional<LocalGoal> FlightRun::backOff(
-    const Eigen::Vector3d& from, const std::function<bool(const Eigen::Vector3d&)>& knownFree,
-    const std::function<bool(const Eigen::Vector3d&, double)>& fits) const {
-  const double step = truth_->resolution;
-  const int k = static_cast<int>(std::lround(1.0 / step));
-  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
-  for (int dx = -k; dx <= k; ++dx)
-    for (int dy = -k; dy <= k; ++dy)
-      for (int dz = -k; dz <= k; ++dz) {
-        const Eigen::Vector3d p = from + step * Eigen::Vector3d(dx, dy, dz);
-        const double d = (p - from).norm();
-        if (d >= 0.1 && d <= 1.0) candidates.emplace_back(d, p);
-      }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [d, p] : candidates)
-    if (knownFree(p) && fits(p, replanner_->lowerRadius()))
-      return LocalGoal{p, replanner_->lowerRadius(), false};
-  return std::nullopt;
-}
-
 void FlightRun::dropFrontier(const std::vector<Eigen::Vector3d>& path) {
   stalls_ = 0;
   const auto knownFree = [&](const Eigen::Vector3d& p) {
@@ -367,24 +339,15 @@ void FlightRun::replan(long k, double t) {
   } else if (const auto path = guidePath(start.p); !path) {
     why = "no_guide_path";
   } else {
-    const double margin = pipeline_.safetyMargin;
+    LocalGoalSettings settings;
+    settings.horizonM = options_.horizonM;
+    settings.rLow = replanner_->lowerRadius();
+    settings.rHigh = replanner_->upperRadius();
+    settings.margin = pipeline_.safetyMargin;
+    settings.standoffM = options_.localGoalStandoffM;
+    settings.stepM = truth_->resolution;
+    local = chooseLocalGoal(*path, start.p, *map_, settings);
     auto knownFree = [&](const Eigen::Vector3d& p) { return map_->knowledge(p) == VoxelKnowledge::Free; };
-    auto fitsWith = [&](double m) {
-      return [&, m](const Eigen::Vector3d& p, double r) {
-        return map_->clearance()->clearance(p, r) >= m &&
-               !map_->checker()->inCollision({p, r, Eigen::Matrix3d::Identity()});
-      };
-    };
-    // A rest point that keeps a stand-off from what is not known free first: from there the
-    // camera (min range, narrow field of view) sees more than from right in front of a wall.
-    const double lo = replanner_->lowerRadius(), hi = replanner_->upperRadius();
-    local = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree,
-                          fitsWith(margin + options_.localGoalStandoffM));
-    if (!local || (local->position - start.p).norm() < 0.05) {  // no progress with it: the margin alone
-      const auto plain = pickLocalGoal(*path, options_.horizonM, lo, hi, knownFree, fitsWith(margin));
-      if (plain) local = plain;
-    }
-    if (!local) local = backOff(start.p, knownFree, fitsWith(margin + options_.localGoalStandoffM));
     lookAt_ = firstNotKnownFree(*path, options_.horizonM, knownFree);
     if (!lookAt_ && local) lookAt_ = local->position;
     if (!local)
