@@ -75,8 +75,11 @@ struct FlightOptions {
   /** The heading schedule ("look where you go", pipeline/heading.h): the yaw of every commit
    *  turns toward where the robot goes, or scans when slow with nothing to look at. Used only
    *  for a yaw-symmetric body (yawSymmetricBody) and a controller that follows a heading;
-   *  otherwise the yaw stays `yaw`. */
-  bool lookWhereYouGo = true;
+   *  otherwise the yaw stays `yaw`. Off by default: with it on, 2 of the 9 narrow_gaps flights
+   *  of docs/bench_notes/fly.md (seed 2, max_size and min_size) ended in a true collision after
+   *  the geometric controller lost attitude (tilt 35-80 deg while the reference asked < 3 m/s^2);
+   *  not diagnosed yet, so it stays opt-in. */
+  bool lookWhereYouGo = false;
   HeadingOptions heading;
   /** Moving obstacles (issue 17): sensed or known motion, prediction inflation. */
   SensedObstacleOptions movingObstacles;
