@@ -3,7 +3,7 @@
 # binary one after the other (order alternating by seed parity); scenes and field caches shared.
 set -u
 OLD=$1; NEW=$2; FIRST=$3; LAST=$4; OUT=$5
-ROOT=/work/wt/speed
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)  # the checkout whose configs/ are used
 mkdir -p "$OUT/scenes" "$OUT/cache" "$OUT/json"
 echo "start $(date -u +%FT%TZ) load $(cut -d' ' -f1-3 /proc/loadavg)" > "$OUT/log.txt"
 : > "$OUT/times.tsv"
