@@ -62,7 +62,31 @@ double prismDistance(const Eigen::Vector3d& d, const Prism& q, Eigen::Vector3d& 
 
 MovingObstacleSet::MovingObstacleSet(std::vector<DynamicObstacle> obstacles, BodyShape shape)
     : obstacles_(std::move(obstacles)), shape_(std::move(shape)) {
-  for (const DynamicObstacle& o : obstacles_) maxSpeeds_.push_back(o.maxSpeed());
+  for (const DynamicObstacle& o : obstacles_) {
+    maxSpeeds_.push_back(o.maxSpeed());
+    switch (o.shape) {
+      case DynamicObstacle::Shape::Box:
+        obstacleReachXY_.push_back(0.5 * std::hypot(o.size.x(), o.size.y()));
+        obstacleReachZ_.push_back(0.5 * o.size.z());
+        break;
+      case DynamicObstacle::Shape::Cylinder:
+        obstacleReachXY_.push_back(o.radius);
+        obstacleReachZ_.push_back(0.5 * o.height);
+        break;
+      case DynamicObstacle::Shape::Sphere:
+        obstacleReachXY_.push_back(o.radius);
+        obstacleReachZ_.push_back(o.radius);
+        break;
+    }
+  }
+  bodyReachZ_ = 0.5 * shape_.height;
+  if (shape_.payload) {
+    const Payload& pl = *shape_.payload;
+    const double xy =
+        pl.shape == Payload::Shape::Box ? 0.5 * std::hypot(pl.size.x(), pl.size.y()) : 0.5 * pl.size.x();
+    bodyReachXY_ = std::hypot(pl.offset.x(), pl.offset.y()) + xy;
+    bodyReachZ_ = std::max(bodyReachZ_, std::abs(pl.offset.z()) + 0.5 * pl.size.z());
+  }
 }
 
 double MovingObstacleSet::distanceTo(std::size_t k, const Eigen::Vector3d& c, const Eigen::Vector3d& p,
@@ -150,6 +174,31 @@ double MovingObstacleSet::clearanceLowerBound(const Eigen::Vector3d& p, double r
   for (std::size_t k = 0; k < obstacles_.size(); ++k)
     best = std::min(best, distanceTo(k, obstacles_[k].centreAt(mid), p, r, gD, gR) - maxSpeeds_[k] * half);
   return best;
+}
+
+double MovingObstacleSet::obstacleLowerBound(std::size_t k, const Eigen::Vector3d& p, double r, double t0,
+                                             double t1, double cutoff) const {
+  const double mid = 0.5 * (t0 + t1), half = 0.5 * std::abs(t1 - t0);
+  const Eigen::Vector3d c = obstacles_[k].centreAt(mid);
+  // Two shapes inside disjoint vertical cylinders are at least the larger of the cylinders'
+  // horizontal and vertical gaps apart. The 1e-9 m keeps the cheap bound below the exact one
+  // despite rounding, so the caller's comparisons come out as with the exact term.
+  const Eigen::Vector3d d = c - p;
+  const double gap =
+      std::max(std::sqrt(d.x() * d.x() + d.y() * d.y()) - (obstacleReachXY_[k] + std::max(r, bodyReachXY_)),
+               std::abs(d.z()) - (obstacleReachZ_[k] + bodyReachZ_));
+  const double cheap = gap - maxSpeeds_[k] * half - 1e-9;
+  if (gap > 0.0 && cheap >= cutoff) return cheap;
+  Eigen::Vector3d gD;
+  double gR = 0.0;
+  return distanceTo(k, c, p, r, gD, gR) - maxSpeeds_[k] * half;
+}
+
+double MovingObstacleSet::obstacleClearance(std::size_t k, const Eigen::Vector3d& p, double r,
+                                            double t) const {
+  Eigen::Vector3d gD;
+  double gR = 0.0;
+  return distanceTo(k, obstacles_[k].centreAt(t), p, r, gD, gR);
 }
 
 }  // namespace morphplan

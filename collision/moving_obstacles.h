@@ -45,6 +45,17 @@ class MovingObstacleSet {
    *  half interval. */
   double clearanceLowerBound(const Eigen::Vector3d& p, double r, double t0, double t1) const;
 
+  /** Number of obstacles. */
+  std::size_t size() const { return obstacles_.size(); }
+  /** Obstacle k's term of clearanceLowerBound (its distance at the mid time minus its maxSpeed
+   *  times the half interval), or, when a cheaper bound of it (the vertical bounding cylinders
+   *  of body and obstacle) already reaches `cutoff`, that smaller bound. So the result reaches
+   *  `cutoff` exactly when the term does, and below `cutoff` it is the term itself. */
+  double obstacleLowerBound(std::size_t k, const Eigen::Vector3d& p, double r, double t0, double t1,
+                            double cutoff) const;
+  /** Clearance of the body to obstacle k alone at time t, m (as clearance() for one obstacle). */
+  double obstacleClearance(std::size_t k, const Eigen::Vector3d& p, double r, double t) const;
+
   /** The obstacles. */
   const std::vector<DynamicObstacle>& obstacles() const { return obstacles_; }
   /** The body. */
@@ -58,6 +69,11 @@ class MovingObstacleSet {
 
   std::vector<DynamicObstacle> obstacles_;
   std::vector<double> maxSpeeds_;
+  /** Per obstacle: the horizontal radius and vertical half-extent of a vertical cylinder about
+   *  its centre that contains it, m. */
+  std::vector<double> obstacleReachXY_, obstacleReachZ_;
+  /** The same for the body about p (ring at r = 0, so the ring adds r; payload included). */
+  double bodyReachXY_ = 0.0, bodyReachZ_ = 0.0;
   BodyShape shape_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -22,23 +23,53 @@ double AStarTimeChecker::stateClearance(const Vec4& s, double t) const {
 
 bool AStarTimeChecker::threatened(const Vec4& s, double t) const {
   if (!moving_) return false;
-  return moving_->clearanceLowerBound(s.head<3>(), s[3], t, t + kThreatHorizonS) < margin_ + kThreatDistanceM;
+  // clearanceLowerBound(...) < threshold, one obstacle at a time: any term below it decides,
+  // and the cheap bound settles the far ones (obstacleLowerBound).
+  const double threshold = margin_ + kThreatDistanceM;
+  for (std::size_t k = 0; k < moving_->size(); ++k)
+    if (moving_->obstacleLowerBound(k, s.head<3>(), s[3], t, t + kThreatHorizonS, threshold) < threshold)
+      return true;
+  return false;
 }
 
 bool AStarTimeChecker::motionFree(const StateAt& state, double T, double speed, double t0) const {
   if (!moving_) return true;
+  // For each obstacle, a sub-interval's bound is no lower than its parent's (the mid state moves
+  // at most `speed`, the obstacle at most its maxSpeed per second, and by less than the half-span
+  // shrinks), so an obstacle whose bound keeps the margin on an interval is not bounded again on
+  // its sub-intervals: the same decisions as bounding every obstacle everywhere, fewer distances.
+  // One mask word: beyond 64 obstacles every one is bounded on every interval.
+  const std::size_t n = moving_->size();
+  const std::uint64_t all = n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  struct Span {
+    double a, b;
+    std::uint64_t active;
+  };
   // Depth first, earliest sub-interval first: the same motion always takes the same steps.
-  std::vector<std::pair<double, double>> stack{{0.0, std::max(T, 0.0)}};
+  std::vector<Span> stack{{0.0, std::max(T, 0.0), all}};
   while (!stack.empty()) {
-    const auto [a, b] = stack.back();
+    const Span span = stack.back();
     stack.pop_back();
-    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    const double mid = 0.5 * (span.a + span.b), half = 0.5 * (span.b - span.a);
     const Vec4 x = state(mid);
-    const double bound = moving_->clearanceLowerBound(x.head<3>(), x[3], t0 + a, t0 + b) - speed * half;
-    if (bound >= margin_) continue;
-    if (half < 0.5 * kMinStepS || moving_->clearance(x.head<3>(), x[3], t0 + mid) < margin_) return false;
-    stack.emplace_back(mid, b);
-    stack.emplace_back(a, mid);
+    const double slack = speed * half, cutoff = margin_ + slack + 1e-9;
+    std::uint64_t failing = 0;
+    bool any = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k < 64 && !(span.active >> k & 1u)) continue;
+      const double term = moving_->obstacleLowerBound(k, x.head<3>(), x[3], t0 + span.a, t0 + span.b, cutoff);
+      if (term - slack >= margin_) continue;
+      // The bound misses the margin: a collision when the interval is already at the shortest
+      // step or the mid state itself violates it; halved otherwise.
+      if (half < 0.5 * kMinStepS || moving_->obstacleClearance(k, x.head<3>(), x[3], t0 + mid) < margin_)
+        return false;
+      any = true;
+      if (k < 64) failing |= std::uint64_t{1} << k;
+    }
+    if (!any) continue;
+    const std::uint64_t keep = n > 64 ? all : failing;
+    stack.push_back({mid, span.b, keep});
+    stack.push_back({span.a, mid, keep});
   }
   return true;
 }

@@ -7,6 +7,10 @@
 //   clearance >= clearanceLowerBound(p_m, r_m, t_a, t_b) - s (dt / 2)
 // over the whole sub-interval. A sub-interval whose bound is below the margin is halved, down
 // to kMinStepS; one whose mid state itself violates the margin fails the motion at once.
+// Cost: the bound is taken per obstacle, a far one settled by the vertical bounding cylinders
+// alone (MovingObstacleSet::obstacleLowerBound), and an obstacle whose bound keeps the margin on
+// an interval is not bounded on its sub-intervals (their bounds are no lower). Both culls decide
+// as the plain bisection does (tests/frontends/test_astar_time_checker.cpp checks it).
 //
 // Admissibility: the search's cost (control effort, radius term, w_T per second) does not depend
 // on time, and the moving obstacles only remove motions; so the static OBVP heuristic (a lower
