@@ -50,6 +50,15 @@ void ConstantVelocityFilter::predictTo(double timeS) {
   time_ = timeS;
 }
 
+void ConstantVelocityFilter::mirror(int axis, double plane) {
+  x_[axis] = 2.0 * plane - x_[axis];
+  x_[3 + axis] = -x_[3 + axis];
+  // x' = S x + const with S the sign flip of both entries: P' = S P S.
+  Matrix6 S = Matrix6::Identity();
+  S(axis, axis) = S(3 + axis, 3 + axis) = -1.0;
+  P_ = S * P_ * S;
+}
+
 void ConstantVelocityFilter::update(const Eigen::Vector3d& z, double timeS) {
   predictTo(timeS);
   // H = [I 0]: the innovation covariance is the position block plus R.

@@ -27,6 +27,9 @@ class ConstantVelocityFilter {
   /** Predicts to `timeS`, then fuses the position measurement `z`. */
   void update(const Eigen::Vector3d& z, double timeS);
 
+  /** Reflects the state in the plane x[axis] = plane (a bounce off a wall): the position
+   *  mirrored, that velocity component and its covariance terms negated. */
+  void mirror(int axis, double plane);
   /** Time of the state, s. */
   double timeS() const { return time_; }
   /** Estimated position, m. */

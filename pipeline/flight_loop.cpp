@@ -151,7 +151,7 @@ FlightRun::FlightRun(ScenePtr truth, RobotModelPtr robot, const PipelineConfig& 
   if (!truth_->dynamicObstacles.empty()) {
     BodyShape shape{robot_->height(), payload};
     sensed_ = std::make_unique<SensedObstacles>(truth_->dynamicObstacles, shape, options_.movingObstacles,
-                                                sensor_ != nullptr);
+                                                sensor_ != nullptr, truth_->bounds);
     if (sensor_) sensed_->attach(*sensor_);
   }
 }

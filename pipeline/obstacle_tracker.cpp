@@ -177,6 +177,7 @@ void ObstacleTracker::associate(const std::vector<Detection>& detections, double
     }
     ObstacleTrack& t = tracks_[static_cast<std::size_t>(index)];
     taken[static_cast<std::size_t>(index)] = true;
+    reflectAtFaces(t, timeS);
     t.filter.update(d.centre, timeS);
     ++t.observations;
     if (d.label >= 0 && d.label != t.label) {
@@ -187,6 +188,32 @@ void ObstacleTracker::associate(const std::vector<Detection>& detections, double
   for (const Detection& d : fresh)
     tracks_.push_back(
         {nextId_++, d.label, shapeFor(d.label), ConstantVelocityFilter(d.centre, timeS, config_.noise), 1});
+}
+
+void ObstacleTracker::centreBox(const DynamicObstacle& shape, Eigen::Vector3d& lo,
+                                Eigen::Vector3d& hi) const {
+  Eigen::Vector3d half = Eigen::Vector3d::Constant(shape.radius);
+  if (shape.shape == DynamicObstacle::Shape::Box) half = 0.5 * shape.size;
+  if (shape.shape == DynamicObstacle::Shape::Cylinder) half.z() = 0.5 * shape.height;
+  lo = config_.boundsMin + half;
+  hi = config_.boundsMax - half;
+  constexpr double kFar = 1e6;
+  for (int k = 0; k < 3; ++k)
+    if (!(hi[k] > lo[k])) lo[k] = -kFar, hi[k] = kFar;
+}
+
+void ObstacleTracker::reflectAtFaces(ObstacleTrack& track, double timeS) const {
+  if (!config_.hasBounds) return;
+  Eigen::Vector3d lo, hi;
+  centreBox(track.shape, lo, hi);
+  // Without this the filter keeps the old velocity after a bounce and needs several scans to
+  // turn round, while its predictions run on through the wall.
+  track.filter.predictTo(timeS);
+  const Eigen::Vector3d p = track.filter.position(), v = track.filter.velocity();
+  for (int k = 0; k < 3; ++k) {
+    if (p[k] > hi[k] && v[k] > 0.0) track.filter.mirror(k, hi[k]);
+    if (p[k] < lo[k] && v[k] < 0.0) track.filter.mirror(k, lo[k]);
+  }
 }
 
 void ObstacleTracker::score(double timeS) {
@@ -233,6 +260,12 @@ std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horiz
     o.motion.kind = ObstacleMotion::Kind::ConstantVelocity;
     o.motion.velocity = t.filter.velocity();
     o.motion.start = t.filter.position() - t.filter.timeS() * o.motion.velocity;  // centre at t = 0
+    if (config_.hasBounds) {
+      // The same line folded into the centre box: Bounce folds start + velocity t, so the
+      // unfolded start at t = 0 gives the filter's centre at its own time.
+      o.motion.kind = ObstacleMotion::Kind::Bounce;
+      centreBox(t.shape, o.motion.boxMin, o.motion.boxMax);
+    }
     if (keep) predictions_.push_back({t.label, fromS, untilS, inflation, o});
     out.push_back(std::move(o));
   }

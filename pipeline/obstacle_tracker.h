@@ -5,6 +5,12 @@
 // associated to tracks (by label, else by the nearest predicted centre inside a gate) and each
 // track is a constant-velocity Kalman filter on the centre. Predictions are DynamicObstacles with
 // constant velocity whose size is inflated by a radius that grows with the prediction time.
+// With the scene bounds known (ObstacleTrackerConfig::hasBounds), a track's centre is kept in
+// the bounds shrunk by its shape: the filter is mirrored when its prediction crosses a face (a
+// bounce: without it the filter needs several scans to turn round) and predictions are Bounce
+// motions that reflect off the faces (a constant-velocity line runs on through the wall; on the
+// crossing preset that made 11-29 % of predictions wrong). This assumes every obstacle stays
+// inside the bounds; one that leaves them is predicted to come back (conservative, not exact).
 //
 // Centre estimate: the centroid of a detection's returns pushed back along the view ray (origin
 // to centroid) by the mean depth of a visible surface behind the plane through the centre: 2/3 r
@@ -55,6 +61,12 @@ struct ObstacleTrackerConfig {
   double maxObstacleSpeedMps = std::numeric_limits<double>::infinity();
   /** A track not observed for longer than this is dropped, s. */
   double dropAfterS = 1.0;
+  /** The box every obstacle stays inside (the scene bounds), if known. With it a track's
+   *  centre is kept inside the box shrunk by the shape's half extents: the filter is reflected
+   *  when its prediction crosses a face (the obstacle bounced), and predictions reflect off the
+   *  faces (Bounce motion) instead of running through them. */
+  bool hasBounds = false;
+  Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(), boundsMax = Eigen::Vector3d::Zero();
 
   /** A 0.3 m sphere. */
   static DynamicObstacle defaultUnlabelledShape();
@@ -126,6 +138,11 @@ class ObstacleTracker {
   void associate(const std::vector<Detection>& detections, double timeS);
   int nearestTrack(const Eigen::Vector3d& centre, double timeS, const std::vector<bool>& taken) const;
   void score(double timeS);
+  /** The box the centre of `shape` stays inside (config bounds shrunk by its half extents; an
+   *  axis too short for the shape gets no faces). */
+  void centreBox(const DynamicObstacle& shape, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
+  /** Moves the track's filter to timeS, reflected off the faces its prediction crossed. */
+  void reflectAtFaces(ObstacleTrack& track, double timeS) const;
 
   ObstacleTrackerConfig config_;
   std::vector<ObstacleTrack> tracks_;

@@ -15,9 +15,14 @@ namespace {
 
 /** Tracker settings: the shapes per label from the truth (the perception front-end that labels
  *  the returns is assumed to know each object's class and size, see obstacle_tracker.h). */
-ObstacleTrackerConfig trackerConfig(const std::vector<DynamicObstacle>& truth,
-                                    const SensedObstacleOptions& o) {
+ObstacleTrackerConfig trackerConfig(const std::vector<DynamicObstacle>& truth, const SensedObstacleOptions& o,
+                                    const std::optional<Bounds>& bounds) {
   ObstacleTrackerConfig c;
+  if (bounds) {
+    c.hasBounds = true;
+    c.boundsMin = bounds->min;
+    c.boundsMax = bounds->max;
+  }
   c.shapes = truth;
   c.marginM = o.inflationMarginM;
   c.inflationGrowthMps = o.inflationGrowthMps;
@@ -71,11 +76,12 @@ nlohmann::json sensedObstacleJson(const SensedObstacleReport& r) {
 }
 
 SensedObstacles::SensedObstacles(std::vector<DynamicObstacle> truth, BodyShape shape,
-                                 const SensedObstacleOptions& options, bool hasSensor)
+                                 const SensedObstacleOptions& options, bool hasSensor,
+                                 const std::optional<Bounds>& bounds)
     : truth_(std::move(truth)),
       shape_(std::move(shape)),
       options_(options),
-      tracker_(trackerConfig(truth_, options)) {
+      tracker_(trackerConfig(truth_, options, bounds)) {
   options_.validate();
   sensed_ = options_.motion == SensedObstacleOptions::Motion::Sensed ||
             (options_.motion == SensedObstacleOptions::Motion::Auto && hasSensor);

@@ -22,6 +22,7 @@
 
 #include "collision/body_shape.h"
 #include "core/dynamic_obstacle.h"
+#include "core/scene.h"
 #include "core/trajectory.h"
 #include "pipeline/obstacle_tracker.h"
 #include "pipeline/truth_monitor.h"
@@ -89,9 +90,11 @@ nlohmann::json sensedObstacleJson(const SensedObstacleReport& report);
 class SensedObstacles {
  public:
   /** @param truth the scene's moving obstacles (not empty); @param shape the body (payload
-   *  included); @param hasSensor whether the flight scans (Auto motion picks from it). */
+   *  included); @param hasSensor whether the flight scans (Auto motion picks from it);
+   *  @param bounds the scene bounds, which every obstacle stays inside: the tracker reflects its
+   *  tracks and predictions off them (ObstacleTrackerConfig::hasBounds). */
   SensedObstacles(std::vector<DynamicObstacle> truth, BodyShape shape, const SensedObstacleOptions& options,
-                  bool hasSensor);
+                  bool hasSensor, const std::optional<Bounds>& bounds = std::nullopt);
   ~SensedObstacles();
   SensedObstacles(const SensedObstacles&) = delete;
   SensedObstacles& operator=(const SensedObstacles&) = delete;

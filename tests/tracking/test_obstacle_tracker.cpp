@@ -153,6 +153,38 @@ TEST(ObstacleTracker, ABouncingObstacleCausesCountedWrongPredictions) {
   EXPECT_GT(bouncing.centreEscapes, 0u);
 }
 
+// The same bounce with the bounds known (the truth's bounce box grown by the radius: the box
+// the whole sphere stays in): the tracker reflects its filter and its predictions off them, so
+// the post-bounce path stays inside the inflated predictions about as often as a straight one.
+TEST(ObstacleTracker, KnownBoundsCoverTheBouncedPath) {
+  const auto run = [](bool bounce, bool bounds) {
+    DynamicObstacle o = movingSphere(Eigen::Vector3d(3.0, 0.0, 1.0), Eigen::Vector3d(1.5, 0.0, 0.0), 0.3);
+    o.motion.kind = ObstacleMotion::Kind::Bounce;
+    o.motion.boxMin = Eigen::Vector3d(2.5, -1.0, 0.5);
+    o.motion.boxMax = Eigen::Vector3d(bounce ? 5.0 : 50.0, 1.0, 1.5);
+    const Watcher w({o}, 11);
+    ObstacleTrackerConfig config = trackerFor({o});
+    config.hasBounds = bounds;
+    config.boundsMin = o.motion.boxMin - Eigen::Vector3d::Constant(0.3);
+    config.boundsMax = o.motion.boxMax + Eigen::Vector3d::Constant(0.3);
+    ObstacleTracker tracker(config);
+    tracker.setTruth({o});
+    const double dt = w.sensor.periodS();
+    for (int k = 0; k <= 30; ++k) {
+      tracker.update(w.scan(k * dt), k * dt);
+      tracker.predict(k * dt, 1.0);
+    }
+    return tracker.errors();
+  };
+  const PredictionErrorStats blind = run(true, false), aware = run(true, true), straight = run(false, true);
+  RecordProperty("bounds_unknown_escapes", static_cast<int>(blind.shapeEscapes));
+  RecordProperty("bounds_known_escapes", static_cast<int>(aware.shapeEscapes));
+  RecordProperty("straight_escapes", static_cast<int>(straight.shapeEscapes));
+  EXPECT_GT(blind.shapeEscapes, 10u);
+  EXPECT_LE(aware.shapeEscapes, straight.shapeEscapes + 3);
+  EXPECT_LT(10 * aware.shapeEscapes, blind.shapeEscapes);
+}
+
 TEST(ObstacleTracker, UnlabelledAndRelabelledDetectionsKeepTheirTrack) {
   const Eigen::Vector3d v(0.0, 1.0, 0.0);
   const DynamicObstacle o = movingSphere(Eigen::Vector3d(3.5, -1.5, 1.0), v, 0.4);
