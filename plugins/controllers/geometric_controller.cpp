@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/flatness.h"
+#include "plugins/controllers/thrust_allocation.h"
 
 namespace morphplan {
 
@@ -91,10 +92,7 @@ Eigen::Vector4d GeometricController::computeThrusts(const ControllerInput& input
                             J * (hat(w) * R.transpose() * Rd * wd - R.transpose() * Rd * wdDot);
   Eigen::Vector4d wrench;
   wrench << f, M;
-  Eigen::Vector4d t = H.inverse() * wrench;
-  const double lo = robot_->actuators().minRotorThrust, hi = robot_->actuators().maxRotorThrust;
-  for (int i = 0; i < 4; ++i) t(i) = std::isfinite(t(i)) ? std::clamp(t(i), lo, hi) : lo;
-  return t;
+  return allocateThrusts(H, wrench, robot_->actuators().minRotorThrust, robot_->actuators().maxRotorThrust);
 }
 
 }  // namespace morphplan
