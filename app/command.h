@@ -36,6 +36,10 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option)
 /** Parses a seed: a non-negative 64-bit integer; InputError naming `option` otherwise. */
 std::uint64_t parseSeed(const std::string& text, const std::string& option);
 
+/** Parses --heading: "fixed" (false) or "look" (true, FlightOptions::lookWhereYouGo);
+ *  InputError naming --heading otherwise. */
+bool parseHeading(const std::string& text);
+
 /** Writes `content` to `path` atomically (temp file + rename), so a failed run never leaves a
  *  partial output; InputError naming the path when it cannot be written. */
 void writeFileAtomically(const std::string& path, const std::string& content);

@@ -50,6 +50,12 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option) {
   return v;
 }
 
+bool parseHeading(const std::string& text) {
+  if (text == "look") return true;
+  if (text != "fixed") throw InputError("--heading", "expected fixed or look, got '" + text + "'");
+  return false;
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);

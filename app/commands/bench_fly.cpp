@@ -18,7 +18,7 @@ namespace {
 struct BenchFlyArgs {
   int runs = 10;
   std::string seed = "1", preset = "narrow_gaps", pipelines, sensor, controller = "geometric", disturbances,
-              prior = "none", out;
+              prior = "none", heading = "fixed", out;
   double lengthM = 0.0, maxTimeS = 120.0;
 };
 
@@ -53,6 +53,7 @@ int runBenchFly(const BenchFlyArgs& a) {
     o.flight.sensorPath =
         (std::filesystem::path(defaultPipelineDir()).parent_path() / "sensors/depth_camera.yaml").string();
   o.flight.controllerType = a.controller;
+  o.flight.lookWhereYouGo = parseHeading(a.heading);
   if (!(a.maxTimeS > 0.0)) throw InputError("--max-time", "must be > 0");
   o.flight.maxFlightTimeS = a.maxTimeS;
   if (!a.disturbances.empty()) o.flight.disturbances = loadDisturbances(a.disturbances);
@@ -80,6 +81,7 @@ static CommandRegistrar reg(
        cmd.add_option("--controller", a->controller, "Controller name (default geometric)");
        cmd.add_option("--disturbances", a->disturbances, "Disturbance YAML");
        cmd.add_option("--prior", a->prior, "none (default) or full");
+       cmd.add_option("--heading", a->heading, "Yaw schedule: fixed (default) or look");
        cmd.add_option("--max-time", a->maxTimeS, "Simulated time per flight before timeout, s (120)");
        cmd.add_option("--out", a->out, "Output directory")->required();
        return std::function<int()>([a] { return runBenchFly(*a); });

@@ -17,8 +17,8 @@ namespace morphplan::app {
 namespace {
 
 struct FlyArgs {
-  std::string scene, pipeline, controller, params, disturbances, sensor, prior = "none", priorScene,
-                                                                         seed = "1", out;
+  std::string scene, pipeline, controller, params, disturbances, sensor, prior = "none", heading = "fixed",
+                                                                         priorScene, seed = "1", out;
   double maxTimeS = 120.0, replanRateHz = 10.0, horizonM = 12.0, deadlineS = 0.0;
   /** Moving obstacles (issue 17). */
   bool sensedMotion = false, knownMotion = false;
@@ -46,6 +46,7 @@ FlightOptions flightOptions(const FlyArgs& a) {
     if (o.prior != FlightOptions::Prior::Full) throw InputError("--prior-scene", "needs --prior full");
     o.priorScene = loadScene(a.priorScene);
   }
+  o.lookWhereYouGo = parseHeading(a.heading);
   o.sensorPath = a.sensor.empty() && o.prior == FlightOptions::Prior::None ? defaultSensor() : a.sensor;
   if (!(a.maxTimeS > 0.0)) throw InputError("--max-time", "must be > 0");
   if (!(a.replanRateHz > 0.0)) throw InputError("--replan-rate", "must be > 0");
@@ -118,6 +119,8 @@ static CommandRegistrar reg(
        cmd.add_option("--sensor", a->sensor, "Range sensor YAML (configs/sensors/; default depth_camera)");
        cmd.add_option("--prior", a->prior, "Map known before take-off: none (default) or full");
        cmd.add_option("--prior-scene", a->priorScene, "With --prior full: the prior map from this scene");
+       cmd.add_option("--heading", a->heading,
+                      "Yaw schedule: fixed (default, constant yaw) or look (turn toward where it goes)");
        cmd.add_option("--seed", a->seed, "Seed for sensor noise, gusts and planners");
        cmd.add_option("--max-time", a->maxTimeS, "Simulated time before status timeout, s (120)");
        cmd.add_option("--replan-rate", a->replanRateHz, "Replanning rate, Hz (10)");

@@ -287,6 +287,7 @@ cases:
   - {name: bench_frontends_negative_runs, args: [bench, frontends, --runs, "-1", --out, "{tmp}/b"], stderr: "--runs"}
   - {name: bench_figure8_bad_speeds, args: [bench, figure8, --speeds, "fast", --out, "{tmp}/b"], stderr: "--speeds"}
   - {name: bench_collision_zero_theta, args: [bench, collision, --n-theta, "0", --out, "{tmp}/b"], stderr: "--n-theta"}
+  - {name: bench_fly_bad_heading, args: [bench, fly, --runs, "1", --heading, sideways, --out, "{tmp}/b"], stderr: "--heading", no_output: ["{tmp}/b/fly.md"]}
   - {name: bench_unknown, args: [bench, everything, --out, "{tmp}/b"], stderr: "everything"}
   - {name: bench_table1_shard_zero, args: [bench, table1, --shard, "0/4", --out, "{tmp}/b"], stderr: "--shard"}
   - {name: bench_collision_shard_past_count, args: [bench, collision, --shard, "5/4", --out, "{tmp}/b"], stderr: "--shard"}

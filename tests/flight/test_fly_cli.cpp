@@ -114,9 +114,9 @@ TEST(FlyCli, BadOptionsAreExitTwoNamingThem) {
     std::vector<std::string> extra;
     std::string needle;
   };
-  for (const Case& c :
-       {Case{{"--prior", "some"}, "--prior"}, Case{{"--seed", "-1"}, "--seed"},
-        Case{{"--controller", "no_such"}, "no_such"}, Case{{"--max-time", "0"}, "--max-time"}}) {
+  for (const Case& c : {Case{{"--prior", "some"}, "--prior"}, Case{{"--seed", "-1"}, "--seed"},
+                        Case{{"--controller", "no_such"}, "no_such"}, Case{{"--max-time", "0"}, "--max-time"},
+                        Case{{"--heading", "sideways"}, "--heading"}}) {
     std::vector<std::string> args = flyArgs(scene, sensor, dir + "/out");
     const auto given = std::find(args.begin(), args.end(), c.extra[0]);
     if (given != args.end())
