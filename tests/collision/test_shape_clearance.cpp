@@ -13,6 +13,16 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The oracle: the field's minimum over every sample point of the body, with no bound or skip.
+double sampledMinimum(const ShapeClearance& c, const Eigen::Vector3d& p, double r) {
+  const BodySamples& s = c.samples();
+  double manual = kInf;
+  for (std::size_t i = 0; i < s.ringDirections.size(); ++i)
+    manual = std::min(manual, c.field().distance(p + s.cylinderPoint(i, r)));
+  for (const Eigen::Vector3d& q : s.payloadPoints) manual = std::min(manual, c.field().distance(p + q));
+  return manual;
+}
+
 class ShapeClearanceTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -72,15 +82,11 @@ TEST_F(ShapeClearanceTest, PointSkippingKeepsTheExactMinimum) {
   std::uniform_real_distribution<double> ux(-0.3, 4.3), uz(-0.3, 2.3), ur(0.131, 0.211);
   for (const bool payload : {false, true}) {
     const ShapeClearance c = payload ? make(Payload{}) : make();
-    const BodySamples& s = c.samples();
     int near = 0;
     for (int k = 0; k < 4000; ++k) {
       const Eigen::Vector3d p(ux(rng), ux(rng), uz(rng));
       const double r = ur(rng);
-      double manual = kInf;
-      for (std::size_t i = 0; i < s.ringDirections.size(); ++i)
-        manual = std::min(manual, c.field().distance(p + s.cylinderPoint(i, r)));
-      for (const Eigen::Vector3d& q : s.payloadPoints) manual = std::min(manual, c.field().distance(p + q));
+      const double manual = sampledMinimum(c, p, r);
       ASSERT_EQ(c.clearance(p, r), manual) << "payload " << payload << " at " << p.transpose() << " r " << r;
       // The upright early exit's second tier bounds every point from the ring-level centres.
       ASSERT_LE(c.levelBound(p, r), manual) << "payload " << payload << " at " << p.transpose() << " r " << r;
@@ -269,15 +275,11 @@ TEST_F(ShapeClearanceTest, ClearAboveAgreesWithThePlainMinimum) {
     if (payload) shape.payload = Payload{};
     ShapeClearance c(field_, shape);
     c.setSkipMargin(0.1);  // the A*'s sweeps: margin + 0.05
-    const BodySamples& s = c.samples();
     int clear = 0, blocked = 0;
     for (int k = 0; k < 4000; ++k) {
       const Eigen::Vector3d p(ux(rng), ux(rng), uz(rng));
       const double r = ur(rng);
-      double manual = kInf;
-      for (std::size_t i = 0; i < s.ringDirections.size(); ++i)
-        manual = std::min(manual, c.field().distance(p + s.cylinderPoint(i, r)));
-      for (const Eigen::Vector3d& q : s.payloadPoints) manual = std::min(manual, c.field().distance(p + q));
+      const double manual = sampledMinimum(c, p, r);
       for (const double threshold : {0.1, 0.05, 0.0}) {
         ASSERT_EQ(c.clearAbove(p, r, threshold), manual >= threshold)
             << "payload " << payload << " at " << p.transpose() << " r " << r << " threshold " << threshold;
