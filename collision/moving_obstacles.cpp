@@ -1,6 +1,7 @@
 #include "collision/moving_obstacles.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -140,24 +141,63 @@ double MovingObstacleSet::distanceTo(std::size_t k, const Eigen::Vector3d& c, co
   return best;
 }
 
+double MovingObstacleSet::cylinderGap(std::size_t k, const Eigen::Vector3d& c, const Eigen::Vector3d& p,
+                                      double r) const {
+  // Two shapes inside disjoint vertical cylinders are at least the larger of the cylinders'
+  // horizontal and vertical gaps apart. The 1e-9 m keeps the cheap bound below the exact one
+  // despite rounding (the callers subtract it), so comparisons with it come out as with the
+  // exact term.
+  const Eigen::Vector3d d = c - p;
+  const double gap =
+      std::max(std::sqrt(d.x() * d.x() + d.y() * d.y()) - (obstacleReachXY_[k] + std::max(r, bodyReachXY_)),
+               std::abs(d.z()) - (obstacleReachZ_[k] + bodyReachZ_));
+  return gap;
+}
+
 double MovingObstacleSet::clearance(const Eigen::Vector3d& p, double r, double t, Eigen::Vector3d* gradP,
                                     double* gradR, double* gradT) const {
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d bestGradD = Eigen::Vector3d::Zero();
   double bestGradR = 0.0;
   std::size_t bestK = 0;
-  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+  const std::size_t n = obstacles_.size();
+  // The optimizer asks this at every sample of every evaluation, and most obstacles are far
+  // from most samples: the exact distance of the nearest-looking obstacle first, then only of
+  // those whose cheap bound does not exceed the best so far. Ties go to the lowest index, as in
+  // a plain loop, so the value and the gradients are exactly the plain minimum's.
+  constexpr std::size_t kBuffered = 32;
+  std::array<Eigen::Vector3d, kBuffered> centres;
+  std::array<double, kBuffered> bounds{};
+  const bool buffered = n <= kBuffered;
+  const auto gapBound = [&](std::size_t k, const Eigen::Vector3d& c) {
+    const double gap = cylinderGap(k, c, p, r);
+    return gap > 0.0 ? gap - 1e-9 : -std::numeric_limits<double>::infinity();
+  };
+  std::size_t first = 0;
+  if (buffered) {
+    for (std::size_t k = 0; k < n; ++k) {
+      centres[k] = obstacles_[k].centreAt(t);
+      bounds[k] = gapBound(k, centres[k]);
+      if (bounds[k] < bounds[first]) first = k;
+    }
+  }
+  const auto consider = [&](std::size_t k) {
+    const Eigen::Vector3d c = buffered ? centres[k] : obstacles_[k].centreAt(t);
+    if ((buffered ? bounds[k] : gapBound(k, c)) > best) return;
     Eigen::Vector3d gD;
     double gR = 0.0;
-    const double value = distanceTo(k, obstacles_[k].centreAt(t), p, r, gD, gR);
-    if (value < best) {
+    const double value = distanceTo(k, c, p, r, gD, gR);
+    if (value < best || (value == best && k < bestK)) {
       best = value;
       bestGradD = gD;
       bestGradR = gR;
       bestK = k;
     }
-  }
-  const bool any = !obstacles_.empty();
+  };
+  if (n > 0) consider(first);
+  for (std::size_t k = 0; k < n; ++k)
+    if (!buffered || k != first) consider(k);
+  const bool any = n > 0;
   // d = c(t) - p - offset: d/dp = -I, d/dt = c'(t).
   if (gradP) *gradP = any ? Eigen::Vector3d(-bestGradD) : Eigen::Vector3d::Zero();
   if (gradR) *gradR = any ? bestGradR : 0.0;
@@ -180,13 +220,7 @@ double MovingObstacleSet::obstacleLowerBound(std::size_t k, const Eigen::Vector3
                                              double t1, double cutoff) const {
   const double mid = 0.5 * (t0 + t1), half = 0.5 * std::abs(t1 - t0);
   const Eigen::Vector3d c = obstacles_[k].centreAt(mid);
-  // Two shapes inside disjoint vertical cylinders are at least the larger of the cylinders'
-  // horizontal and vertical gaps apart. The 1e-9 m keeps the cheap bound below the exact one
-  // despite rounding, so the caller's comparisons come out as with the exact term.
-  const Eigen::Vector3d d = c - p;
-  const double gap =
-      std::max(std::sqrt(d.x() * d.x() + d.y() * d.y()) - (obstacleReachXY_[k] + std::max(r, bodyReachXY_)),
-               std::abs(d.z()) - (obstacleReachZ_[k] + bodyReachZ_));
+  const double gap = cylinderGap(k, c, p, r);
   const double cheap = gap - maxSpeeds_[k] * half - 1e-9;
   if (gap > 0.0 && cheap >= cutoff) return cheap;
   Eigen::Vector3d gD;

@@ -66,6 +66,10 @@ class MovingObstacleSet {
    *  d = c - body part centre and by r. */
   double distanceTo(std::size_t k, const Eigen::Vector3d& c, const Eigen::Vector3d& p, double r,
                     Eigen::Vector3d& gradD, double& gradR) const;
+  /** The larger of the horizontal and vertical gaps between the vertical bounding cylinders of
+   *  body and obstacle k (centre c), m: when positive, distanceTo(k, c, p, r) is at least this
+   *  (less rounding). */
+  double cylinderGap(std::size_t k, const Eigen::Vector3d& c, const Eigen::Vector3d& p, double r) const;
 
   std::vector<DynamicObstacle> obstacles_;
   std::vector<double> maxSpeeds_;

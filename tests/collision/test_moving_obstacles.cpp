@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "collision/moving_obstacles.h"
 
@@ -168,6 +169,50 @@ TEST(MovingObstacles, LowerBoundHoldsOverTheInterval) {
     // Useful, not just -infinity: within the fastest obstacle's travel over the interval.
     const double vmax = std::max({a.maxSpeed(), b.maxSpeed(), c.maxSpeed()});
     EXPECT_GE(bound, sampled - vmax * (t1 - t0) - 1e-12);
+  }
+}
+
+// clearance() evaluates the exact distance only for obstacles whose bounding-cylinder bound does
+// not exceed the best so far: it must still return the plain minimum over the obstacles, with the
+// lowest-index closest obstacle's gradients, with and without its buffer (up to 32 obstacles).
+TEST(MovingObstacles, CulledMinimumIsThePlainMinimum) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0), rad(0.13, 0.21), time(0.0, 3.0);
+  std::uniform_int_distribution<int> count(1, 12);
+  for (int i = 0; i < 600; ++i) {
+    const int n = i % 50 == 0 ? 40 : count(rng);
+    std::vector<DynamicObstacle> obstacles;
+    for (int k = 0; k < n; ++k) {
+      DynamicObstacle o = obstacle(kShapes[(i + k) % 3], rng);
+      o.motion.start *= 3.0;
+      if (k % 4 == 3) {
+        o.motion.kind = ObstacleMotion::Kind::Bounce;
+        o.motion.boxMin = Eigen::Vector3d(-3.0, -3.0, -1.5);
+        o.motion.boxMax = Eigen::Vector3d(3.0, 3.0, 1.5);
+      }
+      obstacles.push_back(o);
+    }
+    const BodyShape body = bodyWith(i % 3);
+    const MovingObstacleSet set(obstacles, body);
+    const double t = time(rng), r = rad(rng);
+    const Eigen::Vector3d p(pos(rng), pos(rng), 0.5 * pos(rng));
+    double plain = std::numeric_limits<double>::infinity();
+    std::size_t closest = 0;
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const double value = set.obstacleClearance(k, p, r, t);
+      if (value < plain) {
+        plain = value;
+        closest = k;
+      }
+    }
+    Eigen::Vector3d g, gOne;
+    double gR = 0.0, gT = 0.0, gROne = 0.0, gTOne = 0.0;
+    ASSERT_EQ(set.clearance(p, r, t, &g, &gR, &gT), plain) << "case " << i << ", " << n << " obstacles";
+    const MovingObstacleSet one({obstacles[closest]}, body);
+    ASSERT_EQ(one.clearance(p, r, t, &gOne, &gROne, &gTOne), plain);
+    EXPECT_EQ(g, gOne) << "case " << i;
+    EXPECT_EQ(gR, gROne) << "case " << i;
+    EXPECT_EQ(gT, gTOne) << "case " << i;
   }
 }
 
