@@ -195,15 +195,15 @@ void ObstacleTracker::centreBox(const DynamicObstacle& shape, Eigen::Vector3d& l
   Eigen::Vector3d half = Eigen::Vector3d::Constant(shape.radius);
   if (shape.shape == DynamicObstacle::Shape::Box) half = 0.5 * shape.size;
   if (shape.shape == DynamicObstacle::Shape::Cylinder) half.z() = 0.5 * shape.height;
-  lo = config_.boundsMin + half;
-  hi = config_.boundsMax - half;
+  lo = config_.bounds->min + half;
+  hi = config_.bounds->max - half;
   constexpr double kFar = 1e6;
   for (int k = 0; k < 3; ++k)
     if (!(hi[k] > lo[k])) lo[k] = -kFar, hi[k] = kFar;
 }
 
 void ObstacleTracker::reflectAtFaces(ObstacleTrack& track, double timeS) const {
-  if (!config_.hasBounds) return;
+  if (!config_.bounds) return;
   Eigen::Vector3d lo, hi;
   centreBox(track.shape, lo, hi);
   // Without this the filter keeps the old velocity after a bounce and needs several scans to
@@ -260,7 +260,7 @@ std::vector<DynamicObstacle> ObstacleTracker::predict(double fromS, double horiz
     o.motion.kind = ObstacleMotion::Kind::ConstantVelocity;
     o.motion.velocity = t.filter.velocity();
     o.motion.start = t.filter.position() - t.filter.timeS() * o.motion.velocity;  // centre at t = 0
-    if (config_.hasBounds) {
+    if (config_.bounds) {
       // The same line folded into the centre box: Bounce folds start + velocity t, so the
       // unfolded start at t = 0 gives the filter's centre at its own time.
       o.motion.kind = ObstacleMotion::Kind::Bounce;

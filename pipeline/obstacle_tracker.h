@@ -5,7 +5,7 @@
 // associated to tracks (by label, else by the nearest predicted centre inside a gate) and each
 // track is a constant-velocity Kalman filter on the centre. Predictions are DynamicObstacles with
 // constant velocity whose size is inflated by a radius that grows with the prediction time.
-// With the scene bounds known (ObstacleTrackerConfig::hasBounds), a track's centre is kept in
+// With the scene bounds known (ObstacleTrackerConfig::bounds), a track's centre is kept in
 // the bounds shrunk by its shape: the filter is mirrored when its prediction crosses a face (a
 // bounce: without it the filter needs several scans to turn round) and predictions are Bounce
 // motions that reflect off the faces (a constant-velocity line runs on through the wall; on the
@@ -20,9 +20,11 @@
 // (from the perception front-end that labels the returns); unlabelled detections get a default.
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/dynamic_obstacle.h"
+#include "core/scene.h"
 #include "pipeline/constant_velocity_filter.h"
 #include "pipeline/prediction_errors.h"
 #include "sim/range_sensor.h"
@@ -65,8 +67,7 @@ struct ObstacleTrackerConfig {
    *  centre is kept inside the box shrunk by the shape's half extents: the filter is reflected
    *  when its prediction crosses a face (the obstacle bounced), and predictions reflect off the
    *  faces (Bounce motion) instead of running through them. */
-  bool hasBounds = false;
-  Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(), boundsMax = Eigen::Vector3d::Zero();
+  std::optional<Bounds> bounds;
 
   /** A 0.3 m sphere. */
   static DynamicObstacle defaultUnlabelledShape();

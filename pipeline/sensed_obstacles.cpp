@@ -18,11 +18,7 @@ namespace {
 ObstacleTrackerConfig trackerConfig(const std::vector<DynamicObstacle>& truth, const SensedObstacleOptions& o,
                                     const std::optional<Bounds>& bounds) {
   ObstacleTrackerConfig c;
-  if (bounds) {
-    c.hasBounds = true;
-    c.boundsMin = bounds->min;
-    c.boundsMax = bounds->max;
-  }
+  c.bounds = bounds;
   c.shapes = truth;
   c.marginM = o.inflationMarginM;
   c.inflationGrowthMps = o.inflationGrowthMps;

@@ -92,7 +92,7 @@ class SensedObstacles {
   /** @param truth the scene's moving obstacles (not empty); @param shape the body (payload
    *  included); @param hasSensor whether the flight scans (Auto motion picks from it);
    *  @param bounds the scene bounds, which every obstacle stays inside: the tracker reflects its
-   *  tracks and predictions off them (ObstacleTrackerConfig::hasBounds). */
+   *  tracks and predictions off them (ObstacleTrackerConfig::bounds). */
   SensedObstacles(std::vector<DynamicObstacle> truth, BodyShape shape, const SensedObstacleOptions& options,
                   bool hasSensor, const std::optional<Bounds>& bounds = std::nullopt);
   ~SensedObstacles();

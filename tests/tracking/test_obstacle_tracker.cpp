@@ -164,9 +164,9 @@ TEST(ObstacleTracker, KnownBoundsCoverTheBouncedPath) {
     o.motion.boxMax = Eigen::Vector3d(bounce ? 5.0 : 50.0, 1.0, 1.5);
     const Watcher w({o}, 11);
     ObstacleTrackerConfig config = trackerFor({o});
-    config.hasBounds = bounds;
-    config.boundsMin = o.motion.boxMin - Eigen::Vector3d::Constant(0.3);
-    config.boundsMax = o.motion.boxMax + Eigen::Vector3d::Constant(0.3);
+    if (bounds)
+      config.bounds = Bounds{o.motion.boxMin - Eigen::Vector3d::Constant(0.3),
+                             o.motion.boxMax + Eigen::Vector3d::Constant(0.3)};
     ObstacleTracker tracker(config);
     tracker.setTruth({o});
     const double dt = w.sensor.periodS();
